@@ -65,6 +65,8 @@ set(ARW_LIB_SOURCES
   src/json/requirements.c
   src/alloc/allocate.c
 )
+# Monte Carlo validation on a strapdown mechanisation (arwalloc/validate.h)
+list(APPEND ARW_LIB_SOURCES src/sim/rng.c src/sim/chi2.c src/sim/strapdown.c src/sim/montecarlo.c)
 add_library(arwalloc_objects OBJECT ${ARW_LIB_SOURCES})
 # the inner loops of the closed model and the history pass
 set_source_files_properties(src/model/varying.c src/model/gram.c src/model/closed.c
@@ -88,12 +90,23 @@ target_include_directories(arwalloc PUBLIC
 set_target_properties(arwalloc PROPERTIES VERSION ${PROJECT_VERSION}
                       SOVERSION ${PROJECT_VERSION_MAJOR} C_VISIBILITY_PRESET hidden)
 add_library(arwalloc::arwalloc ALIAS arwalloc)
+# OpenMP across Monte Carlo runs (Debian gcc: libgomp); without it the runs are serial
+find_package(OpenMP COMPONENTS C)
+if(OpenMP_C_FOUND)
+  target_link_libraries(arwalloc_objects PRIVATE OpenMP::OpenMP_C)
+  target_link_libraries(arwalloc PRIVATE OpenMP::OpenMP_C)
+endif()
+set_source_files_properties(src/sim/strapdown.c src/sim/montecarlo.c src/sim/rng.c
+                            PROPERTIES COMPILE_OPTIONS -O3)
 
 # ... and a static one with every symbol, for the CLI and the tests.
 add_library(arwalloc_static STATIC $<TARGET_OBJECTS:arwalloc_objects>)
 target_link_libraries(arwalloc_static PUBLIC PkgConfig::CJSON PkgConfig::NLOPT m)
 target_include_directories(arwalloc_static PUBLIC
   ${CMAKE_CURRENT_SOURCE_DIR}/include ${CMAKE_CURRENT_SOURCE_DIR}/src)
+if(OpenMP_C_FOUND)
+  target_link_libraries(arwalloc_static PUBLIC OpenMP::OpenMP_C)
+endif()
 
 # JSON layer: the only code that includes cJSON.
 add_library(arwalloc_json STATIC src/json/json_out.c)

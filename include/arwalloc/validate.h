@@ -1,0 +1,226 @@
+/*
+ * arwalloc/validate.h - Monte Carlo validation of the error model on a real
+ * strapdown mechanisation (the check of the paper's Section 3).
+ *
+ * Three parts:
+ *   - arw_strapdown: a caller-owned struct and pure step functions, the
+ *     strapdown inertial navigation algorithm in the ENU frame (Savage,
+ *     "Strapdown inertial navigation integration algorithm design", J.
+ *     Guidance, Control, and Dynamics 21(1) and 21(2), 1998): quaternion
+ *     attitude from rotation-vector increments, velocity from specific-force
+ *     increments with Earth rate, transport rate and gravity, latitude and
+ *     longitude.  The vertical channel is held (the paper's model ignores it).
+ *   - the ideal IMU of a vehicle at rest on a spherical Earth whose attitude
+ *     follows a history (arw_imu_ideal_increments);
+ *   - arw_montecarlo: an opaque handle that runs N noisy strapdown runs and
+ *     estimates the 1-sigma errors at report times, with chi-square
+ *     confidence bands.
+ *
+ * Memory: arw_strapdown holds no pointers.  arw_montecarlo_create() returns a
+ * handle the caller releases with arw_montecarlo_destroy() (NULL: no-op); it
+ * copies the history and the times it is given.  A handle is not thread safe
+ * itself (it uses OpenMP threads inside run); distinct handles are
+ * independent.  The library keeps no global state: cancellation goes through
+ * the progress callback.
+ *
+ * Units: SI throughout (rad, s, m, m/s, rad/sqrt(s)).
+ */
+#ifndef ARWALLOC_VALIDATE_H
+#define ARWALLOC_VALIDATE_H
+
+#include <stddef.h>
+#include <stdint.h>
+
+#include "arwalloc/common.h"
+#include "arwalloc/mission.h"
+#include "arwalloc/model.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/* ---- the strapdown algorithm ---- */
+
+/* Private layout: set by arw_strapdown_init only. */
+typedef struct arw_strapdown {
+    double q_[4];        /* q_b^n (w, x, y, z), C_b^n = R(q) */
+    double v_[3];        /* ENU velocity, m/s; v_[2] stays 0 (vertical held) */
+    double v_prev_[3];   /* the velocity one step earlier (midpoint extrapolation) */
+    double lat_, lon_;   /* rad */
+    double lat_prev_;
+    double dt_;          /* s */
+    double r_, g_, w_ie_; /* Earth radius m, gravity m/s^2, rate rad/s */
+    double lat_ref_, sin_ref_, cos_ref_; /* sin/cos of latitude near lat_ref_ without trig */
+} arw_strapdown;
+
+/* Given earth (NULL: default), the initial position (|latitude| <= 89 deg),
+ * the initial attitude c_bn (C_b^n, exactly known: perfect alignment), zero
+ * velocity, and the step dt_s > 0 of the IMU increments.
+ * Status: ARW_ERR_LATITUDE, ARW_ERR_NOT_FINITE, ARW_ERR_OUT_OF_RANGE (dt <= 0
+ * or a bad earth), ARW_ERR_INVALID_ARGUMENT (NULL). */
+ARW_API arw_status arw_strapdown_init(arw_strapdown *s, const arw_earth *earth,
+                                      double latitude_rad, double longitude_rad,
+                                      double c_bn[3][3], double dt_s);
+
+/* One step with the IMU increments over it: dtheta_rad, the rotation vector
+ * of the body's inertial attitude change (a coning-compensated angle
+ * increment), and dv_mps, the integral of specific force in body axes.
+ *   attitude: C_b(k)^n(k) = C_n(k-1)^n(k) C_b(k-1)^n(k-1) C_b(k)^b(k-1),
+ *     C_b(k)^b(k-1) from dtheta, C_n(k-1)^n(k) from zeta = omega_in^n dt;
+ *   velocity: v(k) = v(k-1) + [I - zeta x / 2] C_b(k-1)^n(k-1) dv_SF
+ *     + [g^n - (2 omega_ie^n + omega_en^n) x v] dt, with the rotation
+ *     compensation dv_SF = dv + alpha x dv / 2 + b2 alpha x (alpha x dv),
+ *     b2 = (1 - (a/2) cot(a/2)) / a^2 (= 1/12 + a^2/720 + ...), exact for a
+ *     constant angular rate over the step (Savage 1998, part 2, rotation
+ *     compensation; the sculling term of vibrating motion is not needed for
+ *     the simulated motion and is left out);
+ *   vertical velocity held at 0; latitude and longitude by the trapezoid
+ *     rule: L += (vN(k-1) + vN(k)) dt / (2R), lambda += (vE ...) / (2R cos L).
+ * Rates are evaluated at the extrapolated midpoint of the step. */
+ARW_API void arw_strapdown_step(arw_strapdown *s, const double dtheta_rad[3],
+                                const double dv_mps[3]);
+
+/* The computed attitude C_b^n, velocity (ENU, m/s), latitude and longitude (rad). */
+ARW_API void arw_strapdown_dcm(const arw_strapdown *s, double c_bn[3][3]);
+ARW_API void arw_strapdown_state(const arw_strapdown *s, double v_enu_mps[3],
+                                 double *latitude_rad, double *longitude_rad);
+
+/* The navigation errors against the truth (a vehicle at rest at
+ * latitude_rad, longitude_rad with attitude c_bn_true), in the model's
+ * outputs (model.h, SI units): position east R cos(L) dlambda, north R dL,
+ * velocity east and north, and the attitude error psi (the computed C_b^n
+ * = (I - psi x) C_b^n true): heading psiU, tilts psiE, psiN. */
+ARW_API void arw_strapdown_errors(const arw_strapdown *s, double latitude_rad,
+                                  double longitude_rad, double c_bn_true[3][3],
+                                  double err[ARW_OUTPUT_COUNT]);
+
+/* ---- the ideal IMU ---- */
+
+/* The exact, error-free IMU increments over one step of dt_s for a vehicle at
+ * rest at latitude_rad on a spherical Earth (earth NULL: default) whose
+ * attitude goes from c_bn_start to c_bn_end at a constant body rate
+ * (relative to inertial space) over the step:
+ *   dtheta = rotation vector of C_b(k)^b(k-1) = C_n^b(k-1) exp(omega_ie^n dt x) C_b^n(k),
+ *   dv = integral over the step of f^b = C_n^b(t) (0, 0, g) (Gauss-Legendre,
+ *        error below 1e-15 of g dt).
+ * These are what the strapdown step reproduces exactly, so the only error
+ * of a zero-noise run is the algorithm's own. */
+ARW_API arw_status arw_imu_ideal_increments(const arw_earth *earth, double latitude_rad,
+                                            double c_bn_start[3][3], double c_bn_end[3][3],
+                                            double dt_s, double dtheta_rad[3],
+                                            double dv_mps[3]);
+
+/* ---- statistics ---- */
+
+/* The p-quantile of the chi-square distribution with nu > 0 degrees of
+ * freedom (nu need not be an integer), 0 < p < 1: Wilson-Hilferty start,
+ * Newton on the regularized lower incomplete gamma P(nu/2, x/2) (series and
+ * continued fraction, Numerical Recipes 6.2), relative accuracy ~1e-13.
+ * NaN for arguments out of range. */
+ARW_API double arw_chi2_quantile(double p, double nu);
+/* The CDF P(chi2_nu <= x). */
+ARW_API double arw_chi2_cdf(double x, double nu);
+
+/* ---- Monte Carlo ---- */
+
+/* Reported quantities: the seven model outputs (arw_output), then the
+ * horizontal position and velocity sqrt(east^2 + north^2). */
+enum {
+    ARW_MC_POSITION_HORIZONTAL = ARW_OUTPUT_COUNT,
+    ARW_MC_VELOCITY_HORIZONTAL,
+    ARW_MC_QUANTITY_COUNT
+};
+
+/* The estimate at one report time.  sigma = sqrt(sum of squares / N) (the
+ * errors have a known zero mean); lower..upper is the confidence interval
+ * of sigma: N sigma^2 / sigma_true^2 ~ chi2_N, so
+ *   lower = sigma sqrt(N / chi2_N((1 + c)/2)), upper = sigma sqrt(N / chi2_N((1 - c)/2)).
+ * Horizontal quantities: e^2 + n^2 is a weighted sum of two chi2_1, and
+ * chi2_nu / nu with Satterthwaite's nu = N (tr S)^2 / tr(S^2) (S the
+ * sample east-north covariance) stands in for it.  dof holds N or that nu.
+ * At time 0 every error is 0 (perfect alignment) and so are the bands. */
+typedef struct arw_mc_point {
+    double time_s; /* the step time the errors were taken at */
+    double sigma[ARW_MC_QUANTITY_COUNT];
+    double lower[ARW_MC_QUANTITY_COUNT];
+    double upper[ARW_MC_QUANTITY_COUNT];
+    double dof[ARW_MC_QUANTITY_COUNT];
+} arw_mc_point;
+
+/* Called by the calling thread between blocks of steps with the fraction
+ * done (0..1); a nonzero return stops the run at the end of that block. */
+typedef int (*arw_progress_fn)(void *user, double fraction_done);
+
+typedef struct arw_montecarlo arw_montecarlo;
+
+/* Defaults: default Earth, the paper's latitude, constant level attitude
+ * with heading 0 (no history: the duration is the last report time),
+ * 0.003 deg/sqrt(h) on each body gyro, 200 runs, seed 1, IMU at 20 Hz,
+ * confidence 0.99, OpenMP's default thread count, no times. */
+ARW_API arw_montecarlo *arw_montecarlo_create(void);
+ARW_API void arw_montecarlo_destroy(arw_montecarlo *mc);
+
+/* Setters check their values; on error the old value stays and
+ * arw_montecarlo_errmsg() says what was wrong. */
+ARW_API arw_status arw_montecarlo_set_earth(arw_montecarlo *mc, const arw_earth *earth);
+ARW_API arw_status arw_montecarlo_set_latitude(arw_montecarlo *mc, double latitude_rad);
+/* The truth's attitude history (copied); NULL: constant level, heading 0.
+ * Report times must lie within its duration. */
+ARW_API arw_status arw_montecarlo_set_attitude_history(arw_montecarlo *mc,
+                                                       const arw_attitude_history *h);
+/* Noise on the body gyros x, y, z: angle increments of variance K^2 dt. */
+ARW_API arw_status arw_montecarlo_set_gyros(arw_montecarlo *mc,
+                                            const double arw_rad_per_sqrt_s[3]);
+/* The paper's Eq. 17 instead: independent east, north and up equivalent
+ * ARW, dtheta_noise = C_n^b(t) (wE, wN, wU) dt-increments, so that the
+ * noise acts in those navigation directions only. */
+ARW_API arw_status arw_montecarlo_set_navigation_noise(arw_montecarlo *mc,
+                                                       const double arw_rad_per_sqrt_s[3]);
+/* runs 1..ARW_MC_MAX_RUNS; run r draws from its own stream seeded by
+ * (seed, r), so results do not depend on the thread count. */
+#define ARW_MC_MAX_RUNS 1000000
+ARW_API arw_status arw_montecarlo_set_runs(arw_montecarlo *mc, size_t runs, uint64_t seed);
+/* IMU rate, 1 to 10000 Hz.  The report times are taken at the nearest step. */
+ARW_API arw_status arw_montecarlo_set_imu_rate(arw_montecarlo *mc, double rate_hz);
+/* Confidence level of the bands, 0 < c < 1. */
+ARW_API arw_status arw_montecarlo_set_confidence(arw_montecarlo *mc, double confidence);
+/* Worker threads, 0 = OpenMP's default; 1 without OpenMP. */
+ARW_API arw_status arw_montecarlo_set_threads(arw_montecarlo *mc, int threads);
+/* Report times in s, finite, >= 0, non-decreasing; copied.  At most
+ * ARW_MC_MAX_POINTS runs x times. */
+#define ARW_MC_MAX_POINTS 10000000.0
+ARW_API arw_status arw_montecarlo_set_times(arw_montecarlo *mc, const double *times_s,
+                                            size_t n);
+ARW_API arw_status arw_montecarlo_set_progress(arw_montecarlo *mc, arw_progress_fn fn,
+                                               void *user);
+
+/* Runs every run to the last report time.  ARW_OK also when the progress
+ * callback stopped it: arw_montecarlo_time_count() then counts the report
+ * times that were reached (by every run). */
+ARW_API arw_status arw_montecarlo_run(arw_montecarlo *mc);
+
+/* 1 if the last run was stopped by the progress callback. */
+ARW_API int arw_montecarlo_cancelled(const arw_montecarlo *mc);
+/* Report times with results (after run). */
+ARW_API size_t arw_montecarlo_time_count(const arw_montecarlo *mc);
+ARW_API size_t arw_montecarlo_run_count(const arw_montecarlo *mc);
+/* Strapdown steps one run takes to the last report time. */
+ARW_API size_t arw_montecarlo_step_count(const arw_montecarlo *mc);
+ARW_API arw_status arw_montecarlo_point(const arw_montecarlo *mc, size_t k, arw_mc_point *out);
+/* The errors of run r at report time k (the model's outputs, SI units). */
+ARW_API arw_status arw_montecarlo_sample(const arw_montecarlo *mc, size_t r, size_t k,
+                                         double err[ARW_OUTPUT_COUNT]);
+/* The last error's message; "" when there is none.  Never NULL. */
+ARW_API const char *arw_montecarlo_errmsg(const arw_montecarlo *mc);
+
+/* The fraction of points (k, q), k < n, q < ARW_MC_QUANTITY_COUNT, whose model
+ * sigma model_sigma[k][q] lies within [lower, upper] of pts[k]; points whose
+ * model sigma is 0 (time 0) are not counted.  NaN when none counts. */
+ARW_API double arw_mc_inside_fraction(const arw_mc_point *pts,
+                                      const double (*model_sigma)[ARW_MC_QUANTITY_COUNT],
+                                      size_t n);
+
+#ifdef __cplusplus
+}
+#endif
+#endif
