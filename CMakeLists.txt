@@ -198,6 +198,15 @@ if(ARW_BUILD_TESTS)
                         -Wl,--wrap=malloc,--wrap=calloc,--wrap=realloc,--wrap=free)
   endif()
   arw_add_test(test_threads)
+  # Monte Carlo validation; the sanitizer build runs reduced cases
+  arw_add_test(test_strapdown)
+  arw_add_test(test_montecarlo)
+  target_compile_definitions(test_montecarlo PRIVATE
+                             ARW_PROFILE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/mission_profiles")
+  if(ARW_SANITIZE)
+    target_compile_definitions(test_strapdown PRIVATE ARW_TEST_REDUCED)
+    target_compile_definitions(test_montecarlo PRIVATE ARW_TEST_REDUCED)
+  endif()
   find_package(Threads REQUIRED)
   target_link_libraries(test_threads PRIVATE Threads::Threads)
   target_compile_definitions(test_bundled PRIVATE

@@ -438,10 +438,17 @@ arw_status arw_montecarlo_run(arw_montecarlo *mc)
         if (status != ARW_OK)
             goto cleanup;
     }
-    size_t reached = 0;
     int stop = 0;
     int nthreads = mc->threads;
-    (void)nthreads;
+#ifdef _OPENMP
+    if (nthreads <= 0)
+        nthreads = omp_get_max_threads();
+#endif
+    if (nthreads < 1)
+        nthreads = 1;
+    /* no more threads than runs for the run loop (idle threads only spin) */
+    const int run_threads = (size_t)nthreads < N ? nthreads : (int)N;
+    (void)run_threads;
     for (size_t first = 0; first < steps && !stop; first += BLOCK_STEPS) {
         size_t last = first + BLOCK_STEPS < steps ? first + BLOCK_STEPS : steps;
         block b = {first, last, (const double(*)[3])dth, (const double(*)[3])dv, 1,
@@ -449,22 +456,30 @@ arw_status arw_montecarlo_run(arw_montecarlo *mc)
         if (constant) {
             b.stride = 0;
         } else {
-            /* cb[0] holds the truth at the block's start */
-            for (size_t j = first + 1; j <= last && status == ARW_OK; j++) {
-                size_t i = j - first - 1;
-                status = truth_dcm(mc, (double)j * dt, cb[i + 1]);
-                if (status == ARW_OK)
-                    status = arw_imu_ideal_increments(&mc->earth, mc->latitude_rad, cb[i],
-                                                      cb[i + 1], dt, dth[i], dv[i]);
-            }
-            if (status != ARW_OK) {
+            /* cb[0] holds the truth at the block's start; the steps of a block
+             * are independent of each other */
+            long long nb = (long long)(last - first);
+            int bad = 0;
+#ifdef _OPENMP
+#pragma omp parallel for schedule(static) reduction(| : bad) num_threads(nthreads)
+#endif
+            for (long long i = 0; i < nb; i++)
+                bad |= truth_dcm(mc, (double)(first + (size_t)i + 1) * dt, cb[i + 1]) != ARW_OK;
+#ifdef _OPENMP
+#pragma omp parallel for schedule(static) reduction(| : bad) num_threads(nthreads)
+#endif
+            for (long long i = 0; i < nb; i++)
+                bad |= arw_imu_ideal_increments(&mc->earth, mc->latitude_rad, cb[i], cb[i + 1],
+                                                dt, dth[i], dv[i]) != ARW_OK;
+            if (bad) {
+                status = ARW_ERR_NUMERICAL;
                 fail(mc, status, "the ideal IMU failed: %s", arw_status_to_string(status));
                 goto cleanup;
             }
         }
         long long nr = (long long)N;
 #ifdef _OPENMP
-#pragma omp parallel for schedule(static) num_threads(nthreads > 0 ? nthreads : omp_get_max_threads())
+#pragma omp parallel for schedule(static) num_threads(run_threads)
 #endif
         for (long long r = 0; r < nr; r++) {
             size_t ru = (size_t)r;
@@ -473,11 +488,9 @@ arw_status arw_montecarlo_run(arw_montecarlo *mc)
         }
         if (!constant)
             memcpy(cb[0], cb[last - first], sizeof cb[0]);
-        reached = last;
         if (mc->progress && mc->progress(mc->progress_user, (double)last / (double)steps) != 0)
             stop = 1;
     }
-    (void)reached;
     mc->cancelled = stop;
     mc->done_times = next[0];
     for (size_t r = 1; r < N; r++) {
