@@ -214,8 +214,9 @@ ARW_API arw_status arw_montecarlo_sample(const arw_montecarlo *mc, size_t r, siz
 ARW_API const char *arw_montecarlo_errmsg(const arw_montecarlo *mc);
 
 /* The fraction of points (k, q), k < n, q < ARW_MC_QUANTITY_COUNT, whose model
- * sigma model_sigma[k][q] lies within [lower, upper] of pts[k]; points whose
- * model sigma is 0 (time 0) are not counted.  NaN when none counts. */
+ * sigma model_sigma[k][q] lies within [lower, upper] of pts[k]; points where
+ * the runs show no error at all (time 0) are not counted (a model sigma of
+ * 0 elsewhere counts, and is outside).  NaN when none counts. */
 ARW_API double arw_mc_inside_fraction(const arw_mc_point *pts,
                                       const double (*model_sigma)[ARW_MC_QUANTITY_COUNT],
                                       size_t n);

@@ -25,5 +25,7 @@ typedef enum cli_exit {
 cli_exit cli_predict(int argc, char **argv);
 /* 'arwalloc allocate ...', the same way. */
 cli_exit cli_allocate(int argc, char **argv);
+/* 'arwalloc validate ...': Monte Carlo on a strapdown mechanisation. */
+cli_exit cli_validate(int argc, char **argv);
 
 #endif

@@ -578,7 +578,7 @@ double arw_mc_inside_fraction(const arw_mc_point *pts,
     for (size_t k = 0; k < n; k++) {
         for (int q = 0; q < ARW_MC_QUANTITY_COUNT; q++) {
             double m = model_sigma[k][q];
-            if (!(m > 0.0))
+            if (!(pts[k].sigma[q] > 0.0)) /* time 0: no error, no band */
                 continue;
             counted++;
             if (m >= pts[k].lower[q] && m <= pts[k].upper[q])
