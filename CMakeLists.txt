@@ -100,6 +100,13 @@ add_library(arwalloc_json STATIC src/json/json_out.c)
 target_compile_options(arwalloc_json PRIVATE ${ARW_WARNINGS})
 target_link_libraries(arwalloc_json PUBLIC arwalloc_static PkgConfig::CJSON)
 
+# SVG plots for the reports and the validation figures (internal)
+add_library(arwalloc_plot STATIC src/plot/svg.c)
+target_compile_options(arwalloc_plot PRIVATE ${ARW_WARNINGS})
+target_include_directories(arwalloc_plot PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(arwalloc_plot PUBLIC m)
+set_target_properties(arwalloc_plot PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
 # ---- command-line tool ----
 # the default mission of 'arwalloc allocate', compiled into the tool
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
@@ -185,6 +192,8 @@ if(ARW_BUILD_TESTS)
                         -Wl,--wrap=malloc,--wrap=calloc,--wrap=realloc,--wrap=free)
   endif()
   arw_add_test(test_threads)
+  arw_add_test(test_svg)
+  target_link_libraries(test_svg PRIVATE arwalloc_plot)
   find_package(Threads REQUIRED)
   target_link_libraries(test_threads PRIVATE Threads::Threads)
   target_compile_definitions(test_bundled PRIVATE

@@ -1,7 +1,7 @@
 /*
  * plot/svg.h - internal: line plots, heatmaps and stacked bar charts as SVG text.
  *
- * Every function returns one self-contained SVG element ("<svg xmlns=...>
+ * arw__svg_render_plot, _heatmap and _bars each return one self-contained SVG element ("<svg xmlns=...>
  * ... </svg>\n", no XML declaration), so the same text can be saved as a .svg
  * file or inlined in an HTML page.  The text is well-formed XML: labels are
  * escaped, numbers are printed in the "C" locale whatever the process locale.
@@ -59,7 +59,7 @@ typedef struct arw__svg_plot {
     bool step;        /* draw lines as steps (value held until the next x) */
 } arw__svg_plot;
 
-char *arw__svg_plot(const arw__svg_plot *p);
+char *arw__svg_render_plot(const arw__svg_plot *p);
 
 /* A colour map of z over a grid: z[iy * nx + ix] at (x[ix], y[iy]), x and y
  * increasing.  Cells are centred on the grid values and labelled with the
@@ -80,7 +80,7 @@ typedef struct arw__svg_heatmap {
     int height_px; /* <= 0: 480 */
 } arw__svg_heatmap;
 
-char *arw__svg_heatmap(const arw__svg_heatmap *h);
+char *arw__svg_render_heatmap(const arw__svg_heatmap *h);
 
 /* Horizontal stacked bars: one bar per category, split into parts
  * (value[c * n_parts + p] >= 0; negative or NaN counts as 0).  With
@@ -97,6 +97,6 @@ typedef struct arw__svg_bars {
     int width_px; /* <= 0: 720; the height follows the bar count */
 } arw__svg_bars;
 
-char *arw__svg_bars(const arw__svg_bars *b);
+char *arw__svg_render_bars(const arw__svg_bars *b);
 
 #endif
