@@ -8,6 +8,7 @@
 
 #include "arwalloc/arwalloc.h"
 #include "arwalloc/mission.h"
+#include "model/model_internal.h"
 #include "testutil.h"
 
 #define D2R ARW_DEG_TO_RAD
@@ -246,6 +247,140 @@ static void indexed_rotation_matches_the_exact_chain(void **state)
     arw_history_destroy(h);
 }
 
+/* A constant attitude given as 1 Hz samples: the exact chain (which sums
+ * runs of equal steps in blocks) against the exact model at one attitude,
+ * which takes one Van Loan step per report time and no history at all. */
+static void exact_chain_over_equal_steps_equals_one_attitude(void **state)
+{
+    (void)state;
+    const size_t n = 10000;
+    arw_attitude_sample *s = malloc(n * sizeof *s);
+    assert_non_null(s);
+    for (size_t i = 0; i < n; i++) {
+        s[i].time_s = (double)i;
+        s[i].heading_rad = 30 * D2R;
+        s[i].pitch_rad = 10 * D2R;
+        s[i].roll_rad = -5 * D2R;
+    }
+    arw_attitude_history *h = NULL;
+    assert_int_equal(arw_history_from_samples(s, n, (double)n, &h, NULL, 0), ARW_OK);
+    arw_model me;
+    assert_int_equal(arw_model_init(&me, ARW_MODEL_EXACT, NULL, 39.9121 * D2R), ARW_OK);
+    /* inside and at the ends of blocks of 64 steps, and off the 1 s grid */
+    double t[7] = {10.0, 64.0, 100.5, 2000.0, 4321.25, 9000.0, 10000.0}, c[3][3];
+    double sh[7][ARW_MOMENT_COUNT][3], s1[7][ARW_MOMENT_COUNT][3];
+    arw_attitude_dcm(30 * D2R, 10 * D2R, -5 * D2R, c);
+    assert_int_equal(arw_model_sensitivity_history(&me, h, t, 7, sh), ARW_OK);
+    assert_int_equal(arw_model_sensitivity(&me, c, t, 7, s1), ARW_OK);
+    const double k[3] = {1.0, 2.0, 0.3};
+    for (int i = 0; i < 7; i++)
+        compare_sens(sh[i], s1[i], k, 1e-9, "exact chain, 10000 equal steps", t[i]);
+    arw_history_destroy(h);
+    free(s);
+}
+
+/* The checkpointed closed pass (the allocator's) against the one-pass
+ * evaluation, at unsorted and repeated times, at checkpoints and between. */
+static void check_checkpointed(const arw_attitude_history *h, double lat_deg, const char *label)
+{
+    arw_model mc;
+    assert_int_equal(arw_model_init(&mc, ARW_MODEL_CLOSED, NULL, lat_deg * D2R), ARW_OK);
+    double dur = arw_history_duration_s(h);
+    enum { N = 40 };
+    double t[N];
+    unsigned x = 12345u;
+    for (int i = 0; i < N - 8; i++) { /* a fixed pseudo-random scatter */
+        x = x * 1103515245u + 12345u;
+        t[i] = dur * (double)(x >> 8) / 16777216.0;
+    }
+    t[N - 8] = 0.0;
+    t[N - 7] = dur;
+    t[N - 6] = 60.0; /* checkpoints are 60 s apart at these durations */
+    t[N - 5] = 600.0;
+    t[N - 4] = 599.999;
+    t[N - 3] = t[3];
+    t[N - 2] = 0.5 * dur;
+    t[N - 1] = 1.0;
+    arw__history_eval *ev = NULL;
+    assert_int_equal(arw__history_eval_create(&mc, h, &ev), ARW_OK);
+    double (*sa)[ARW_MOMENT_COUNT][3] = malloc(N * sizeof *sa);
+    double (*sb)[ARW_MOMENT_COUNT][3] = malloc(N * sizeof *sb);
+    assert_non_null(sa);
+    assert_non_null(sb);
+    assert_int_equal(arw__history_eval_sensitivity(ev, t, N, sa), ARW_OK);
+    assert_int_equal(arw_model_sensitivity_history(&mc, h, t, N, sb), ARW_OK);
+    const double k[3] = {1.0, 0.7, 1.6};
+    for (int i = 0; i < N; i++)
+        if (t[i] > 0.0)
+            compare_sens(sa[i], sb[i], k, 1e-10, label, t[i]);
+    /* out-of-range times are refused as by the one-pass */
+    double bad = dur + 1.0;
+    assert_int_equal(arw__history_eval_sensitivity(ev, &bad, 1, sa), ARW_ERR_OUT_OF_RANGE);
+    free(sa);
+    free(sb);
+    arw__history_eval_destroy(ev);
+    arw__history_eval_destroy(NULL);
+}
+
+static void checkpointed_pass_equals_the_one_pass(void **state)
+{
+    (void)state;
+    const size_t n = 6 * 3600;
+    arw_attitude_sample *s = malloc(n * sizeof *s);
+    assert_non_null(s);
+    for (size_t i = 0; i < n; i++) {
+        double t = (double)i;
+        s[i].time_s = t;
+        s[i].heading_rad = 0.3 * sin(t / 300.0) + 0.0001 * t;
+        s[i].pitch_rad = 0.05 * sin(t / 37.0);
+        s[i].roll_rad = 0.1 * sin(t / 11.0);
+    }
+    arw_attitude_history *h = NULL;
+    assert_int_equal(arw_history_from_samples(s, n, (double)n, &h, NULL, 0), ARW_OK);
+    check_checkpointed(h, 39.9121, "checkpoints, 1 Hz samples");
+    arw_history_destroy(h);
+    free(s);
+
+    arw_rotation r = {0};
+    r.kind = ARW_ROTATION_CONTINUOUS;
+    r.axis_count = 1;
+    r.axes[0] = 2;
+    r.rate_rad_per_s[0] = 6 * D2R;
+    assert_int_equal(arw_history_from_rotation(&r, 3 * 3600.0, &h, NULL, 0), ARW_OK);
+    check_checkpointed(h, 60.0, "checkpoints, continuous rotation");
+    arw_history_destroy(h);
+
+    /* a closed model only */
+    arw_model me;
+    arw__history_eval *ev = (arw__history_eval *)1;
+    assert_int_equal(arw_model_init(&me, ARW_MODEL_EXACT, NULL, 0.5), ARW_OK);
+    assert_int_equal(arw_history_constant(0, 0, 0, 100.0, &h), ARW_OK);
+    assert_int_equal(arw__history_eval_create(&me, h, &ev), ARW_ERR_INVALID_ARGUMENT);
+    assert_null(ev);
+    arw_history_destroy(h);
+}
+
+/* A copy shares the history and outlives the original. */
+static void a_copy_outlives_its_original(void **state)
+{
+    (void)state;
+    arw_attitude_history *h = NULL, *c1, *c2;
+    arw_attitude_sample seg[2] = {{0.0, 0.0, 0.0, 0.0}, {50.0, 90 * D2R, 0.0, 0.0}};
+    assert_int_equal(arw_history_from_segments(seg, 2, 100.0, &h, NULL, 0), ARW_OK);
+    c1 = arw_history_copy(h);
+    c2 = arw_history_copy(c1);
+    assert_non_null(c1);
+    assert_non_null(c2);
+    assert_null(arw_history_copy(NULL));
+    arw_history_destroy(h);
+    arw_history_destroy(c1);
+    double c[3][3];
+    assert_int_equal(arw_history_dcm(c2, 75.0, c), ARW_OK);
+    assert_close(c[0][1], 1.0, 0, 1e-15, "body y on east after heading 90");
+    assert_close(arw_history_duration_s(c2), 100.0, 0, 0, "duration");
+    arw_history_destroy(c2);
+}
+
 static void bad_histories_and_times_are_rejected(void **state)
 {
     (void)state;
@@ -302,6 +437,9 @@ int main(void)
         cmocka_unit_test(fast_rotation_averages_the_horizontal_gyros),
         cmocka_unit_test(continuous_rotation_matches_a_finely_held_exact_chain),
         cmocka_unit_test(indexed_rotation_matches_the_exact_chain),
+        cmocka_unit_test(exact_chain_over_equal_steps_equals_one_attitude),
+        cmocka_unit_test(checkpointed_pass_equals_the_one_pass),
+        cmocka_unit_test(a_copy_outlives_its_original),
         cmocka_unit_test(bad_histories_and_times_are_rejected),
     };
     return cmocka_run_group_tests(tests, NULL, print_worst);

@@ -85,6 +85,8 @@ ARW_API arw_status arw_history_from_rotation(const arw_rotation *r, double durat
 /* A constant attitude over [0, duration_s]. */
 ARW_API arw_status arw_history_constant(double heading_rad, double pitch_rad, double roll_rad,
                                         double duration_s, arw_attitude_history **out);
+/* A history never changes once built: a copy shares it (O(1), thread-safe),
+ * and each copy is given back with arw_history_destroy (NULL on NULL). */
 ARW_API arw_attitude_history *arw_history_copy(const arw_attitude_history *h);
 ARW_API void arw_history_destroy(arw_attitude_history *h);
 

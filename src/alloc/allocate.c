@@ -23,7 +23,9 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "alloc/evaluate_internal.h"
 #include "arwalloc/statistics.h"
+#include "model/model_internal.h"
 
 #define MAX_EXCHANGE_ROUNDS 30
 #define VIOLATION_TOL 1e-9   /* relative, for a window's worst time */
@@ -35,6 +37,10 @@ typedef struct {
     arw_model closed, exact;
     arw_attitude_history *h;
     const arw_requirement_set *reqs;
+    /* built at run: the closed pass with checkpoints (a varying attitude),
+     * and each window's sensitivities at its grid times (NULL otherwise) */
+    arw__history_eval *ev;
+    double (**grid)[ARW_MOMENT_COUNT][3];
 } mission;
 
 /* One constraint: requirement r of mission m at time t, with the
@@ -88,12 +94,27 @@ arw_allocator *arw_allocator_create(void)
     return calloc(1, sizeof(arw_allocator));
 }
 
+/* The run-time caches of a mission (they point into the mission). */
+static void mission_drop_caches(mission *ms)
+{
+    arw__history_eval_destroy(ms->ev);
+    ms->ev = NULL;
+    if (ms->grid) {
+        for (size_t r = 0; r < arw_requirements_count(ms->reqs); r++)
+            free(ms->grid[r]);
+        free(ms->grid);
+        ms->grid = NULL;
+    }
+}
+
 void arw_allocator_destroy(arw_allocator *a)
 {
     if (!a)
         return;
-    for (size_t i = 0; i < a->n_missions; i++)
+    for (size_t i = 0; i < a->n_missions; i++) {
+        mission_drop_caches(&a->missions[i]);
         arw_history_destroy(a->missions[i].h);
+    }
     free(a->missions);
     free(a->results);
     free(a->pts);
@@ -121,6 +142,8 @@ arw_status arw_allocator_add_mission(arw_allocator *a, const arw_earth *earth, d
     if (st != ARW_OK)
         return fail(a, st, "%s", err);
     m.h = arw_history_copy(h);
+    for (size_t i = 0; i < a->n_missions; i++) /* the array may move */
+        mission_drop_caches(&a->missions[i]);
     mission *grown = realloc(a->missions, (a->n_missions + 1) * sizeof *grown);
     if (!m.h || !grown) {
         arw_history_destroy(m.h);
@@ -159,7 +182,68 @@ static arw_status mission_sensitivities(const mission *ms, int exact, const doub
     const arw_model *m = exact ? &ms->exact : &ms->closed;
     if (arw_history_is_constant(ms->h, c))
         return arw_model_sensitivity(m, c, t, n, s);
+    if (!exact && ms->ev)
+        return arw__history_eval_sensitivity(ms->ev, t, n, s);
     return arw_model_sensitivity_history(m, ms->h, t, n, s);
+}
+
+/* The caches of every mission: the checkpointed closed pass for a varying
+ * attitude, then the grid sensitivities of every window (all the windows of
+ * a mission in one call). */
+static arw_status build_caches(arw_allocator *a)
+{
+    for (size_t i = 0; i < a->n_missions; i++) {
+        mission *ms = &a->missions[i];
+        double c[3][3];
+        arw_status st = ARW_OK;
+        if (!ms->ev && !arw_history_is_constant(ms->h, c))
+            st = arw__history_eval_create(&ms->closed, ms->h, &ms->ev);
+        if (st != ARW_OK)
+            return st;
+        if (ms->grid)
+            continue;
+        size_t nr = arw_requirements_count(ms->reqs), total = 0;
+        ms->grid = calloc(nr ? nr : 1, sizeof *ms->grid);
+        if (!ms->grid)
+            return ARW_ERR_NO_MEMORY;
+        for (size_t r = 0; r < nr; r++) {
+            const arw_requirement *req = arw_requirements_get(ms->reqs, r);
+            if (req->window)
+                total += arw__window_grid(req, NULL);
+        }
+        if (total == 0)
+            continue;
+        double *t = malloc(total * sizeof *t);
+        double (*s)[ARW_MOMENT_COUNT][3] = malloc(total * sizeof *s);
+        st = (!t || !s) ? ARW_ERR_NO_MEMORY : ARW_OK;
+        size_t k = 0;
+        for (size_t r = 0; st == ARW_OK && r < nr; r++) {
+            const arw_requirement *req = arw_requirements_get(ms->reqs, r);
+            if (req->window)
+                k += arw__window_grid(req, t + k);
+        }
+        if (st == ARW_OK)
+            st = mission_sensitivities(ms, 0, t, total, s);
+        k = 0;
+        for (size_t r = 0; st == ARW_OK && r < nr; r++) {
+            const arw_requirement *req = arw_requirements_get(ms->reqs, r);
+            if (!req->window)
+                continue;
+            size_t n = arw__window_grid(req, NULL);
+            ms->grid[r] = malloc(n * sizeof *ms->grid[r]);
+            if (!ms->grid[r]) {
+                st = ARW_ERR_NO_MEMORY;
+                break;
+            }
+            memcpy(ms->grid[r], s + k, n * sizeof *s);
+            k += n;
+        }
+        free(t);
+        free(s);
+        if (st != ARW_OK)
+            return st;
+    }
+    return ARW_OK;
 }
 
 typedef struct {
@@ -429,7 +513,7 @@ static arw_status evaluate_all(arw_allocator *a, const double k[3], int add, dou
             double v = -INFINITY, t = 0.0;
             arw_status st = ARW_OK;
             if (req->window) {
-                st = arw_requirement_worst(req, sens_cb, &sc, k, &v, &t);
+                st = arw__requirement_worst_grid(req, sens_cb, &sc, k, a->missions[m].grid[r], &v, &t);
             } else { /* the listed times are constraint points already */
                 for (size_t q = 0; st == ARW_OK && q < from; q++)
                     if (a->pts[q].m == m && a->pts[q].r == r) {
@@ -609,11 +693,13 @@ static arw_status results(arw_allocator *a, const double k[3], const double kbes
                 o->predicted_si = a->worst_v[j] * a->worst_scale;
                 o->worst_time_s = a->worst_t[j];
             } else {
-                st = arw_requirement_worst(req, sens_cb, &sc, k, &o->predicted_si, &o->worst_time_s);
+                st = arw__requirement_worst_grid(req, sens_cb, &sc, k, a->missions[m].grid[r],
+                                                 &o->predicted_si, &o->worst_time_s);
             }
             double tb;
             if (st == ARW_OK && !a->feasible) /* only an infeasible run reports it */
-                st = arw_requirement_worst(req, sens_cb, &sc, kbest, &o->best_si, &tb);
+                st = arw__requirement_worst_grid(req, sens_cb, &sc, kbest, a->missions[m].grid[r],
+                                                 &o->best_si, &tb);
             tw[r] = o->worst_time_s;
             o->margin_percent = 100.0 * (o->limit_si - o->predicted_si) / o->limit_si;
             for (size_t q = 0; a->feasible && a->lambda && q < a->n_pts; q++)
@@ -794,6 +880,9 @@ arw_status arw_allocator_run(arw_allocator *a)
     a->catalog = arw_cost_axis(a->cost, 0)->kind == ARW_COST_CATALOG;
     free(a->lambda);
     a->lambda = NULL;
+    arw_status sb = build_caches(a);
+    if (sb != ARW_OK)
+        return fail(a, sb, "evaluating the requirements: %s", arw_status_to_string(sb));
     if (a->catalog) {
         arw_status sc = seed_points(a);
         return sc != ARW_OK ? sc : run_catalog(a);

@@ -6,6 +6,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "alloc/evaluate_internal.h"
 #include "arwalloc/requirements.h"
 #include "arwalloc/statistics.h"
 
@@ -107,9 +108,30 @@ static arw_status values_at(const arw_requirement *r, arw_sensitivity_fn fn, voi
 #define REFINE_POINTS 39
 #define MAX_CANDIDATES 4096
 
+size_t arw__window_grid(const arw_requirement *r, double *t)
+{
+    double t0 = r->window_s[0], t1 = r->window_s[1];
+    size_t n = (size_t)ceil((t1 - t0) / ARW_WINDOW_STEP_S) + 1;
+    if (n < 3)
+        n = 3;
+    double h = (t1 - t0) / (double)(n - 1);
+    for (size_t i = 0; t && i < n; i++)
+        t[i] = i + 1 == n ? t1 : t0 + h * (double)i;
+    return n;
+}
+
 arw_status arw_requirement_worst(const arw_requirement *r, arw_sensitivity_fn fn, void *ctx,
                                  const double arw_rad_per_sqrt_s[3], double *worst_value_si,
                                  double *worst_time_s)
+{
+    return arw__requirement_worst_grid(r, fn, ctx, arw_rad_per_sqrt_s, NULL, worst_value_si,
+                                       worst_time_s);
+}
+
+arw_status arw__requirement_worst_grid(const arw_requirement *r, arw_sensitivity_fn fn, void *ctx,
+                                       const double arw_rad_per_sqrt_s[3],
+                                       double (*grid_s)[ARW_MOMENT_COUNT][3],
+                                       double *worst_value_si, double *worst_time_s)
 {
     if (!r || !fn || !arw_rad_per_sqrt_s || !worst_value_si || !worst_time_s)
         return ARW_ERR_INVALID_ARGUMENT;
@@ -132,23 +154,23 @@ arw_status arw_requirement_worst(const arw_requirement *r, arw_sensitivity_fn fn
             }
         goto done;
     }
-    double t0 = r->window_s[0], t1 = r->window_s[1];
-    if (!(t1 > t0) || !(t0 >= 0.0))
+    if (!(r->window_s[1] > r->window_s[0]) || !(r->window_s[0] >= 0.0))
         return ARW_ERR_OUT_OF_RANGE;
     /* 1. a grid at most ARW_WINDOW_STEP_S apart */
-    n = (size_t)ceil((t1 - t0) / ARW_WINDOW_STEP_S) + 1;
-    if (n < 3)
-        n = 3;
-    double h = (t1 - t0) / (double)(n - 1);
+    n = arw__window_grid(r, NULL);
     t = malloc(n * sizeof *t);
     val = malloc(n * sizeof *val);
     if (!t || !val) {
         st = ARW_ERR_NO_MEMORY;
         goto done;
     }
-    for (size_t i = 0; i < n; i++)
-        t[i] = i + 1 == n ? t1 : t0 + h * (double)i;
-    st = values_at(r, fn, ctx, arw_rad_per_sqrt_s, t, n, val);
+    arw__window_grid(r, t);
+    if (grid_s) {
+        for (size_t i = 0; st == ARW_OK && i < n; i++)
+            st = arw_requirement_value(r, grid_s[i], arw_rad_per_sqrt_s, &val[i]);
+    } else {
+        st = values_at(r, fn, ctx, arw_rad_per_sqrt_s, t, n, val);
+    }
     if (st != ARW_OK)
         goto done;
     double gmax = -INFINITY;

@@ -3,6 +3,7 @@
  * modulation (continuous or indexed).  Conventions in attitude.h.
  */
 #include <math.h>
+#include <stdatomic.h>
 #include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -14,6 +15,9 @@
 enum { HIST_HELD = 0, HIST_ROTATION = 1 };
 
 struct arw_attitude_history {
+    /* A history never changes once built, so copies share it: the number of
+     * holders, and the last arw_history_destroy frees it. */
+    atomic_size_t holders;
     int kind;
     double duration_s;
     /* held: n pieces, piece k on [start[k], start[k+1]) (start[n] = end) */
@@ -40,12 +44,17 @@ static void set_err(char *err, size_t size, const char *fmt, ...)
 
 static arw_attitude_history *alloc_history(void)
 {
-    return calloc(1, sizeof(arw_attitude_history));
+    arw_attitude_history *h = calloc(1, sizeof(arw_attitude_history));
+    if (h)
+        atomic_init(&h->holders, 1);
+    return h;
 }
 
 void arw_history_destroy(arw_attitude_history *h)
 {
     if (!h)
+        return;
+    if (atomic_fetch_sub_explicit(&h->holders, 1, memory_order_acq_rel) != 1)
         return;
     free(h->start_s);
     free(h->dcm);
@@ -447,35 +456,10 @@ arw_attitude_history *arw_history_copy(const arw_attitude_history *h)
 {
     if (!h)
         return NULL;
-    arw_attitude_history *c = alloc_history();
-    if (!c)
-        return NULL;
-    *c = *h;
-    c->start_s = NULL;
-    c->dcm = NULL;
-    c->positions = NULL;
-    c->slew_s = NULL;
-    if (h->start_s) {
-        c->start_s = malloc((h->n + 1) * sizeof *c->start_s);
-        c->dcm = malloc(h->n * sizeof *c->dcm);
-        if (!c->start_s || !c->dcm)
-            goto nomem;
-        memcpy(c->start_s, h->start_s, (h->n + 1) * sizeof *c->start_s);
-        memcpy(c->dcm, h->dcm, h->n * sizeof *c->dcm);
-    }
-    if (h->positions) {
-        size_t P = h->rot.position_count;
-        c->positions = malloc(P * sizeof *c->positions);
-        c->slew_s = malloc(P * sizeof *c->slew_s);
-        if (!c->positions || !c->slew_s)
-            goto nomem;
-        memcpy(c->positions, h->positions, P * sizeof *c->positions);
-        memcpy(c->slew_s, h->slew_s, P * sizeof *c->slew_s);
-    }
+    /* immutable: the copy is the same object with one more holder */
+    arw_attitude_history *c = (arw_attitude_history *)h;
+    atomic_fetch_add_explicit(&c->holders, 1, memory_order_relaxed);
     return c;
-nomem:
-    arw_history_destroy(c);
-    return NULL;
 }
 
 int arw_history_is_constant(const arw_attitude_history *h, double c_bn[3][3])

@@ -9,6 +9,7 @@
 
 #include <stddef.h>
 
+#include "arwalloc/mission.h"
 #include "arwalloc/model.h"
 
 /* State indices of Eq. 8: X = [psiE psiN psiU dvE dvN dL dlambda]. */
@@ -73,7 +74,21 @@ double arw__paper_eq15(const arw_model *m, int output, int axis, double t);
  * integral of the square of its Eq. 14 weight (an erratum, docs/paper.md). */
 int arw__paper_eq15_erratum(int output, int axis);
 
-#endif
+/* ---- the closed pass over a history with checkpoints (varying.c) ----
+ *
+ * For many evaluations at scattered times over one long history (the
+ * allocator's windows): one pass stores the running integrals at checkpoints
+ * at most max(60 s, duration / 4095) apart; each time then costs a walk from
+ * the checkpoint before it.  The results are those of
+ * arw_model_sensitivity_history for the CLOSED model, to round-off.  The
+ * evaluator keeps pointers to model and history, which must outlive it; it is
+ * not changed by evaluations, so threads may share it. */
+typedef struct arw__history_eval arw__history_eval;
+arw_status arw__history_eval_create(const arw_model *m, const arw_attitude_history *h,
+                                    arw__history_eval **out);
+arw_status arw__history_eval_sensitivity(const arw__history_eval *e, const double *times_s,
+                                         size_t n, double (*s)[ARW_MOMENT_COUNT][3]);
+void arw__history_eval_destroy(arw__history_eval *e);
 
 /* ---- closed model (closed.c) ---- */
 
@@ -97,3 +112,5 @@ void arw__closed_pairs(const arw_model *m, double t, const arw__resp *const *x,
 
 /* First and second output of each moment (equal for variances). */
 extern const int arw__moment_out[ARW_MOMENT_COUNT][2];
+
+#endif

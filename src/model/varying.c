@@ -361,21 +361,136 @@ static void closed_piece(void *ctx, const arw_attitude_history *h, const arw__pi
     }
 }
 
-/* ---- the exact chain ---- */
+/* ---- the exact chain ----
+ *
+ * P_{k+1} = Phi P_k Phi' + Qd(c_k), with Qd(c) = sum_p w_p(c) Qd_p over the
+ * six symmetric unit intensities p (Van Loan, exact.c), for the x and y gyros
+ * (the z gyro follows from Q = I as in the closed pass, with the exact model
+ * at constant attitude).  A run of equal steps is summed in blocks of up to
+ * CHAIN_BLOCK steps: over a block of n steps
+ *   P_n = Phi^n P_0 Phi^n' + sum_k sum_p w_p(c_k) R_{p, n-1-k},
+ *   R_{p, j} = Phi^j Qd_p Phi^j',
+ * the same exact terms as the step-by-step recursion, re-associated, so a
+ * step costs six weighted sums of packed symmetric matrices instead of a 7x7
+ * congruence.  The R are built once a step length has repeated CHAIN_BLOCK
+ * times, and kept for the last such step length. */
+
+#define CHAIN_BLOCK 64
+#define NSYM 28 /* packed upper triangle of a symmetric 7x7 */
+
+static const int pa[6] = {0, 1, 2, 0, 0, 1}, pb[6] = {0, 1, 2, 1, 2, 2};
 
 typedef struct {
     const arw_model *m;
-    double P[3][7][7];
+    double P[NAX][7][7];
+    /* the step length of phi and qd */
     double dt_cached, phi[7][7], qd[6][7][7];
+    /* blocks: R and Phi^n for dt_block; the pending steps' weights */
+    double dt_block;
+    int block_ready;
+    unsigned same_dt_run;
+    double R[CHAIN_BLOCK][6][NSYM];
+    double phin[CHAIN_BLOCK + 1][7][7];
+    double wq[CHAIN_BLOCK][NAX][6];
+    int nb;
     arw_status st;
 } chain;
+
+/* y = a x a' for symmetric x, full result (upper triangle computed, mirrored) */
+static void congruence(const double a[7][7], const double x[7][7], double y[7][7])
+{
+    double t[7][7];
+    for (int i = 0; i < 7; i++)
+        for (int j = 0; j < 7; j++) {
+            double v = 0.0;
+            for (int l = 0; l < 7; l++)
+                v += a[i][l] * x[l][j];
+            t[i][j] = v;
+        }
+    for (int i = 0; i < 7; i++)
+        for (int j = i; j < 7; j++) {
+            double v = 0.0;
+            for (int l = 0; l < 7; l++)
+                v += t[i][l] * a[j][l];
+            y[i][j] = v;
+            y[j][i] = v;
+        }
+}
+
+static void pack(const double x[7][7], double out[NSYM])
+{
+    int q = 0;
+    for (int i = 0; i < 7; i++)
+        for (int j = i; j < 7; j++)
+            out[q++] = x[i][j];
+}
+
+static void unpack_add(double x[7][7], const double in[NSYM])
+{
+    int q = 0;
+    for (int i = 0; i < 7; i++)
+        for (int j = i; j < 7; j++, q++) {
+            x[i][j] += in[q];
+            if (j != i)
+                x[j][i] += in[q];
+        }
+}
+
+static void chain_flush(chain *c)
+{
+    if (c->nb == 0)
+        return;
+    int n = c->nb;
+    for (int ax = 0; ax < NAX; ax++) {
+        double acc[NSYM] = {0};
+        for (int k = 0; k < n; k++)
+            for (int p = 0; p < 6; p++) {
+                double w = c->wq[k][ax][p];
+                const double *r = c->R[n - 1 - k][p];
+                for (int q = 0; q < NSYM; q++)
+                    acc[q] += w * r[q];
+            }
+        double y[7][7];
+        congruence((const double (*)[7])c->phin[n], (const double (*)[7])c->P[ax], y);
+        unpack_add(y, acc);
+        memcpy(c->P[ax], y, sizeof y);
+    }
+    c->nb = 0;
+}
+
+static void build_blocks(chain *c)
+{
+    for (int p = 0; p < 6; p++) {
+        double x[7][7];
+        memcpy(x, c->qd[p], sizeof x);
+        for (int j = 0; j < CHAIN_BLOCK; j++) {
+            pack((const double (*)[7])x, c->R[j][p]);
+            double y[7][7];
+            congruence((const double (*)[7])c->phi, (const double (*)[7])x, y);
+            memcpy(x, y, sizeof x);
+        }
+    }
+    memset(c->phin[0], 0, sizeof c->phin[0]);
+    for (int i = 0; i < 7; i++)
+        c->phin[0][i][i] = 1.0;
+    for (int n = 1; n <= CHAIN_BLOCK; n++)
+        for (int i = 0; i < 7; i++)
+            for (int j = 0; j < 7; j++) {
+                double v = 0.0;
+                for (int l = 0; l < 7; l++)
+                    v += c->phi[i][l] * c->phin[n - 1][l][j];
+                c->phin[n][i][j] = v;
+            }
+    c->dt_block = c->dt_cached;
+    c->block_ready = 1;
+}
 
 static void chain_step(chain *c, double dt, double cbn[3][3])
 {
     if (c->st != ARW_OK || !(dt > 0.0))
         return;
-    static const int pa[6] = {0, 1, 2, 0, 0, 1}, pb[6] = {0, 1, 2, 1, 2, 2};
     if (dt != c->dt_cached) {
+        chain_flush(c);
         for (int p = 0; p < 6; p++) {
             double q[3][3] = {{0}};
             q[pa[p]][pb[p]] = 1.0;
@@ -385,27 +500,30 @@ static void chain_step(chain *c, double dt, double cbn[3][3])
                 return;
         }
         c->dt_cached = dt;
+        c->same_dt_run = 0;
     }
-    for (int ax = 0; ax < 3; ax++) {
-        double T[7][7], w[6];
+    if (c->same_dt_run < CHAIN_BLOCK)
+        c->same_dt_run++;
+    double w[NAX][6];
+    for (int ax = 0; ax < NAX; ax++)
         for (int p = 0; p < 6; p++) /* Q = c c': diagonal terms once, pairs twice (in qd) */
-            w[p] = cbn[pa[p]][ax] * cbn[pb[p]][ax];
-        for (int i = 0; i < 7; i++)
-            for (int j = 0; j < 7; j++) {
-                double s = 0.0;
-                for (int l = 0; l < 7; l++)
-                    s += c->phi[i][l] * c->P[ax][l][j];
-                T[i][j] = s;
-            }
-        for (int i = 0; i < 7; i++)
-            for (int j = 0; j < 7; j++) {
-                double s = 0.0;
-                for (int l = 0; l < 7; l++)
-                    s += T[i][l] * c->phi[j][l];
-                for (int p = 0; p < 6; p++)
-                    s += w[p] * c->qd[p][i][j];
-                c->P[ax][i][j] = s;
-            }
+            w[ax][p] = cbn[pa[p]][ax] * cbn[pb[p]][ax];
+    if (!(c->block_ready && c->dt_block == dt) && c->same_dt_run >= CHAIN_BLOCK)
+        build_blocks(c);
+    if (c->block_ready && c->dt_block == dt) {
+        memcpy(c->wq[c->nb], w, sizeof w);
+        if (++c->nb == CHAIN_BLOCK)
+            chain_flush(c);
+        return;
+    }
+    for (int ax = 0; ax < NAX; ax++) {
+        double y[7][7];
+        congruence((const double (*)[7])c->phi, (const double (*)[7])c->P[ax], y);
+        for (int p = 0; p < 6; p++)
+            for (int i = 0; i < 7; i++)
+                for (int j = 0; j < 7; j++)
+                    y[i][j] += w[ax][p] * c->qd[p][i][j];
+        memcpy(c->P[ax], y, sizeof y);
     }
 }
 
@@ -429,12 +547,13 @@ static void exact_piece(void *ctx, const arw_attitude_history *h, const arw__pie
     }
 }
 
-static void exact_report(const chain *c, double s[ARW_MOMENT_COUNT][3])
+static void exact_report(chain *c, double s[ARW_MOMENT_COUNT][3])
 {
+    chain_flush(c);
     double h[ARW_OUTPUT_COUNT][7];
     for (int o = 0; o < ARW_OUTPUT_COUNT; o++)
         arw__output_row(c->m, o, h[o]);
-    for (int ax = 0; ax < 3; ax++)
+    for (int ax = 0; ax < NAX; ax++)
         for (int mom = 0; mom < ARW_MOMENT_COUNT; mom++) {
             const double *h1 = h[arw__moment_out[mom][0]], *h2 = h[arw__moment_out[mom][1]];
             double v = 0.0;
@@ -445,6 +564,46 @@ static void exact_report(const chain *c, double s[ARW_MOMENT_COUNT][3])
         }
 }
 
+static void accum_init(accum *a, const arw_model *m)
+{
+    memset(a, 0, sizeof *a);
+    a->m = m;
+    a->rates.omega = m->omega_;
+    a->rates.w = m->w_;
+    a->rates.wf = m->wf_;
+    taylor_init(a);
+    for (int j = 0; j < ARW_BASIS; j++)
+        for (int i = 0; i < 7; i++)
+            for (int k = 0; k < 3; k++)
+                a->psi_coef[j][k][i] = m->phi_[j][i][k];
+}
+
+/* s[k][.][2] = iso[k] - s[k][.][0] - s[k][.][1], where iso holds S(Q = I)
+ * in s[k][.][0..2] on entry (saved before the x and y passes overwrite it). */
+static void z_from_identity(double iso[ARW_MOMENT_COUNT], double s[ARW_MOMENT_COUNT][3])
+{
+    for (int mom = 0; mom < ARW_MOMENT_COUNT; mom++)
+        s[mom][2] = iso[mom] - s[mom][0] - s[mom][1];
+}
+
+static void iso_of(double s[ARW_MOMENT_COUNT][3], double iso[ARW_MOMENT_COUNT])
+{
+    for (int mom = 0; mom < ARW_MOMENT_COUNT; mom++)
+        iso[mom] = s[mom][0] + s[mom][1] + s[mom][2];
+}
+
+static arw_status check_times(const arw_attitude_history *h, const double *times_s, size_t n)
+{
+    double dur = arw_history_duration_s(h);
+    for (size_t k = 0; k < n; k++) {
+        if (!isfinite(times_s[k]))
+            return ARW_ERR_NOT_FINITE;
+        if (times_s[k] < 0.0 || times_s[k] > dur)
+            return ARW_ERR_OUT_OF_RANGE;
+    }
+    return ARW_OK;
+}
+
 arw_status arw_model_sensitivity_history(const arw_model *m, const arw_attitude_history *h,
                                          const double *times_s, size_t n,
                                          double (*s)[ARW_MOMENT_COUNT][3])
@@ -453,17 +612,17 @@ arw_status arw_model_sensitivity_history(const arw_model *m, const arw_attitude_
         return ARW_ERR_INVALID_ARGUMENT;
     if (m->kind_ == ARW_MODEL_PAPER)
         return ARW_ERR_INVALID_ARGUMENT;
-    double dur = arw_history_duration_s(h);
-    for (size_t k = 0; k < n; k++) {
-        if (!isfinite(times_s[k]))
-            return ARW_ERR_NOT_FINITE;
-        if (times_s[k] < 0.0 || times_s[k] > dur)
-            return ARW_ERR_OUT_OF_RANGE;
-    }
+    arw_status st = check_times(h, times_s, n);
+    if (st != ARW_OK)
+        return st;
     size_t *idx = malloc((n ? n : 1) * sizeof *idx);
     if (!idx)
         return ARW_ERR_NO_MEMORY;
-    arw_status st = arw__sort_times(times_s, n, idx);
+    st = arw__sort_times(times_s, n, idx);
+    /* S(Q = I) at every time first (into s), then the x and y passes */
+    double c_id[3][3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+    if (st == ARW_OK)
+        st = arw_model_sensitivity(m, c_id, times_s, n, s);
     if (st != ARW_OK) {
         free(idx);
         return st;
@@ -471,32 +630,19 @@ arw_status arw_model_sensitivity_history(const arw_model *m, const arw_attitude_
     double t_cur = 0.0;
     size_t hint = 0;
     if (m->kind_ == ARW_MODEL_CLOSED) {
-        accum *a = calloc(1, sizeof *a);
+        accum *a = malloc(sizeof *a);
         if (!a) {
             free(idx);
             return ARW_ERR_NO_MEMORY;
         }
-        a->m = m;
-        a->rates.omega = m->omega_;
-        a->rates.w = m->w_;
-        a->rates.wf = m->wf_;
-        taylor_init(a);
-        for (int j = 0; j < ARW_BASIS; j++)
-            for (int i = 0; i < 7; i++)
-                for (int k = 0; k < 3; k++)
-                    a->psi_coef[j][k][i] = m->phi_[j][i][k];
-        /* S(Q = I) at every time first (into s), then the x and y passes */
-        double c_id[3][3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
-        st = arw_model_sensitivity(m, c_id, times_s, n, s);
-        for (size_t kk = 0; st == ARW_OK && kk < n; kk++) {
+        accum_init(a, m);
+        for (size_t kk = 0; kk < n; kk++) {
             size_t k = idx[kk];
             double iso[ARW_MOMENT_COUNT];
-            for (int mom = 0; mom < ARW_MOMENT_COUNT; mom++)
-                iso[mom] = s[k][mom][0] + s[k][mom][1] + s[k][mom][2];
+            iso_of(s[k], iso);
             walk(h, &t_cur, times_s[k], &hint, closed_piece, a);
             report(a, times_s[k], s[k]);
-            for (int mom = 0; mom < ARW_MOMENT_COUNT; mom++)
-                s[k][mom][2] = iso[mom] - s[k][mom][0] - s[k][mom][1];
+            z_from_identity(iso, s[k]);
         }
         free(a);
     } else {
@@ -510,12 +656,129 @@ arw_status arw_model_sensitivity_history(const arw_model *m, const arw_attitude_
         c->st = ARW_OK;
         for (size_t kk = 0; kk < n && c->st == ARW_OK; kk++) {
             size_t k = idx[kk];
+            double iso[ARW_MOMENT_COUNT];
+            iso_of(s[k], iso);
             walk(h, &t_cur, times_s[k], &hint, exact_piece, c);
             exact_report(c, s[k]);
+            z_from_identity(iso, s[k]);
         }
         st = c->st;
         free(c);
     }
+    free(idx);
+    return st;
+}
+
+/* ---- the closed pass with checkpoints (model_internal.h) ---- */
+
+struct arw__history_eval {
+    accum base; /* the model's constants; accumulators zero */
+    const arw_attitude_history *h;
+    double step_s, duration_s;
+    size_t n_ck;
+    double (*ck)[2][NAX][7][NP]; /* M1, M3 at time c * step_s */
+    size_t *hint;
+};
+
+#define EVAL_MIN_STEP_S 60.0
+#define EVAL_MAX_CHECKPOINTS 4096
+
+arw_status arw__history_eval_create(const arw_model *m, const arw_attitude_history *h,
+                                    arw__history_eval **out)
+{
+    if (!m || !h || !out)
+        return ARW_ERR_INVALID_ARGUMENT;
+    *out = NULL;
+    if (m->kind_ != ARW_MODEL_CLOSED)
+        return ARW_ERR_INVALID_ARGUMENT;
+    arw__history_eval *e = calloc(1, sizeof *e);
+    if (!e)
+        return ARW_ERR_NO_MEMORY;
+    accum_init(&e->base, m);
+    e->h = h;
+    e->duration_s = arw_history_duration_s(h);
+    e->step_s = fmax(EVAL_MIN_STEP_S, e->duration_s / (EVAL_MAX_CHECKPOINTS - 1));
+    e->n_ck = (size_t)floor(e->duration_s / e->step_s) + 1;
+    e->ck = malloc(e->n_ck * sizeof *e->ck);
+    e->hint = malloc(e->n_ck * sizeof *e->hint);
+    accum *a = malloc(sizeof *a);
+    if (!e->ck || !e->hint || !a) {
+        free(a);
+        arw__history_eval_destroy(e);
+        return ARW_ERR_NO_MEMORY;
+    }
+    *a = e->base;
+    double t_cur = 0.0;
+    size_t hint = 0;
+    for (size_t c = 0; c < e->n_ck; c++) {
+        walk(h, &t_cur, fmin((double)c * e->step_s, e->duration_s), &hint, closed_piece, a);
+        flush_run(a);
+        memcpy(e->ck[c][0], a->M1, sizeof a->M1);
+        memcpy(e->ck[c][1], a->M3, sizeof a->M3);
+        e->hint[c] = hint;
+    }
+    free(a);
+    *out = e;
+    return ARW_OK;
+}
+
+void arw__history_eval_destroy(arw__history_eval *e)
+{
+    if (!e)
+        return;
+    free(e->ck);
+    free(e->hint);
+    free(e);
+}
+
+arw_status arw__history_eval_sensitivity(const arw__history_eval *e, const double *times_s,
+                                         size_t n, double (*s)[ARW_MOMENT_COUNT][3])
+{
+    if (!e || (n > 0 && (!times_s || !s)))
+        return ARW_ERR_INVALID_ARGUMENT;
+    arw_status st = check_times(e->h, times_s, n);
+    if (st != ARW_OK)
+        return st;
+    size_t *idx = malloc((n ? n : 1) * sizeof *idx);
+    accum *a = malloc(sizeof *a);
+    if (!idx || !a) {
+        free(idx);
+        free(a);
+        return ARW_ERR_NO_MEMORY;
+    }
+    st = arw__sort_times(times_s, n, idx);
+    double c_id[3][3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+    if (st == ARW_OK)
+        st = arw_model_sensitivity(e->base.m, c_id, times_s, n, s);
+    if (st == ARW_OK)
+        *a = e->base;
+    double t_cur = 0.0;
+    size_t hint = 0, cur_ck = (size_t)-1;
+    for (size_t kk = 0; st == ARW_OK && kk < n; kk++) {
+        size_t k = idx[kk];
+        double t = times_s[k];
+        size_t c = (size_t)floor(t / e->step_s);
+        if (c >= e->n_ck)
+            c = e->n_ck - 1;
+        while (c > 0 && (double)c * e->step_s > t) /* round-off in the division */
+            c--;
+        if (c != cur_ck) { /* resume from the checkpoint (times ascend) */
+            memcpy(a->M1, e->ck[c][0], sizeof a->M1);
+            memcpy(a->M3, e->ck[c][1], sizeof a->M3);
+            memset(a->run, 0, sizeof a->run);
+            a->run_h = 0.0;
+            a->phase_ok = 0;
+            t_cur = (double)c * e->step_s;
+            hint = e->hint[c];
+            cur_ck = c;
+        }
+        double iso[ARW_MOMENT_COUNT];
+        iso_of(s[k], iso);
+        walk(e->h, &t_cur, t, &hint, closed_piece, a);
+        report(a, t, s[k]);
+        z_from_identity(iso, s[k]);
+    }
+    free(a);
     free(idx);
     return st;
 }

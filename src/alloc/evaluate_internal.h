@@ -1,0 +1,25 @@
+/*
+ * alloc/evaluate_internal.h - private pieces of the requirement evaluation
+ * (not installed).
+ */
+#ifndef ARW_ALLOC_EVALUATE_INTERNAL_H
+#define ARW_ALLOC_EVALUATE_INTERNAL_H
+
+#include <stddef.h>
+
+#include "arwalloc/requirements.h"
+
+/* The first sampling of a window (arw_requirement_worst, step 1): returns
+ * the number of grid times, and writes them to t unless t is NULL. */
+size_t arw__window_grid(const arw_requirement *r, double *t);
+
+/* arw_requirement_worst, with the sensitivities at the window's grid times
+ * given (grid_s[i] at the i-th time of arw__window_grid), or NULL to have fn
+ * compute them.  The sensitivities do not depend on the ARW, so a caller
+ * that evaluates one window at many ARW computes them once. */
+arw_status arw__requirement_worst_grid(const arw_requirement *r, arw_sensitivity_fn fn, void *ctx,
+                                       const double arw_rad_per_sqrt_s[3],
+                                       double (*grid_s)[ARW_MOMENT_COUNT][3],
+                                       double *worst_value_si, double *worst_time_s);
+
+#endif
