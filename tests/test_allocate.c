@@ -7,6 +7,7 @@
 
 #include "arwalloc/allocate.h"
 #include "arwalloc/arwalloc.h"
+#include "alloc/allocate_internal.h"
 #include "testutil.h"
 
 #define D2R ARW_DEG_TO_RAD
@@ -245,6 +246,37 @@ static void an_unreachable_limit_is_reported_infeasible(void **state)
     case_free(&ac);
 }
 
+/* A post-check that disagrees fails the run, with the requirement named. */
+static void a_disagreeing_post_check_fails_the_run(void **state)
+{
+    (void)state;
+    arw_requirement_set *rs = reqs_of("[{\"quantity\": \"heading\", \"limit_deg\": 0.05, \"at_h\": [10]}]");
+    arw_cost_model *cost = cost_of("{\"model\": \"power\", \"reference_arw_deg_per_sqrt_h\": 0.01,"
+                                   " \"reference_cost\": 1, \"exponent\": 1}");
+    arw_attitude_history *h = constant_history(0, 24);
+    for (int broken = 0; broken < 2; broken++) {
+        arw_allocator *a = arw_allocator_create();
+        assert_non_null(a);
+        assert_int_equal(arw_allocator_add_mission(a, NULL, 40 * D2R, h, rs), ARW_OK);
+        assert_int_equal(arw_allocator_set_cost(a, cost), ARW_OK);
+        if (broken)
+            arw__allocator_set_postcheck_tol(a, -1.0);
+        arw_status st = arw_allocator_run(a);
+        if (!broken) {
+            assert_int_equal(st, ARW_OK);
+        } else {
+            assert_int_equal(st, ARW_ERR_NUMERICAL);
+            assert_non_null(strstr(arw_allocator_errmsg(a), "post-check failed: requirement 0 of mission 0"));
+            assert_int_equal(arw_allocator_requirement_count(a), 0);
+            assert_false(arw_allocator_feasible(a));
+        }
+        arw_allocator_destroy(a);
+    }
+    arw_history_destroy(h);
+    arw_requirements_destroy(rs);
+    arw_cost_destroy(cost);
+}
+
 static void a_window_is_met_at_its_true_maximum(void **state)
 {
     (void)state;
@@ -387,6 +419,7 @@ int main(void)
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(sigma_limits_give_the_grid_search_optimum),
         cmocka_unit_test(drms_and_cep_limits_give_the_grid_search_optimum),
+        cmocka_unit_test(a_disagreeing_post_check_fails_the_run),
         cmocka_unit_test(tied_axes_get_the_same_arw),
         cmocka_unit_test(an_unreachable_limit_is_reported_infeasible),
         cmocka_unit_test(a_window_is_met_at_its_true_maximum),

@@ -23,6 +23,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "alloc/allocate_internal.h"
 #include "alloc/evaluate_internal.h"
 #include "arwalloc/statistics.h"
 #include "model/model_internal.h"
@@ -77,6 +78,7 @@ struct arw_allocator {
     size_t n_alt;
     size_t alt_grade[ARW_ALLOC_MAX_ALTERNATIVES][3];
     double alt_cost[ARW_ALLOC_MAX_ALTERNATIVES];
+    double postcheck_tol; /* relative; 0: POSTCHECK_TOL */
     char errmsg[512];
 };
 
@@ -716,7 +718,9 @@ static arw_status results(arw_allocator *a, const double k[3], const double kbes
             st = arw_requirement_value(arw_requirements_get(a->missions[m].reqs, r), sx[r], k,
                                        &o->exact_si);
             if (st == ARW_OK &&
-                !(fabs(o->exact_si - o->predicted_si) <= POSTCHECK_TOL * fabs(o->predicted_si) + 1e-300)) {
+                !(fabs(o->exact_si - o->predicted_si) <=
+                  (a->postcheck_tol != 0.0 ? a->postcheck_tol : POSTCHECK_TOL) * fabs(o->predicted_si) +
+                      1e-300)) {
                 free(tw);
                 free(sx);
                 return fail(a, ARW_ERR_NUMERICAL,
@@ -1051,6 +1055,12 @@ arw_status arw_allocator_requirement(const arw_allocator *a, size_t k, arw_alloc
         return ARW_ERR_OUT_OF_RANGE;
     *out = a->results[k];
     return ARW_OK;
+}
+
+void arw__allocator_set_postcheck_tol(arw_allocator *a, double rel_tol)
+{
+    if (a)
+        a->postcheck_tol = rel_tol;
 }
 
 const char *arw_allocator_errmsg(const arw_allocator *a)
