@@ -16,7 +16,8 @@
  * until none is violated.
  *
  * The allocator keeps pointers to the requirement sets and the cost model
- * it is given (they must outlive it); it copies the histories.
+ * it is given (they must outlive it); it keeps a copy of each history
+ * (arw_history_copy: copies share the data).
  */
 #ifndef ARWALLOC_ALLOCATE_H
 #define ARWALLOC_ALLOCATE_H
