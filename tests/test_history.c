@@ -78,28 +78,35 @@ static void segments_match_the_exact_chain(void **state)
     arw_history_destroy(h);
 }
 
-static void held_samples_at_1hz_match_the_exact_chain(void **state)
+/* n seconds of 1 Hz held samples of a rolling, pitching ship whose heading
+ * swings and drifts by drift rad/s */
+static arw_attitude_history *ship_samples(size_t n, double drift)
 {
-    (void)state;
-    const size_t n = 7200; /* 2 h at 1 Hz */
     arw_attitude_sample *s = malloc(n * sizeof *s);
     assert_non_null(s);
     for (size_t i = 0; i < n; i++) {
         double t = (double)i;
         s[i].time_s = t;
-        s[i].heading_rad = 0.3 * sin(t / 300.0) + 0.001 * t;
+        s[i].heading_rad = 0.3 * sin(t / 300.0) + drift * t;
         s[i].pitch_rad = 0.05 * sin(t / 37.0);
         s[i].roll_rad = 0.1 * sin(t / 11.0);
     }
     arw_attitude_history *h = NULL;
-    assert_int_equal(arw_history_from_samples(s, n, 7200.0, &h, NULL, 0), ARW_OK);
+    assert_int_equal(arw_history_from_samples(s, n, (double)n, &h, NULL, 0), ARW_OK);
+    free(s);
+    return h;
+}
+
+static void held_samples_at_1hz_match_the_exact_chain(void **state)
+{
+    (void)state;
+    arw_attitude_history *h = ship_samples(7200, 0.001); /* 2 h */
     double t[25];
     for (int i = 0; i <= 24; i++)
         t[i] = 300.0 * i;
     const double k[3] = {1.0, 0.5, 2.0};
     run_vs_exact(h, 39.9121, t, 25, k, 1e-9, "1 Hz samples");
     arw_history_destroy(h);
-    free(s);
 }
 
 static void constant_attitude_as_1000_segments_equals_one_attitude(void **state)
@@ -325,21 +332,9 @@ static void check_checkpointed(const arw_attitude_history *h, double lat_deg, co
 static void checkpointed_pass_equals_the_one_pass(void **state)
 {
     (void)state;
-    const size_t n = 6 * 3600;
-    arw_attitude_sample *s = malloc(n * sizeof *s);
-    assert_non_null(s);
-    for (size_t i = 0; i < n; i++) {
-        double t = (double)i;
-        s[i].time_s = t;
-        s[i].heading_rad = 0.3 * sin(t / 300.0) + 0.0001 * t;
-        s[i].pitch_rad = 0.05 * sin(t / 37.0);
-        s[i].roll_rad = 0.1 * sin(t / 11.0);
-    }
-    arw_attitude_history *h = NULL;
-    assert_int_equal(arw_history_from_samples(s, n, (double)n, &h, NULL, 0), ARW_OK);
+    arw_attitude_history *h = ship_samples(6 * 3600, 0.0001);
     check_checkpointed(h, 39.9121, "checkpoints, 1 Hz samples");
     arw_history_destroy(h);
-    free(s);
 
     arw_rotation r = {0};
     r.kind = ARW_ROTATION_CONTINUOUS;
