@@ -354,10 +354,14 @@ static cli_exit write_result(FILE *f, const alloc_options *o, const arw_allocato
                 "binding", "worst[h]", "cost/1%tighter");
         for (size_t i = 0; i < n; i++) {
             const arw_json_alloc_row *r = &rows[i];
-            fprintf(f, "%-20s %-16s %-20s %-10s %12.6g %-7s %12.6g %10.4g %8s %10.4g %14.6g\n", r->profile,
+            /* three decimals of a percent: a binding limit's round-off
+             * (1e-14 %) prints as 0.000, not as -0.000 */
+            double margin = feasible ? r->margin_percent : 100.0 * (r->limit - r->best) / r->limit;
+            if (fabs(margin) < 5e-4)
+                margin = 0.0;
+            fprintf(f, "%-20s %-16s %-20s %-10s %12.6g %-7s %12.6g %10.3f %8s %10.4g %14.6g\n", r->profile,
                     r->id, r->quantity, r->statistic, r->limit, r->unit, feasible ? r->predicted : r->best,
-                    feasible ? r->margin_percent : 100.0 * (r->limit - r->best) / r->limit,
-                    r->binding ? "yes" : "no", r->worst_time_h, r->cost_per_percent);
+                    margin, r->binding ? "yes" : "no", r->worst_time_h, r->cost_per_percent);
         }
     }
     if (status == CLI_EXIT_OK && !feasible) {
