@@ -113,6 +113,13 @@ add_library(arwalloc_json STATIC src/json/json_out.c)
 target_compile_options(arwalloc_json PRIVATE ${ARW_WARNINGS})
 target_link_libraries(arwalloc_json PUBLIC arwalloc_static PkgConfig::CJSON)
 
+# SVG plots for the reports and the validation figures (internal)
+add_library(arwalloc_plot STATIC src/plot/svg.c)
+target_compile_options(arwalloc_plot PRIVATE ${ARW_WARNINGS})
+target_include_directories(arwalloc_plot PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(arwalloc_plot PUBLIC m)
+set_target_properties(arwalloc_plot PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
 # ---- command-line tool ----
 # the default mission of 'arwalloc allocate', compiled into the tool
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
@@ -133,6 +140,10 @@ target_include_directories(arwalloc_cli PRIVATE ${CMAKE_BINARY_DIR}/generated)
 set_target_properties(arwalloc_cli PROPERTIES OUTPUT_NAME arwalloc)
 target_compile_options(arwalloc_cli PRIVATE ${ARW_WARNINGS})
 target_link_libraries(arwalloc_cli PRIVATE arwalloc_json arwalloc_static)
+# 'arwalloc validate': the command, its JSON writer and its plots
+target_sources(arwalloc_cli PRIVATE src/cli/validate_cmd.c)
+target_sources(arwalloc_json PRIVATE src/json/validate_out.c)
+target_link_libraries(arwalloc_cli PRIVATE arwalloc_plot)
 
 # ---- example: public API only, against the shared library ----
 add_executable(example_predict examples/predict_example.c)
@@ -158,6 +169,12 @@ target_compile_definitions(bench_allocate PRIVATE
 target_link_libraries(bench_allocate PRIVATE arwalloc_static)
 add_custom_target(bench COMMAND bench_model COMMAND bench_history COMMAND bench_allocate
                   DEPENDS bench_model bench_history bench_allocate USES_TERMINAL)
+# the strapdown Monte Carlo: steps per second per core, speed-up with 2 threads
+add_executable(bench_validate bench/bench_validate.c)
+target_compile_options(bench_validate PRIVATE ${ARW_WARNINGS})
+target_link_libraries(bench_validate PRIVATE arwalloc_static)
+add_custom_target(bench_validate_run COMMAND bench_validate DEPENDS bench_validate USES_TERMINAL)
+add_dependencies(bench bench_validate_run)
 
 # ---- tests ----
 if(ARW_BUILD_TESTS)
@@ -198,15 +215,8 @@ if(ARW_BUILD_TESTS)
                         -Wl,--wrap=malloc,--wrap=calloc,--wrap=realloc,--wrap=free)
   endif()
   arw_add_test(test_threads)
-  # Monte Carlo validation; the sanitizer build runs reduced cases
-  arw_add_test(test_strapdown)
-  arw_add_test(test_montecarlo)
-  target_compile_definitions(test_montecarlo PRIVATE
-                             ARW_PROFILE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/mission_profiles")
-  if(ARW_SANITIZE)
-    target_compile_definitions(test_strapdown PRIVATE ARW_TEST_REDUCED)
-    target_compile_definitions(test_montecarlo PRIVATE ARW_TEST_REDUCED)
-  endif()
+  arw_add_test(test_svg)
+  target_link_libraries(test_svg PRIVATE arwalloc_plot)
   find_package(Threads REQUIRED)
   target_link_libraries(test_threads PRIVATE Threads::Threads)
   target_compile_definitions(test_bundled PRIVATE
@@ -223,6 +233,17 @@ if(ARW_BUILD_TESTS)
     add_test(NAME test_install COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/tests/test_install.sh
              ${CMAKE_BINARY_DIR} ${CMAKE_CURRENT_SOURCE_DIR})
   endif()
+  # Monte Carlo validation; the sanitizer build runs reduced cases
+  arw_add_test(test_strapdown)
+  arw_add_test(test_montecarlo)
+  target_compile_definitions(test_montecarlo PRIVATE
+                             ARW_PROFILE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/mission_profiles")
+  if(ARW_SANITIZE)
+    target_compile_definitions(test_strapdown PRIVATE ARW_TEST_REDUCED)
+    target_compile_definitions(test_montecarlo PRIVATE ARW_TEST_REDUCED)
+  endif()
+  add_test(NAME test_validate_cli COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/tests/test_validate_cli.sh
+           $<TARGET_FILE:arwalloc_cli>)
 endif()
 
 # ---- install: library, headers, CLI, pkg-config, CMake package ----

@@ -937,7 +937,7 @@ static cli_exit write_plots(const validate_options *o, const result *r, cli_erro
             snprintf(title, sizeof title, "1-sigma %s error: Monte Carlo against the %s model",
                      long_labels[q], model);
             arw__svg_plot p = {title, "time (h)", long_labels[q], 0, 0, s, 2, NULL, 0, true, false};
-            status = write_svg(o, plot_names[q], arw__svg_plot(&p), err);
+            status = write_svg(o, plot_names[q], arw__svg_render_plot(&p), err);
         }
         free(y);
         free(lo);
@@ -992,7 +992,7 @@ static cli_exit write_paper_plots(const validate_options *o, const result res[3]
             }
             arw__svg_plot p = {fig_title[fig], "time (h)", long_labels[q], 0, 0, s, 9,
                                NULL, 0, true, false};
-            status = write_svg(o, paper_names[fig], arw__svg_plot(&p), err);
+            status = write_svg(o, paper_names[fig], arw__svg_render_plot(&p), err);
         }
         for (int c = 0; c < 3; c++) {
             for (int j = 0; j < 4; j++)
@@ -1076,7 +1076,7 @@ cli_exit cli_validate(int argc, char **argv)
     }
     bool stopped = interrupted != 0;
     if (status == CLI_EXIT_OK && stopped && opt.paper) {
-        cli_error_set(err, "interrupted: the paper's figures need all three cases (nothing "
+        cli_error_set(&err, "interrupted: the paper's figures need all three cases (nothing "
                       "written)");
         status = CLI_EXIT_FAILURE;
     }
