@@ -1,0 +1,368 @@
+#!/bin/sh
+# tests/test_validate_cli.sh - command-line behaviour of 'arwalloc validate'.
+#
+# Usage: sh tests/test_validate_cli.sh /path/to/arwalloc
+#
+# Bad input: exactly the expected one-line message on stderr, exit status 2,
+# nothing on stdout and no file left (once as given and once with -o in
+# front, in an empty directory that must stay empty).  Good paths: the JSON
+# keys (the same under each "sigma" as predict's), numbers checked against
+# predict and against a chi-square quantile computed here, the CSV header,
+# well-formed SVG plots, thread-count independence, the paper's case, and
+# Ctrl-C.  Needs python3.
+
+set -u
+
+if [ $# -ne 1 ]; then
+    echo "usage: sh tests/test_validate_cli.sh /path/to/arwalloc" >&2
+    exit 2
+fi
+BIN=$1
+case $BIN in
+/*) ;;
+*) BIN=$(pwd)/$BIN ;;
+esac
+if [ ! -x "$BIN" ]; then
+    echo "test_validate_cli.sh: '$BIN' is not an executable" >&2
+    exit 2
+fi
+command -v python3 >/dev/null 2>&1 || { echo "test_validate_cli.sh: python3 not found" >&2; exit 2; }
+
+T=$(mktemp -d "${TMPDIR:-/tmp}/arwalloc_validate.XXXXXX") || exit 2
+trap 'rm -rf "$T"' EXIT
+trap 'exit 2' HUP INT TERM
+
+passed=0
+failed=0
+pass() { passed=$((passed + 1)); }
+fail() {
+    failed=$((failed + 1))
+    printf 'FAIL: %s\n' "$1"
+    shift
+    for line in "$@"; do
+        printf '      %s\n' "$line"
+    done
+}
+
+run() {
+    run_dir=$1
+    shift
+    (cd "$run_dir" && exec "$BIN" "$@") >"$T/out" 2>"$T/err"
+    status=$?
+}
+
+fresh_dir() {
+    W=$T/work
+    rm -rf "$W"
+    mkdir "$W"
+}
+
+check_failure() {
+    printf '%s\n' "$3" >"$T/want_err"
+    if [ "$status" -ne "$2" ]; then
+        fail "$1: exit status $status, expected $2" "stderr: $(cat "$T/err")"
+    elif ! cmp -s "$T/err" "$T/want_err"; then
+        fail "$1: wrong stderr" "got:      $(cat "$T/err")" "expected: $3"
+    elif [ -s "$T/out" ]; then
+        fail "$1: stdout is not empty" "$(head -c 200 "$T/out")"
+    elif [ -n "$(ls -A "$W")" ]; then
+        fail "$1: files were left behind" "$(ls -A "$W")"
+    else
+        pass
+    fi
+}
+
+# bad NAME MESSAGE OPTIONS...: exit 2 with "arwalloc validate: MESSAGE".
+bad() {
+    bad_name=$1
+    bad_msg="arwalloc validate: $2"
+    shift 2
+    fresh_dir
+    run "$W" validate "$@"
+    check_failure "$bad_name" 2 "$bad_msg"
+    fresh_dir
+    run "$W" validate -o out.txt "$@"
+    check_failure "$bad_name (with -o)" 2 "$bad_msg"
+}
+
+ok() {
+    ok_name=$1
+    shift
+    fresh_dir
+    run "$W" "$@"
+    if [ "$status" -ne 0 ]; then
+        fail "$ok_name: exit status $status" "stderr: $(cat "$T/err")"
+        return 1
+    elif [ -s "$T/err" ]; then
+        fail "$ok_name: stderr is not empty" "$(cat "$T/err")"
+        return 1
+    fi
+    pass
+    return 0
+}
+
+# py NAME SCRIPT ARGS...: a python3 check; a non-zero exit is a failure.
+py() {
+    py_name=$1
+    py_script=$2
+    shift 2
+    if python3 -c "$py_script" "$@" >"$T/py" 2>&1; then
+        pass
+    else
+        fail "$py_name" "$(cat "$T/py")"
+    fi
+}
+
+RUNS_A='(allowed: a whole number of runs from 1 to 1000000)'
+PROFILES=$(cd "$(dirname "$0")/../mission_profiles" && pwd)
+
+# ---- bad input ----
+
+bad "unknown option" "unknown option '--bogus' (see 'arwalloc validate --help')" --bogus
+bad "--runs without value" "--runs: missing value $RUNS_A" --runs
+bad "--runs 0" "--runs: 0 is out of range $RUNS_A" --runs 0
+bad "--runs 2.5" "--runs: '2.5' is not a whole number $RUNS_A" --runs 2.5
+bad "--runs abc" "--runs: 'abc' is not a number $RUNS_A" --runs abc
+bad "--runs twice" "--runs: given more than once" --runs 5 --runs 6
+bad "--seed -1" "--seed: -1 is out of range (allowed: a whole number from 0 to 9007199254740991)" \
+    --seed -1
+bad "--seed 2^53" \
+    "--seed: 9007199254740992 is out of range (allowed: a whole number from 0 to 9007199254740991)" \
+    --seed 9007199254740992
+bad "--threads 2000" \
+    "--threads: 2000 is out of range (allowed: a whole number from 0 (automatic) to 1024)" \
+    --threads 2000
+bad "--imu-rate-hz 0.5" "--imu-rate-hz: 0.5 is out of range (allowed: 1 to 10000 Hz)" \
+    --imu-rate-hz 0.5
+bad "--plot-dir missing" \
+    "--plot-dir: 'nonexistent' is not a directory (allowed: an existing directory)" \
+    --plot-dir nonexistent
+bad "--paper with --arw" "--paper conflicts with --arw (the paper's case is fixed)" \
+    --paper --arw 1,1,1
+bad "--paper with --model" "--paper conflicts with --model (the paper's case is fixed)" \
+    --paper --model paper
+bad "--paper with a profile" "--paper conflicts with a profile (the paper's case is fixed)" \
+    "$PROFILES/paper.json" --paper
+bad "--arw two values" \
+    "--arw: expected 3 comma-separated values KX,KY,KZ in deg/sqrt(h), got 2" --arw 1,2
+bad "--arw with --arw-enu" \
+    "--arw-enu conflicts with --arw (give body-axis or navigation-axis ARW, not both)" \
+    --arw 1,1,1 --arw-enu 1,1,1
+bad "--times-h out of order" \
+    "--times-h: 0.5 after 1 is out of order (allowed: 0 <= time <= 100000 h, non-decreasing)" \
+    --times-h 1,0.5
+bad "--format xml" "--format: unknown format 'xml' (allowed: table, csv, json)" --format xml
+bad "too many points" \
+    "--runs: 1000000 runs x 601 report times is too many (allowed: runs x report times <= 10000000)" \
+    --runs 1000000 --duration-h 100
+bad "two profiles" \
+    "unexpected argument 'b.json' (one profile at most; see 'arwalloc validate --help')" a.json b.json
+bad "--duration-h beyond the profile" \
+    "--duration-h: 30 is beyond the profile's duration (allowed: 0 < duration <= 24 h)" \
+    "$PROFILES/equator.json" --duration-h 30
+bad "--model paper with a varying profile" \
+    "--model: paper assumes a constant attitude, and the profile's attitude varies (allowed with this profile: closed, exact; or give --heading-deg for a constant attitude)" \
+    "$PROFILES/rotation_single_axis.json" --model paper
+
+# an existing plot is refused before the run, and nothing is written
+fresh_dir
+mkdir "$T/plots"
+: >"$T/plots/validate_heading_deg.svg"
+run "$W" validate --runs 2 --duration-h 0.1 --plot-dir "$T/plots"
+check_failure "existing plot" 2 \
+    "arwalloc validate: --plot-dir: '$T/plots/validate_heading_deg.svg' exists (allowed: a directory without it, or --force to replace it)"
+if [ "$(ls -A "$T/plots")" = "validate_heading_deg.svg" ] && [ ! -s "$T/plots/validate_heading_deg.svg" ]; then
+    pass
+else
+    fail "existing plot: the plot directory changed" "$(ls -A "$T/plots")"
+fi
+rm -rf "$T/plots"
+
+# an existing -o file is refused before the run
+fresh_dir
+: >"$W/keep.json"
+run "$W" validate --runs 2 --duration-h 0.1 -o keep.json
+if [ "$status" -eq 2 ] && [ ! -s "$W/keep.json" ] &&
+    [ "$(cat "$T/err")" = "arwalloc validate: -o: 'keep.json' already exists (use --force to overwrite it)" ]; then
+    pass
+else
+    fail "existing -o file" "status $status" "$(cat "$T/err")"
+fi
+
+# ---- JSON ----
+
+N=20
+if ok "json" validate --runs $N --seed 7 --duration-h 1 --step-min 20 --arw 0.002,0.003,0.004 \
+    --heading-deg 30 --format json; then
+    cp "$T/out" "$T/v.json"
+fi
+ok "predict json" predict --times-h 0,0.33333333333333331,0.66666666666666663,1 \
+    --arw 0.002,0.003,0.004 --heading-deg 30 --format json && cp "$T/out" "$T/p.json"
+
+# the keys, with predict's "sigma" keys; the band from a chi-square quantile
+# computed here (bisection on the closed-form CDF of even N); the model's
+# sigma equal to predict's at the same times; the inside fraction recounted
+py "json keys and numbers" '
+import json, math, sys
+v = json.load(open(sys.argv[1])); p = json.load(open(sys.argv[2])); N = int(sys.argv[3])
+for k in ["runs", "seed", "times_h", "monte_carlo", "model", "inside_band_fraction"]:
+    assert k in v, k
+assert v["runs"] == N and v["seed"] == 7, (v["runs"], v["seed"])
+assert v["model"]["name"] == "closed"
+keys = set(p["sigma"])
+for part in ["sigma", "lower", "upper"]:
+    assert set(v["monte_carlo"][part]) == keys, (part, sorted(v["monte_carlo"][part]))
+assert set(v["model"]["sigma"]) == keys
+t = v["times_h"]
+assert len(t) == 4 and t[0] == 0 and abs(t[-1] - 1) < 1e-12, t
+def cdf(x, nu):  # P(chi2_nu <= x), nu even
+    h = x / 2; term = 1.0; s = 1.0
+    for j in range(1, nu // 2):
+        term *= h / j; s += term
+    return 1 - math.exp(-h) * s
+def quantile(pr, nu):
+    lo, hi = 0.0, 10.0 * nu
+    for _ in range(200):
+        mid = (lo + hi) / 2
+        lo, hi = (mid, hi) if cdf(mid, nu) < pr else (lo, mid)
+    return lo
+f_lo = math.sqrt(N / quantile(0.995, N)); f_hi = math.sqrt(N / quantile(0.005, N))
+inside = counted = 0
+for k in keys:
+    s = v["monte_carlo"]["sigma"][k]; lo = v["monte_carlo"]["lower"][k]
+    hi = v["monte_carlo"]["upper"][k]; m = v["model"]["sigma"][k]
+    assert len(s) == len(lo) == len(hi) == len(m) == 4, k
+    for i in range(4):
+        assert abs(m[i] - p["sigma"][k][i]) <= 1e-9 * abs(p["sigma"][k][i]) + 1e-300, (k, i, m[i], p["sigma"][k][i])
+        if i == 0:
+            assert s[0] == 0 and lo[0] == 0 and hi[0] == 0
+            continue
+        assert lo[i] <= s[i] <= hi[i], (k, i)
+        if "horizontal" not in k:
+            assert abs(lo[i] - s[i] * f_lo) <= 1e-9 * s[i], (k, i, lo[i], s[i] * f_lo)
+            assert abs(hi[i] - s[i] * f_hi) <= 1e-9 * s[i], (k, i, hi[i], s[i] * f_hi)
+        counted += 1
+        inside += lo[i] <= m[i] <= hi[i]
+assert abs(v["inside_band_fraction"] - inside / counted) < 1e-15, (v["inside_band_fraction"], inside, counted)
+assert v["inside_band_fraction"] >= 0.9, v["inside_band_fraction"]
+' "$T/v.json" "$T/p.json" $N
+
+# the same seed: the same bytes with 1 and with 2 threads; another seed differs
+ok "threads 1" validate --runs 6 --seed 3 --duration-h 0.5 --threads 1 --format json &&
+    cp "$T/out" "$T/t1.json"
+ok "threads 2" validate --runs 6 --seed 3 --duration-h 0.5 --threads 2 --format json &&
+    cp "$T/out" "$T/t2.json"
+ok "seed 4" validate --runs 6 --seed 4 --duration-h 0.5 --threads 2 --format json &&
+    cp "$T/out" "$T/s4.json"
+if cmp -s "$T/t1.json" "$T/t2.json"; then pass; else fail "1 and 2 threads differ"; fi
+if cmp -s "$T/t1.json" "$T/s4.json"; then fail "seeds 3 and 4 give the same output"; else pass; fi
+
+# ---- CSV ----
+
+ok "csv" validate --runs 4 --duration-h 0.5 --format csv && cp "$T/out" "$T/v.csv"
+py "csv header and rows" '
+import csv, json, sys
+rows = list(csv.reader(open(sys.argv[1])))
+keys = list(json.load(open(sys.argv[2]))["sigma"])
+want = ["time_h"] + [k + "_" + part for k in keys for part in ("mc", "lower", "upper", "model")]
+assert rows[0] == want, rows[0]
+assert len(rows) == 1 + 4, len(rows)
+for r in rows[1:]:
+    assert len(r) == len(want)
+    [float(x) for x in r]
+' "$T/v.csv" "$T/p.json"
+
+# ---- table, -o, profiles, Eq. 17 ----
+
+if ok "table" validate --runs 4 --duration-h 0.5; then
+    if grep -q "^# closed model inside the 99 % band at " "$T/out"; then pass; else
+        fail "table: no inside-band line" "$(tail -3 "$T/out")"; fi
+fi
+ok "-o file" validate --runs 4 --duration-h 0.5 --format json -o r.json
+py "-o file is JSON" 'import json, sys; json.load(open(sys.argv[1]))' "$W/r.json"
+ok "profile" validate "$PROFILES/rotation_single_axis.json" --runs 4 --duration-h 0.2 \
+    --format json && cp "$T/out" "$T/prof.json"
+py "profile gyros and latitude" '
+import json, sys
+v = json.load(open(sys.argv[1]))
+assert v["latitude_deg"] == 40 and v["noise"] == "body", v
+assert v["arw_deg_per_sqrt_h"] == {"x": 0.002, "y": 0.004, "z": 0.003}, v["arw_deg_per_sqrt_h"]
+' "$T/prof.json"
+ok "navigation noise" validate --arw-enu 0.003,0,0.002 --runs 4 --duration-h 0.5 --format json &&
+    cp "$T/out" "$T/nav.json"
+py "navigation noise keys" '
+import json, sys
+v = json.load(open(sys.argv[1]))
+assert v["noise"] == "navigation" and v["arw_deg_per_sqrt_h"] == {"east": 0.003, "north": 0, "up": 0.002}, v
+' "$T/nav.json"
+
+# ---- SVG plots ----
+
+fresh_dir
+mkdir "$W/plots"
+run "$W" validate --runs 4 --duration-h 0.5 --plot-dir plots
+if [ "$status" -eq 0 ]; then pass; else fail "plots: status $status" "$(cat "$T/err")"; fi
+py "plots are well-formed SVG, one per output" '
+import json, os, sys
+import xml.etree.ElementTree as ET
+keys = list(json.load(open(sys.argv[2]))["sigma"])
+names = sorted(os.listdir(sys.argv[1]))
+assert names == sorted("validate_" + k + ".svg" for k in keys), names
+for n in names:
+    root = ET.parse(os.path.join(sys.argv[1], n)).getroot()
+    assert root.tag == "{http://www.w3.org/2000/svg}svg", (n, root.tag)
+' "$W/plots" "$T/p.json"
+# --force replaces them
+run "$W" validate --runs 4 --duration-h 0.5 --plot-dir plots --force
+if [ "$status" -eq 0 ]; then pass; else fail "plots --force: status $status" "$(cat "$T/err")"; fi
+
+# ---- the paper's case (few runs, a slow IMU: only the shape of the output) ----
+
+fresh_dir
+mkdir "$W/figs"
+run "$W" validate --paper --runs 3 --imu-rate-hz 2 --plot-dir figs --format json
+if [ "$status" -eq 0 ]; then pass; else fail "paper: status $status" "$(cat "$T/err")"; fi
+cp "$T/out" "$T/paper.json"
+py "paper JSON and figures" '
+import json, os, sys
+import xml.etree.ElementTree as ET
+v = json.load(open(sys.argv[1]))
+assert v["paper"] is True and v["runs"] == 3 and v["latitude_deg"] == 39.9121, v
+assert sorted(v["cases"]) == ["east", "north", "up"]
+for c in v["cases"].values():
+    assert c["model"]["name"] == "closed" and c["paper_model"]["name"] == "paper"
+    assert abs(c["times_h"][-1] - 10) < 1e-12 and len(c["times_h"]) == 61
+    # the paper prints no east-position response to east noise
+east = v["cases"]["east"]["paper_model"]["sigma"]["position_east_m"]
+assert all(x == 0 for x in east), east[:3]
+assert v["cases"]["east"]["model"]["sigma"]["position_east_m"][-1] > 100
+figs = sorted(os.listdir(sys.argv[2]))
+assert figs == ["fig1_east_position.svg", "fig2_north_velocity.svg", "fig3_heading.svg"], figs
+for f in figs:
+    ET.parse(os.path.join(sys.argv[2], f))
+' "$T/paper.json" "$W/figs"
+
+# ---- Ctrl-C: a clean stop that reports what was done ----
+
+fresh_dir
+(cd "$W" && exec "$BIN" validate --runs 400 --duration-h 10 --imu-rate-hz 100 --format json \
+    -o stopped.json) >"$T/out" 2>"$T/err" &
+pid=$!
+sleep 1
+kill -INT $pid 2>/dev/null
+wait $pid
+status=$?
+if [ "$status" -eq 1 ] && grep -q "^arwalloc validate: interrupted at .* h of 10 h: the report covers the [0-9]* report times reached$" "$T/err"; then
+    pass
+else
+    fail "Ctrl-C: status $status" "$(cat "$T/err")"
+fi
+py "Ctrl-C report" '
+import json, sys
+v = json.load(open(sys.argv[1]))
+assert v["completed"] is False
+assert 1 <= len(v["times_h"]) < 61, len(v["times_h"])
+' "$W/stopped.json"
+
+echo "$passed passed, $failed failed"
+[ "$failed" -eq 0 ]
