@@ -160,6 +160,7 @@ static void print_usage(FILE *f)
           "                          ARW of 0.003 deg/sqrt(h), " STR(PAPER_RUNS) " runs, "
           STR(PAPER_HOURS) " h, L = 39.9121 deg,\n"
           "                          against the complete (closed) and the paper's model\n"
+          "                          (the three cases use seeds S, S+1, S+2)\n"
           "  --plot-dir DIR          write SVG plots into DIR (one per output;\n"
           "                          fig1_east_position.svg, ... with --paper)\n"
           "  --format F              table (default; sigma ratios), csv or json\n"
@@ -633,8 +634,8 @@ static void to_report_row(const double lib[ARW_MC_QUANTITY_COUNT], arw_json_sigm
 }
 
 static cli_exit run_validation(const validate_options *o, const mission_setup *ms,
-                               arw_model_kind kind, bool with_paper, const char *label,
-                               result *res, cli_error *err)
+                               arw_model_kind kind, bool with_paper, uint64_t seed,
+                               const char *label, result *res, cli_error *err)
 {
     cli_exit status = CLI_EXIT_OK;
     size_t n = o->time_count;
@@ -667,7 +668,7 @@ static cli_exit run_validation(const validate_options *o, const mission_setup *m
         st = ms->navigation_axes ? arw_montecarlo_set_navigation_noise(mc, ms->arw_rad_per_sqrt_s)
                                  : arw_montecarlo_set_gyros(mc, ms->arw_rad_per_sqrt_s);
     if (st == ARW_OK)
-        st = arw_montecarlo_set_runs(mc, (size_t)o->runs, (uint64_t)o->seed);
+        st = arw_montecarlo_set_runs(mc, (size_t)o->runs, seed);
     if (st == ARW_OK)
         st = arw_montecarlo_set_threads(mc, (int)o->threads);
     if (st == ARW_OK)
@@ -1065,11 +1066,13 @@ cli_exit cli_validate(int argc, char **argv)
                     ms.arw_rad_per_sqrt_s[i] =
                         i == c ? ARW_PAPER_ARW_DEG_PER_SQRT_H * ARW_DEG_PER_SQRT_H_TO_RAD_PER_SQRT_S
                                : 0.0;
-                status = run_validation(&opt, &ms, ARW_MODEL_CLOSED, true, labels[c], &res[c],
-                                        &err);
+                /* seeds S, S+1, S+2: three independent sets of runs */
+                status = run_validation(&opt, &ms, ARW_MODEL_CLOSED, true,
+                                        (uint64_t)opt.seed + (uint64_t)c, labels[c], &res[c], &err);
             }
         } else {
-            status = run_validation(&opt, &ms, opt.model, false, "runs", &res[0], &err);
+            status = run_validation(&opt, &ms, opt.model, false, (uint64_t)opt.seed, "runs",
+                                    &res[0], &err);
         }
         if (old_handler != SIG_ERR)
             (void)signal(SIGINT, old_handler);
