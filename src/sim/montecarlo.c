@@ -418,13 +418,11 @@ arw_status arw_montecarlo_run(arw_montecarlo *mc)
         fail(mc, status, "strapdown initialisation: %s", arw_status_to_string(status));
         goto cleanup;
     }
-    /* report times at step 0: the errors of a perfect alignment */
+    /* report times at step 0: a perfect alignment has no error (the slots
+     * stay 0 rather than the round-off of a quaternion round trip) */
     for (size_t r = 0; r < N; r++) {
-        while (next[r] < T && rep_step[next[r]] == 0) {
-            arw_strapdown_errors(&st[r], mc->latitude_rad, 0.0, c_true[next[r]],
-                                 mc->err + (r * T + next[r]) * ARW_OUTPUT_COUNT);
+        while (next[r] < T && rep_step[next[r]] == 0)
             next[r]++;
-        }
     }
 
     double c_id[3][3];
