@@ -189,6 +189,16 @@ else
     fail "existing -o file" "status $status" "$(cat "$T/err")"
 fi
 
+# ---- help ----
+
+if ok "help" validate --help; then
+    if head -1 "$T/out" | grep -q "^Usage: arwalloc validate \[PROFILE.json\] \[options\]$"; then pass; else
+        fail "help: first line" "$(head -1 "$T/out")"; fi
+fi
+if ok "top-level help" --help; then
+    if grep -q "^  validate    " "$T/out"; then pass; else fail "top-level help lists no validate"; fi
+fi
+
 # ---- JSON ----
 
 N=20
@@ -341,6 +351,19 @@ assert figs == ["fig1_east_position.svg", "fig2_north_velocity.svg", "fig3_headi
 for f in figs:
     ET.parse(os.path.join(sys.argv[2], f))
 ' "$T/paper.json" "$W/figs"
+
+ok "paper csv" validate --paper --runs 2 --imu-rate-hz 1 --format csv && cp "$T/out" "$T/paper.csv"
+py "paper csv: a noise column, 3 x 61 rows" '
+import csv, sys
+rows = list(csv.reader(open(sys.argv[1])))
+assert rows[0][:2] == ["noise", "time_h"], rows[0][:3]
+assert len(rows) == 1 + 3 * 61, len(rows)
+assert [r[0] for r in rows[1::61]] == ["east", "north", "up"], [r[0] for r in rows[1::61]]
+' "$T/paper.csv"
+if ok "paper table" validate --paper --runs 2 --imu-rate-hz 1; then
+    if [ "$(grep -c "^# paper model inside the 99 % band at " "$T/out")" -eq 3 ]; then pass; else
+        fail "paper table: want three paper-model lines" "$(grep inside "$T/out")"; fi
+fi
 
 # ---- Ctrl-C: a clean stop that reports what was done ----
 
