@@ -296,7 +296,7 @@ static void a_stopped_run_keeps_the_times_it_reached(void **state)
 {
     (void)state;
     size_t n;
-    double *t = grid(1.0, &n); /* 7 times, 72000 steps at 20 Hz: 18 blocks */
+    double *t = grid(1.0, &n); /* 7 times, 72000 steps at 20 Hz: more than one block */
     arw_montecarlo *mc = arw_montecarlo_create();
     assert_non_null(mc);
     assert_int_equal(arw_montecarlo_set_runs(mc, 4, 5), ARW_OK);
@@ -311,19 +311,26 @@ static void a_stopped_run_keeps_the_times_it_reached(void **state)
     for (size_t k = 0; k < n; k++)
         assert_int_equal(arw_montecarlo_point(mc, k, &full[k]), ARW_OK);
 
-    stopper s2 = {0, 6, 0.0}; /* 6 blocks of 4096 steps: 1229 s, two report times past 0 */
+    /* stop at the first call: the times up to the steps done are kept */
+    stopper s2 = {0, 1, 0.0};
     assert_int_equal(arw_montecarlo_set_progress(mc, stop_cb, &s2), ARW_OK);
     assert_int_equal(arw_montecarlo_run(mc), ARW_OK);
     assert_true(arw_montecarlo_cancelled(mc));
-    assert_int_equal(s2.calls, 6);
-    assert_int_equal(arw_montecarlo_time_count(mc), 3);
-    for (size_t k = 0; k < 3; k++) {
-        arw_mc_point p;
-        assert_int_equal(arw_montecarlo_point(mc, k, &p), ARW_OK);
-        assert_memory_equal(&p, &full[k], sizeof p);
+    assert_int_equal(s2.calls, 1);
+    assert_true(s2.last_fraction < 1.0);
+    double reached_s = s2.last_fraction * 3600.0; /* the last report time is 1 h */
+    size_t kept = 0;
+    while (kept < n && t[kept] <= reached_s + 1e-6)
+        kept++;
+    assert_true(kept >= 1 && kept < n);
+    assert_int_equal(arw_montecarlo_time_count(mc), kept);
+    for (size_t k = 0; k < kept; k++) {
+        arw_mc_point q;
+        assert_int_equal(arw_montecarlo_point(mc, k, &q), ARW_OK);
+        assert_memory_equal(&q, &full[k], sizeof q);
     }
     arw_mc_point p;
-    assert_int_equal(arw_montecarlo_point(mc, 3, &p), ARW_ERR_OUT_OF_RANGE);
+    assert_int_equal(arw_montecarlo_point(mc, kept, &p), ARW_ERR_OUT_OF_RANGE);
     arw_montecarlo_destroy(mc);
     free(t);
 }

@@ -23,8 +23,12 @@
 #include "arwalloc/validate.h"
 #include "sim/sim_internal.h"
 
-/* Steps per block: the shared ideal IMU of a block is 48 B per step. */
-#define BLOCK_STEPS 4096
+/* Steps per block: about BLOCK_WORK run-steps per block (a fraction of a
+ * second), so that the threads meet rarely and Ctrl-C still acts quickly;
+ * the shared ideal IMU of a block takes 120 B per step. */
+#define BLOCK_WORK 4194304.0
+#define BLOCK_MIN 4096
+#define BLOCK_MAX 65536
 
 struct arw_montecarlo {
     arw_earth earth;
@@ -378,9 +382,13 @@ arw_status arw_montecarlo_run(arw_montecarlo *mc)
     arw_strapdown *st = malloc(N * sizeof *st);
     arw__rng *rng = malloc(N * sizeof *rng);
     size_t *next = calloc(N, sizeof *next);
-    double(*dth)[3] = malloc(BLOCK_STEPS * sizeof *dth);
-    double(*dv)[3] = malloc(BLOCK_STEPS * sizeof *dv);
-    double(*cb)[3][3] = malloc((BLOCK_STEPS + 1) * sizeof *cb);
+    double per_run = BLOCK_WORK / (double)N;
+    const size_t block_steps = per_run < BLOCK_MIN   ? BLOCK_MIN
+                               : per_run > BLOCK_MAX ? BLOCK_MAX
+                                                     : (size_t)per_run;
+    double(*dth)[3] = malloc(block_steps * sizeof *dth);
+    double(*dv)[3] = malloc(block_steps * sizeof *dv);
+    double(*cb)[3][3] = malloc((block_steps + 1) * sizeof *cb);
     mc->err = calloc(N * T * ARW_OUTPUT_COUNT, sizeof *mc->err);
     mc->points = calloc(T, sizeof *mc->points);
     if (!rep_step || !c_true || !st || !rng || !next || !dth || !dv || !cb || !mc->err ||
@@ -447,8 +455,8 @@ arw_status arw_montecarlo_run(arw_montecarlo *mc)
     /* no more threads than runs for the run loop (idle threads only spin) */
     const int run_threads = (size_t)nthreads < N ? nthreads : (int)N;
     (void)run_threads;
-    for (size_t first = 0; first < steps && !stop; first += BLOCK_STEPS) {
-        size_t last = first + BLOCK_STEPS < steps ? first + BLOCK_STEPS : steps;
+    for (size_t first = 0; first < steps && !stop; first += block_steps) {
+        size_t last = first + block_steps < steps ? first + block_steps : steps;
         block b = {first, last, (const double(*)[3])dth, (const double(*)[3])dv, 1,
                    (const double(*)[3][3])cb};
         if (constant) {
