@@ -238,6 +238,11 @@ if(ARW_BUILD_TESTS)
   arw_add_test(test_montecarlo)
   target_compile_definitions(test_montecarlo PRIVATE
                              ARW_PROFILE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/mission_profiles")
+  if(CMAKE_C_COMPILER_ID MATCHES "GNU|Clang" AND NOT APPLE)
+    target_compile_definitions(test_montecarlo PRIVATE ARW_TEST_WRAP_MALLOC)
+    target_link_options(test_montecarlo PRIVATE
+                        -Wl,--wrap=malloc,--wrap=calloc,--wrap=realloc,--wrap=free)
+  endif()
   if(ARW_SANITIZE)
     target_compile_definitions(test_strapdown PRIVATE ARW_TEST_REDUCED)
     target_compile_definitions(test_montecarlo PRIVATE ARW_TEST_REDUCED)

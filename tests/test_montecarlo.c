@@ -371,6 +371,63 @@ static void setters_reject_bad_values(void **state)
     assert_true(isnan(arw_mc_inside_fraction(NULL, NULL, 0)));
 }
 
+
+/* ---- out of memory ---- */
+
+#ifdef ARW_TEST_WRAP_MALLOC
+#include "oom_wrap.h"
+
+/* Fails allocation k = 0, 1, ... of create, set and run (with an attitude
+ * history, so that its copy is made too) until the whole sequence succeeds:
+ * each failure is ARW_ERR_NO_MEMORY (or NULL from create), and nothing leaks. */
+static void out_of_memory_is_reported_without_leaks(void **state)
+{
+    (void)state;
+    arw_attitude_history *h = NULL;
+    assert_int_equal(arw_history_constant(0.3, 0.0, 0.0, 600.0, &h), ARW_OK);
+    const double t[3] = {0.0, 300.0, 600.0};
+    long k;
+    for (k = 0; k < 1000; k++) {
+        long before = live;
+        countdown = k;
+        arw_status st = ARW_ERR_NO_MEMORY;
+        arw_montecarlo *mc = arw_montecarlo_create();
+        if (mc) {
+            st = arw_montecarlo_set_attitude_history(mc, h);
+            if (st == ARW_OK)
+                st = arw_montecarlo_set_runs(mc, 3, 1);
+            if (st == ARW_OK)
+                st = arw_montecarlo_set_threads(mc, 1);
+            if (st == ARW_OK)
+                st = arw_montecarlo_set_times(mc, t, 3);
+            if (st == ARW_OK)
+                st = arw_montecarlo_run(mc);
+        }
+        countdown = -1;
+        if (st == ARW_OK) {
+            assert_int_equal(arw_montecarlo_time_count(mc), 3);
+            arw_montecarlo_destroy(mc);
+            assert_int_equal(live, before);
+            break;
+        }
+        if (st != ARW_ERR_NO_MEMORY) {
+            print_error("allocation %ld fails: status %d: %s\n", k, (int)st,
+                        arw_montecarlo_errmsg(mc));
+            fail();
+        }
+        if (mc)
+            assert_int_equal(arw_montecarlo_time_count(mc), 0);
+        arw_montecarlo_destroy(mc);
+        if (live != before) {
+            print_error("allocation %ld fails: %ld blocks leaked\n", k, live - before);
+            fail();
+        }
+    }
+    assert_true(k > 5);
+    arw_history_destroy(h);
+}
+#endif
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -380,6 +437,9 @@ int main(void)
         cmocka_unit_test(same_seed_gives_the_same_numbers_for_any_thread_count),
         cmocka_unit_test(a_stopped_run_keeps_the_times_it_reached),
         cmocka_unit_test(setters_reject_bad_values),
+#ifdef ARW_TEST_WRAP_MALLOC
+        cmocka_unit_test(out_of_memory_is_reported_without_leaks),
+#endif
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
