@@ -365,6 +365,16 @@ if ok "paper table" validate --paper --runs 2 --imu-rate-hz 1; then
         fail "paper table: want three paper-model lines" "$(grep inside "$T/out")"; fi
 fi
 
+# ---- the progress bar: on a terminal only (script(1) gives one) ----
+
+if command -v script >/dev/null 2>&1; then
+    fresh_dir
+    (cd "$W" && script -qec "'$BIN' validate --runs 20 --duration-h 0.5 -o r.txt" /dev/null) \
+        >"$T/tty" 2>&1
+    if tr '\r' '\n' <"$T/tty" | grep -q '^arwalloc validate: runs \[#*\] 100.0 %$'; then pass; else
+        fail "progress bar on a terminal" "$(od -c "$T/tty" | head -5)"; fi
+fi
+
 # ---- Ctrl-C: a clean stop that reports what was done ----
 
 fresh_dir
