@@ -1,15 +1,19 @@
 /*
  * bench_validate.c - speed of the Monte Carlo validation (arwalloc/validate.h).
  *
- * Prints the median over 5 repetitions of strapdown steps per second per
- * core (runs x steps / wall time / threads) for:
- *   - the stationary case (held attitude: the ideal IMU is one constant
- *     increment), with 1 and with 2 threads, and the 2-thread speed-up;
- *   - continuous rotation at 6 deg/s (the ideal IMU computed for every step,
- *     shared by the runs), with 1 thread.
+ * Medians over 5 repetitions of 16 runs x 0.5 h at 20 Hz:
+ *   - strapdown steps per second per core, as runs x steps / CPU time of the
+ *     process (which other programs on the machine do not inflate), for the
+ *     stationary case (held attitude: one constant ideal increment) with 1
+ *     and with 2 threads, and for continuous rotation at 6 deg/s (the ideal
+ *     IMU computed for every step and shared by the runs) with 1 thread;
+ *   - the speed-up with 2 threads, as the ratio of wall times (it needs two
+ *     idle cores to reach 2).
  * Target: >= 5 million steps per second per core in the stationary case.
  */
+#define _POSIX_C_SOURCE 199309L
 #include <stdio.h>
+#include <time.h>
 
 #include "arwalloc/arwalloc.h"
 #include "bench_util.h"
@@ -19,9 +23,21 @@
 #define HOURS 0.5
 #define RATE_HZ 20.0
 
-static double steps_per_s(const arw_attitude_history *h, int threads)
+static double cpu_now_s(void)
 {
-    double wall[REPS];
+    struct timespec ts;
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
+typedef struct speed {
+    double per_core; /* steps per CPU second */
+    double wall_s;   /* median wall time */
+} speed;
+
+static speed measure(const arw_attitude_history *h, int threads)
+{
+    double wall[REPS], cpu[REPS];
     double steps = 0.0;
     for (int rep = 0; rep < REPS; rep++) {
         arw_montecarlo *mc = arw_montecarlo_create();
@@ -34,9 +50,10 @@ static double steps_per_s(const arw_attitude_history *h, int threads)
             fprintf(stderr, "bench_validate: setup failed\n");
             exit(1);
         }
-        double t0 = bench_now_s();
+        double w0 = bench_now_s(), c0 = cpu_now_s();
         arw_status st = arw_montecarlo_run(mc);
-        wall[rep] = bench_now_s() - t0;
+        cpu[rep] = cpu_now_s() - c0;
+        wall[rep] = bench_now_s() - w0;
         if (st != ARW_OK) {
             fprintf(stderr, "bench_validate: %s\n", arw_montecarlo_errmsg(mc));
             exit(1);
@@ -44,17 +61,19 @@ static double steps_per_s(const arw_attitude_history *h, int threads)
         steps = (double)arw_montecarlo_step_count(mc) * RUNS;
         arw_montecarlo_destroy(mc);
     }
-    return steps / bench_median(wall, REPS);
+    speed s = {steps / bench_median(cpu, REPS), bench_median(wall, REPS)};
+    return s;
 }
 
 int main(void)
 {
     printf("bench_validate: %d runs x %g h at %g Hz, median of %d\n", RUNS, HOURS, RATE_HZ, REPS);
-    double s1 = steps_per_s(NULL, 1);
-    double s2 = steps_per_s(NULL, 2);
-    printf("  stationary, 1 thread:   %6.2f million steps/s per core (target >= 5)\n", s1 / 1e6);
-    printf("  stationary, 2 threads:  %6.2f million steps/s per core\n", s2 / 2e6);
-    printf("  speed-up with 2 threads: %.2f\n", s2 / s1);
+    speed s1 = measure(NULL, 1);
+    speed s2 = measure(NULL, 2);
+    printf("  stationary, 1 thread:   %6.2f million steps/s per core (target >= 5)\n",
+           s1.per_core / 1e6);
+    printf("  stationary, 2 threads:  %6.2f million steps/s per core\n", s2.per_core / 1e6);
+    printf("  speed-up with 2 threads (wall time): %.2f\n", s1.wall_s / s2.wall_s);
     arw_rotation rot = {0};
     rot.kind = ARW_ROTATION_CONTINUOUS;
     rot.axis_count = 1;
@@ -63,8 +82,8 @@ int main(void)
     arw_attitude_history *h = NULL;
     if (arw_history_from_rotation(&rot, HOURS * 3600.0, &h, NULL, 0) != ARW_OK)
         return 1;
-    double r1 = steps_per_s(h, 1);
-    printf("  rotation 6 deg/s, 1 thread: %6.2f million steps/s per core\n", r1 / 1e6);
+    speed r1 = measure(h, 1);
+    printf("  rotation 6 deg/s, 1 thread: %6.2f million steps/s per core\n", r1.per_core / 1e6);
     arw_history_destroy(h);
     return 0;
 }

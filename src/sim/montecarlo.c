@@ -283,9 +283,15 @@ typedef struct report_set {
 } report_set;
 
 static void run_block(const arw_montecarlo *mc, const block *b, const report_set *rep,
-                      arw_strapdown *st, arw__rng *rng, double *err_run, size_t *next_report,
-                      const double sigma_step[3])
+                      arw_strapdown *st_slot, arw__rng *rng_slot, double *err_run,
+                      size_t *next_report, const double sigma_step[3])
 {
+    /* work on local copies: the slots of neighbouring runs share cache lines,
+     * and other threads write them */
+    arw_strapdown st_local = *st_slot;
+    arw__rng rng_local = *rng_slot;
+    arw_strapdown *st = &st_local;
+    arw__rng *rng = &rng_local;
     const int nav = mc->navigation_noise;
     const int use[3] = {sigma_step[0] > 0.0, sigma_step[1] > 0.0, sigma_step[2] > 0.0};
     size_t k = *next_report;
@@ -312,6 +318,8 @@ static void run_block(const arw_montecarlo *mc, const block *b, const report_set
         }
     }
     *next_report = k;
+    *st_slot = st_local;
+    *rng_slot = rng_local;
 }
 
 static void reduce(arw_montecarlo *mc)
