@@ -13,7 +13,7 @@
 #define D2R ARW_DEG_TO_RAD
 #define KU ARW_DEG_PER_SQRT_H_TO_RAD_PER_SQRT_S
 
-/* The check the brief of this test sets: 300 runs of 3 h with a fixed seed,
+/* The acceptance check of the Monte Carlo: 300 runs of 3 h with a fixed seed,
  * and the closed model inside the 99 % band at >= 97 % of the points.  It
  * runs in every build.  The points of one curve are correlated in time, so
  * the fraction varies from seed to seed much more than a binomial count
