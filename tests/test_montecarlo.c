@@ -17,9 +17,9 @@
  * and the closed model inside the 99 % band at >= 97 % of the points.  It
  * runs in every build.  The points of one curve are correlated in time, so
  * the fraction varies from seed to seed much more than a binomial count
- * would: over seeds 1 to 24 of this case with 100 runs (3 h, IMU 5 Hz) it was
- * 0.944 to 1 with a mean of 0.988, and 3 of the 24 were below 0.97
- * (docs/validation.md).  The rotation and Eq. 17 cases run smaller in the
+ * would: over seeds 1 to 24 of this case (3 h, IMU 5 Hz) it was 0.932 to 1,
+ * mean 0.986, with 5 of the 24 below 0.97 for 300 runs, and 3 of 24 for 100
+ * runs (docs/validation.md).  The rotation and Eq. 17 cases run smaller in the
  * sanitizer build, where only a sanity bound applies to them. */
 #define RUNS 300
 #define HOURS 3.0
