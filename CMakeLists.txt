@@ -64,6 +64,8 @@ set(ARW_LIB_SOURCES
   src/alloc/evaluate.c
   src/json/requirements.c
   src/alloc/allocate.c
+  src/report/sha256.c
+  src/report/report.c
 )
 add_library(arwalloc_objects OBJECT ${ARW_LIB_SOURCES})
 # the inner loops of the closed model and the history pass
@@ -221,3 +223,8 @@ write_basic_package_version_file(${CMAKE_BINARY_DIR}/arwallocConfigVersion.cmake
   COMPATIBILITY SameMajorVersion)
 install(FILES ${CMAKE_BINARY_DIR}/arwallocConfig.cmake ${CMAKE_BINARY_DIR}/arwallocConfigVersion.cmake
         DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/arwalloc)
+
+# ---- reports: SHA-256 and report content (library), writers and tests ----
+if(ARW_BUILD_TESTS)
+  arw_add_test(test_sha256)
+endif()

@@ -8,4 +8,5 @@
 #include "arwalloc/mission.h"
 #include "arwalloc/statistics.h"
 #include "arwalloc/requirements.h"
+#include "arwalloc/report.h"
 #endif

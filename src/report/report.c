@@ -1,0 +1,356 @@
+/*
+ * report/report.c - the numbers of a requirement report (arwalloc/report.h).
+ *
+ * For each mission: a CLOSED and an EXACT model at its latitude, and the
+ * sensitivities S_mi(t) on a uniform grid (one history pass, Eq. 13 with
+ * Eq. 16's time-varying Q).  The variance of every output is linear in
+ * u_i = K_i^2, var_m = sum_i u_i S_mi (DESIGN fact 1), so each gyro's share
+ * is u_i S_mi / var_m.  The 10 %-worse values are recomputed with
+ * arw_requirement_worst (a new search of the times or window), and also
+ * estimated from the shares.
+ */
+#include <math.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "arwalloc/attitude.h"
+#include "arwalloc/report.h"
+
+typedef struct rep_mission {
+    arw_model closed, exact;
+    arw_attitude_history *h;
+    const arw_requirement_set *reqs;
+    size_t n_points;
+    arw_report_point *points;
+} rep_mission;
+
+struct arw_report {
+    rep_mission *missions;
+    size_t n_missions;
+    arw_report_row *reqs;
+    double **curves; /* one per requirement */
+    size_t n_reqs;
+    char errmsg[256];
+};
+
+static arw_status fail(arw_report *r, arw_status st, const char *fmt, ...)
+{
+    va_list ap;
+    va_start(ap, fmt);
+    vsnprintf(r->errmsg, sizeof r->errmsg, fmt, ap);
+    va_end(ap);
+    return st;
+}
+
+arw_report *arw_report_create(void)
+{
+    return calloc(1, sizeof(arw_report));
+}
+
+static void clear_results(arw_report *r)
+{
+    for (size_t m = 0; m < r->n_missions; m++) {
+        free(r->missions[m].points);
+        r->missions[m].points = NULL;
+        r->missions[m].n_points = 0;
+    }
+    for (size_t k = 0; k < r->n_reqs; k++)
+        free(r->curves[k]);
+    free(r->curves);
+    free(r->reqs);
+    r->curves = NULL;
+    r->reqs = NULL;
+    r->n_reqs = 0;
+}
+
+void arw_report_destroy(arw_report *r)
+{
+    if (!r)
+        return;
+    clear_results(r);
+    for (size_t m = 0; m < r->n_missions; m++)
+        arw_history_destroy(r->missions[m].h);
+    free(r->missions);
+    free(r);
+}
+
+arw_status arw_report_add_mission(arw_report *r, const arw_earth *earth, double latitude_rad,
+                                  const arw_attitude_history *h, const arw_requirement_set *reqs)
+{
+    if (!r || !h || !reqs)
+        return ARW_ERR_INVALID_ARGUMENT;
+    rep_mission ms;
+    memset(&ms, 0, sizeof ms);
+    arw_status st = arw_model_init(&ms.closed, ARW_MODEL_CLOSED, earth, latitude_rad);
+    if (st == ARW_OK)
+        st = arw_model_init(&ms.exact, ARW_MODEL_EXACT, earth, latitude_rad);
+    if (st != ARW_OK)
+        return fail(r, st, "mission %zu: %s", r->n_missions, arw_status_to_string(st));
+    double dur = arw_history_duration_s(h);
+    for (size_t i = 0; i < arw_requirements_count(reqs); i++) {
+        const arw_requirement *q = arw_requirements_get(reqs, i);
+        double last = q->window ? q->window_s[1] : 0.0;
+        for (size_t j = 0; !q->window && j < q->time_count; j++)
+            last = fmax(last, q->times_s[j]);
+        if (!(last <= dur))
+            return fail(r, ARW_ERR_OUT_OF_RANGE,
+                        "mission %zu: requirement %zu reaches %.10g h, beyond the mission's %.10g h",
+                        r->n_missions, i + 1, last / ARW_HOUR_S, dur / ARW_HOUR_S);
+    }
+    ms.h = arw_history_copy(h);
+    rep_mission *grown = ms.h ? realloc(r->missions, (r->n_missions + 1) * sizeof *grown) : NULL;
+    if (!grown) {
+        arw_history_destroy(ms.h);
+        return fail(r, ARW_ERR_NO_MEMORY, "out of memory adding a mission");
+    }
+    ms.reqs = reqs;
+    r->missions = grown;
+    r->missions[r->n_missions++] = ms;
+    return ARW_OK;
+}
+
+typedef struct {
+    const rep_mission *ms;
+    int exact;
+} sens_ctx;
+
+static arw_status sens_cb(void *ctx, const double *t, size_t n, double (*s)[ARW_MOMENT_COUNT][3])
+{
+    const sens_ctx *c = ctx;
+    const arw_model *m = c->exact ? &c->ms->exact : &c->ms->closed;
+    double cbn[3][3];
+    if (arw_history_is_constant(c->ms->h, cbn))
+        return arw_model_sensitivity(m, cbn, t, n, s);
+    return arw_model_sensitivity_history(m, c->ms->h, t, n, s);
+}
+
+void arw_attitude_angles(double c_bn[3][3], double *heading_rad, double *pitch_rad,
+                         double *roll_rad)
+{
+    /* C_b^n = Rz(-h) Rx(p) Ry(r): row U = [-cos p sin r, sin p, cos p cos r],
+     * column y = [sin h cos p, cos h cos p, sin p]. */
+    double sp = fmax(-1.0, fmin(1.0, c_bn[2][1]));
+    *pitch_rad = asin(sp);
+    *roll_rad = atan2(-c_bn[2][0], c_bn[2][2]);
+    double h = atan2(c_bn[0][1], c_bn[1][1]);
+    if (fabs(sp) > 1.0 - 1e-12) {
+        /* pitch +-90 deg: heading and roll are one rotation; put it in heading */
+        *roll_rad = 0.0;
+        h = atan2(c_bn[1][0], c_bn[0][0]) * -1.0;
+    }
+    *heading_rad = h <= -ARW_PI ? h + 2.0 * ARW_PI : h;
+}
+
+/* Horizontal quantities use east and north. */
+static void quantity_moments(arw_quantity q, int *e, int *n)
+{
+    static const int map[ARW_QUANTITY_COUNT][2] = {
+        {ARW_OUT_POSITION_EAST, ARW_OUT_POSITION_EAST},
+        {ARW_OUT_POSITION_NORTH, ARW_OUT_POSITION_NORTH},
+        {ARW_OUT_POSITION_EAST, ARW_OUT_POSITION_NORTH},
+        {ARW_OUT_VELOCITY_EAST, ARW_OUT_VELOCITY_EAST},
+        {ARW_OUT_VELOCITY_NORTH, ARW_OUT_VELOCITY_NORTH},
+        {ARW_OUT_VELOCITY_EAST, ARW_OUT_VELOCITY_NORTH},
+        {ARW_OUT_HEADING, ARW_OUT_HEADING},
+        {ARW_OUT_TILT_EAST, ARW_OUT_TILT_EAST},
+        {ARW_OUT_TILT_NORTH, ARW_OUT_TILT_NORTH},
+    };
+    *e = map[q][0];
+    *n = map[q][1];
+}
+
+static double margin(double limit, double v)
+{
+    return 100.0 * (limit - v) / limit;
+}
+
+static arw_status run_requirement(arw_report *r, const rep_mission *ms, const arw_requirement *q,
+                                  const double k[3], arw_report_row *out)
+{
+    sens_ctx closed = {ms, 0}, exact = {ms, 1};
+    out->limit_si = q->limit_si;
+    arw_status st = arw_requirement_worst(q, sens_cb, &closed, k, &out->predicted_si,
+                                          &out->worst_time_s);
+    if (st != ARW_OK)
+        return fail(r, st, "requirement %zu of mission %zu: %s", out->requirement + 1,
+                    out->mission, arw_status_to_string(st));
+    out->margin_percent = margin(q->limit_si, out->predicted_si);
+    double s[1][ARW_MOMENT_COUNT][3];
+    double t = out->worst_time_s;
+    st = sens_cb(&exact, &t, 1, s);
+    if (st == ARW_OK)
+        st = arw_requirement_value(q, s[0], k, &out->exact_si);
+    if (st == ARW_OK)
+        st = sens_cb(&closed, &t, 1, s);
+    if (st != ARW_OK)
+        return fail(r, st, "requirement %zu of mission %zu at %.10g h: %s", out->requirement + 1,
+                    out->mission, t / ARW_HOUR_S, arw_status_to_string(st));
+    int e, n;
+    quantity_moments(q->quantity, &e, &n);
+    double part[3], total = 0.0;
+    for (int i = 0; i < 3; i++) {
+        double u = k[i] * k[i];
+        part[i] = fmax(0.0, u * s[0][e][i]) + (n != e ? fmax(0.0, u * s[0][n][i]) : 0.0);
+        total += part[i];
+    }
+    const double f = ARW_REPORT_WORSE_FACTOR;
+    for (int i = 0; i < 3; i++) {
+        out->share[i] = total > 0.0 ? part[i] / total : 0.0;
+        double kw[3] = {k[0], k[1], k[2]};
+        kw[i] *= f;
+        st = arw_requirement_worst(q, sens_cb, &closed, kw, &out->worse_si[i], &out->worse_time_s[i]);
+        if (st != ARW_OK)
+            return fail(r, st, "requirement %zu of mission %zu, gyro %c 10 %% worse: %s",
+                        out->requirement + 1, out->mission, "xyz"[i], arw_status_to_string(st));
+        out->worse_margin_percent[i] = margin(q->limit_si, out->worse_si[i]);
+        out->worse_linear_margin_percent[i] =
+            margin(q->limit_si, out->predicted_si * sqrt(1.0 + (f * f - 1.0) * out->share[i]));
+    }
+    return ARW_OK;
+}
+
+static arw_status run_curves(arw_report *r, rep_mission *ms, size_t m, const double k[3], size_t n)
+{
+    double dur = arw_history_duration_s(ms->h);
+    double *t = malloc(n * sizeof *t);
+    double (*s)[ARW_MOMENT_COUNT][3] = malloc(n * sizeof *s);
+    ms->points = calloc(n, sizeof *ms->points);
+    arw_status st = (!t || !s || !ms->points) ? ARW_ERR_NO_MEMORY : ARW_OK;
+    if (st != ARW_OK) {
+        fail(r, st, "out of memory for the curves");
+        goto cleanup;
+    }
+    for (size_t i = 0; i < n; i++)
+        t[i] = i + 1 == n ? dur : dur * (double)i / (double)(n - 1);
+    sens_ctx closed = {ms, 0};
+    st = sens_cb(&closed, t, n, s);
+    if (st != ARW_OK) {
+        fail(r, st, "mission %zu curves: %s", m, arw_status_to_string(st));
+        goto cleanup;
+    }
+    ms->n_points = n;
+    for (size_t i = 0; i < n; i++) {
+        arw_report_point *p = &ms->points[i];
+        double c[3][3];
+        p->time_s = t[i];
+        st = arw_history_dcm(ms->h, t[i], c);
+        if (st != ARW_OK) {
+            fail(r, st, "mission %zu attitude at %.10g h: %s", m, t[i] / ARW_HOUR_S,
+                 arw_status_to_string(st));
+            goto cleanup;
+        }
+        arw_attitude_angles(c, &p->heading_rad, &p->pitch_rad, &p->roll_rad);
+        arw_errors_from_sensitivity(t[i], s[i], k, &p->errors);
+    }
+    /* the requirement statistics along the same grid */
+    for (size_t q = 0; q < r->n_reqs; q++) {
+        if (r->reqs[q].mission != m)
+            continue;
+        const arw_requirement *rq = arw_requirements_get(ms->reqs, r->reqs[q].requirement);
+        r->curves[q] = malloc(n * sizeof **r->curves);
+        if (!r->curves[q]) {
+            st = fail(r, ARW_ERR_NO_MEMORY, "out of memory for the curves");
+            goto cleanup;
+        }
+        for (size_t i = 0; st == ARW_OK && i < n; i++)
+            st = arw_requirement_value(rq, s[i], k, &r->curves[q][i]);
+        if (st != ARW_OK) {
+            fail(r, st, "requirement curve: %s", arw_status_to_string(st));
+            goto cleanup;
+        }
+    }
+cleanup:
+    free(t);
+    free(s);
+    return st;
+}
+
+arw_status arw_report_run(arw_report *r, const double arw_rad_per_sqrt_s[3], size_t curve_points)
+{
+    if (!r || !arw_rad_per_sqrt_s)
+        return ARW_ERR_INVALID_ARGUMENT;
+    r->errmsg[0] = '\0';
+    clear_results(r);
+    if (r->n_missions == 0)
+        return fail(r, ARW_ERR_STATE, "add at least one mission before run");
+    if (curve_points == 0)
+        curve_points = ARW_REPORT_DEFAULT_CURVE_POINTS;
+    if (curve_points < 2 || curve_points > 1000000)
+        return fail(r, ARW_ERR_OUT_OF_RANGE, "curve points %zu (allowed: 2 to 1000000)", curve_points);
+    for (int i = 0; i < 3; i++) {
+        if (!isfinite(arw_rad_per_sqrt_s[i]))
+            return fail(r, ARW_ERR_NOT_FINITE, "ARW of gyro %c is not finite", "xyz"[i]);
+        if (!(arw_rad_per_sqrt_s[i] > 0.0))
+            return fail(r, ARW_ERR_OUT_OF_RANGE, "ARW of gyro %c must be > 0", "xyz"[i]);
+    }
+    size_t n = 0;
+    for (size_t m = 0; m < r->n_missions; m++)
+        n += arw_requirements_count(r->missions[m].reqs);
+    r->reqs = calloc(n ? n : 1, sizeof *r->reqs);
+    r->curves = calloc(n ? n : 1, sizeof *r->curves);
+    if (!r->reqs || !r->curves) {
+        clear_results(r);
+        return fail(r, ARW_ERR_NO_MEMORY, "out of memory");
+    }
+    r->n_reqs = n;
+    arw_status st = ARW_OK;
+    size_t k = 0;
+    for (size_t m = 0; st == ARW_OK && m < r->n_missions; m++) {
+        const rep_mission *ms = &r->missions[m];
+        for (size_t i = 0; st == ARW_OK && i < arw_requirements_count(ms->reqs); i++, k++) {
+            r->reqs[k].mission = m;
+            r->reqs[k].requirement = i;
+            st = run_requirement(r, ms, arw_requirements_get(ms->reqs, i), arw_rad_per_sqrt_s,
+                                 &r->reqs[k]);
+        }
+    }
+    for (size_t m = 0; st == ARW_OK && m < r->n_missions; m++)
+        st = run_curves(r, &r->missions[m], m, arw_rad_per_sqrt_s, curve_points);
+    if (st != ARW_OK)
+        clear_results(r);
+    return st;
+}
+
+size_t arw_report_requirement_count(const arw_report *r)
+{
+    return r ? r->n_reqs : 0;
+}
+
+arw_status arw_report_requirement(const arw_report *r, size_t k, arw_report_row *out)
+{
+    if (!r || !out || k >= r->n_reqs)
+        return ARW_ERR_INVALID_ARGUMENT;
+    *out = r->reqs[k];
+    return ARW_OK;
+}
+
+const double *arw_report_requirement_curve(const arw_report *r, size_t k)
+{
+    return (r && k < r->n_reqs) ? r->curves[k] : NULL;
+}
+
+size_t arw_report_mission_count(const arw_report *r)
+{
+    return r ? r->n_missions : 0;
+}
+
+size_t arw_report_curve_length(const arw_report *r, size_t mission)
+{
+    return (r && mission < r->n_missions) ? r->missions[mission].n_points : 0;
+}
+
+arw_status arw_report_curve_point(const arw_report *r, size_t mission, size_t k,
+                                  arw_report_point *out)
+{
+    if (!r || !out || mission >= r->n_missions || k >= r->missions[mission].n_points)
+        return ARW_ERR_INVALID_ARGUMENT;
+    *out = r->missions[mission].points[k];
+    return ARW_OK;
+}
+
+const char *arw_report_errmsg(const arw_report *r)
+{
+    return r ? r->errmsg : "";
+}
