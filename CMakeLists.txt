@@ -227,4 +227,5 @@ install(FILES ${CMAKE_BINARY_DIR}/arwallocConfig.cmake ${CMAKE_BINARY_DIR}/arwal
 # ---- reports: SHA-256 and report content (library), writers and tests ----
 if(ARW_BUILD_TESTS)
   arw_add_test(test_sha256)
+  arw_add_test(test_report)
 endif()
