@@ -98,7 +98,7 @@ target_include_directories(arwalloc_static PUBLIC
   ${CMAKE_CURRENT_SOURCE_DIR}/include ${CMAKE_CURRENT_SOURCE_DIR}/src)
 
 # JSON layer: the only code that includes cJSON.
-add_library(arwalloc_json STATIC src/json/json_out.c)
+add_library(arwalloc_json STATIC src/json/json_out.c src/json/report_json.c)
 target_compile_options(arwalloc_json PRIVATE ${ARW_WARNINGS})
 target_link_libraries(arwalloc_json PUBLIC arwalloc_static PkgConfig::CJSON)
 
@@ -124,11 +124,12 @@ add_executable(arwalloc_cli
   src/cli/args.c
   src/cli/predict_cmd.c
   src/cli/allocate_cmd.c
+  src/cli/report_cmd.c
 )
 target_include_directories(arwalloc_cli PRIVATE ${CMAKE_BINARY_DIR}/generated)
 set_target_properties(arwalloc_cli PROPERTIES OUTPUT_NAME arwalloc)
 target_compile_options(arwalloc_cli PRIVATE ${ARW_WARNINGS})
-target_link_libraries(arwalloc_cli PRIVATE arwalloc_json arwalloc_static)
+target_link_libraries(arwalloc_cli PRIVATE arwalloc_report arwalloc_json arwalloc_static)
 
 # ---- example: public API only, against the shared library ----
 add_executable(example_predict examples/predict_example.c)
@@ -238,3 +239,7 @@ if(ARW_BUILD_TESTS)
   arw_add_test(test_sha256)
   arw_add_test(test_report)
 endif()
+# report writers (HTML, Markdown, CSV), linked by the CLI
+add_library(arwalloc_report STATIC src/report/report_write.c)
+target_compile_options(arwalloc_report PRIVATE ${ARW_WARNINGS})
+target_link_libraries(arwalloc_report PUBLIC arwalloc_json arwalloc_plot arwalloc_static)

@@ -17,13 +17,14 @@
 
 #include "cli/args.h"
 #include "cli/cli.h"
+#include "cli/report_out.h"
 #include "default_mission.h"
 #include "json/json_out.h"
 
 #define PREFIX CLI_PROGRAM " allocate"
 #define MAX_PROFILES 64
 
-enum { OPT_REQUIREMENTS, OPT_COST, OPT_FORMAT, OPT_OUTPUT, OPT_FORCE, OPT_HELP, OPT_COUNT };
+enum { OPT_REQUIREMENTS, OPT_COST, OPT_FORMAT, OPT_OUTPUT, OPT_FORCE, OPT_HELP, OPT_REPORT, OPT_COUNT };
 
 static const cli_option_spec specs[OPT_COUNT] = {
     [OPT_REQUIREMENTS] = {"--requirements", NULL, true, "a requirements JSON file"},
@@ -32,6 +33,7 @@ static const cli_option_spec specs[OPT_COUNT] = {
     [OPT_OUTPUT] = {"-o", "--output", true, "a file name"},
     [OPT_FORCE] = {"--force", NULL, false, NULL},
     [OPT_HELP] = {"--help", "-h", false, NULL},
+    [OPT_REPORT] = {"--report", NULL, true, "a directory to create"},
 };
 
 typedef struct {
@@ -39,6 +41,7 @@ typedef struct {
     const char *profiles[MAX_PROFILES];
     size_t n_profiles;
     const char *requirements_path, *cost_path, *output_path;
+    const char *report_dir; /* --report DIR */
     /* loaded */
     arw_mission *missions[MAX_PROFILES];
     arw_requirement_set *reqs[MAX_PROFILES];
@@ -62,7 +65,11 @@ static void print_usage(FILE *f)
           "  --cost FILE           the cost model (instead of the first profile's)\n"
           "  --format F            table (default) or json\n"
           "  -o, --output FILE     write to FILE (atomically) instead of stdout\n"
-          "  --force               allow -o to replace an existing FILE\n"
+          "  --force               allow -o to replace an existing FILE (and --report an\n"
+          "                        existing report directory)\n"
+          "  --report DIR          also write a requirement report into DIR: report.html,\n"
+          "                        report.md, result.json (rebuild with 'arwalloc report'),\n"
+          "                        sigma.csv\n"
           "  -h, --help            show this help\n"
           "\n"
           "Exit status: 0 success, 1 runtime failure, 2 bad command line or input,\n"
@@ -155,6 +162,7 @@ static cli_exit parse_options(int argc, char **argv, alloc_options *o, cli_error
         case OPT_REQUIREMENTS: o->requirements_path = value; break;
         case OPT_COST: o->cost_path = value; break;
         case OPT_OUTPUT: o->output_path = value; break;
+        case OPT_REPORT: o->report_dir = value; break;
         case OPT_FORCE: o->force = true; break;
         case OPT_FORMAT:
             if (strcmp(value, "json") == 0)
@@ -313,13 +321,13 @@ static cli_exit write_result(FILE *f, const alloc_options *o, const arw_allocato
         for (int i = 0; i < 3; i++)
             alt_grade[q][i] = arw_cost_axis(o->cost, i)->grades[gi[i]].name;
     }
+    arw_json_allocation al = {feasible, "closed",
+                              {k[0] / ARW_DEG_PER_SQRT_H_TO_RAD_PER_SQRT_S,
+                               k[1] / ARW_DEG_PER_SQRT_H_TO_RAD_PER_SQRT_S,
+                               k[2] / ARW_DEG_PER_SQRT_H_TO_RAD_PER_SQRT_S},
+                              arw_allocator_cost(a), n, rows,
+                              {grade[0], grade[1], grade[2]}, n_alt, alt_grade, alt_cost};
     if (o->json) {
-        arw_json_allocation al = {feasible, "closed",
-                                  {k[0] / ARW_DEG_PER_SQRT_H_TO_RAD_PER_SQRT_S,
-                                   k[1] / ARW_DEG_PER_SQRT_H_TO_RAD_PER_SQRT_S,
-                                   k[2] / ARW_DEG_PER_SQRT_H_TO_RAD_PER_SQRT_S},
-                                  arw_allocator_cost(a), n, rows,
-                                  {grade[0], grade[1], grade[2]}, n_alt, alt_grade, alt_cost};
         char *text = NULL;
         arw_status st = arw_json_allocation_render(&al, &text);
         if (st != ARW_OK) {
@@ -360,6 +368,10 @@ static cli_exit write_result(FILE *f, const alloc_options *o, const arw_allocato
                     r->binding ? "yes" : "no", r->worst_time_h, r->cost_per_percent);
         }
     }
+    if (status == CLI_EXIT_OK && o->report_dir)
+        status = cli_report_from_files(&al, o->profiles, o->n_profiles, arw_default_mission,
+                                       sizeof arw_default_mission, o->requirements_path,
+                                       o->cost_path, o->report_dir, o->force, err);
     if (status == CLI_EXIT_OK && !feasible) {
         size_t bad = 0;
         for (size_t i = 0; i < n; i++)
@@ -386,6 +398,8 @@ cli_exit cli_allocate(int argc, char **argv)
     }
     if (status == CLI_EXIT_OK)
         status = load_inputs(&opt, &err);
+    if (status == CLI_EXIT_OK && opt.report_dir)
+        status = cli_report_check_dir(opt.report_dir, opt.force, "--report", &err);
     if (status == CLI_EXIT_OK)
         status = cli_output_open(&out, opt.output_path, opt.force, &err);
     if (status == CLI_EXIT_OK) {

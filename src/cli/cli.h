@@ -25,5 +25,7 @@ typedef enum cli_exit {
 cli_exit cli_predict(int argc, char **argv);
 /* 'arwalloc allocate ...', the same way. */
 cli_exit cli_allocate(int argc, char **argv);
+/* 'arwalloc report RESULT.json -o DIR': a report rebuilt from a result.json. */
+cli_exit cli_report(int argc, char **argv);
 
 #endif

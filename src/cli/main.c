@@ -20,6 +20,7 @@ static void print_usage(FILE *f)
           "Commands:\n"
           "  allocate    the least-cost gyro ARW that meets the requirements\n"
           "  predict     predict position, velocity, heading and tilt errors\n"
+          "  report      rebuild a requirement report from its result.json\n"
           "\n"
           "Options:\n"
           "  -h, --help  show this help\n"
@@ -52,6 +53,9 @@ static cli_exit dispatch(int argc, char **argv)
     }
     if (strcmp(cmd, "allocate") == 0) {
         return cli_allocate(argc - 1, argv + 1);
+    }
+    if (strcmp(cmd, "report") == 0) {
+        return cli_report(argc - 1, argv + 1);
     }
     fprintf(stderr, "%s: unknown %s '%s' (see '%s --help')\n", CLI_PROGRAM,
             cmd[0] == '-' ? "option" : "command", cli_quote(q, cmd, strlen(cmd)), CLI_PROGRAM);

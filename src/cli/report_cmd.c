@@ -1,0 +1,681 @@
+/*
+ * cli/report_cmd.c - 'arwalloc report RESULT.json -o DIR': a requirement
+ * report rebuilt from a result.json alone; and the report directory writer
+ * that 'arwalloc allocate --report DIR' uses too (cli/report_out.h).
+ */
+#define _GNU_SOURCE /* renameat2 */
+#include <dirent.h>
+#include <errno.h>
+#include <fcntl.h>
+#include <limits.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <arwalloc/arwalloc.h>
+
+#include "cli/args.h"
+#include "cli/cli.h"
+#include "cli/report_out.h"
+#include "json/report_json.h"
+#include "report/report_write.h"
+
+#define PREFIX CLI_PROGRAM " report"
+#define MAX_BYTES (64u * 1024u * 1024u)
+
+static const char *const report_files[4] = {"result.json", "sigma.csv", "report.md", "report.html"};
+
+/* ---- reading files ---- */
+
+/* The whole file, NUL-terminated, or NULL with err set ("OPT: 'PATH': ..."). */
+static char *slurp(const char *path, size_t max, size_t *len, const char *what, cli_error *err)
+{
+    char q[CLI_QUOTE_SIZE];
+    FILE *f = fopen(path, "rb");
+    if (!f) {
+        cli_error_set(err, "%s'%s': cannot open: %s", what, cli_quote(q, path, strlen(path)), strerror(errno));
+        return NULL;
+    }
+    size_t cap = 4096, n = 0;
+    char *buf = malloc(cap);
+    while (buf) {
+        if (n + 1 >= cap) {
+            if (cap > max) {
+                cli_error_set(err, "%s'%s': larger than %zu MiB", what, cli_quote(q, path, strlen(path)),
+                              max >> 20);
+                free(buf);
+                buf = NULL;
+                fclose(f);
+                return NULL;
+            }
+            char *g = realloc(buf, cap * 2);
+            if (!g) {
+                free(buf);
+                buf = NULL;
+                break;
+            }
+            buf = g;
+            cap *= 2;
+        }
+        size_t got = fread(buf + n, 1, cap - n - 1, f);
+        n += got;
+        if (got == 0)
+            break;
+    }
+    if (!buf) {
+        cli_error_set(err, "out of memory reading '%s'", cli_quote(q, path, strlen(path)));
+    } else if (ferror(f)) {
+        cli_error_set(err, "%s'%s': cannot read: %s", what, cli_quote(q, path, strlen(path)), strerror(errno));
+        free(buf);
+        buf = NULL;
+    } else if (memchr(buf, '\0', n)) {
+        cli_error_set(err, "%s'%s': holds a NUL byte (allowed: JSON text)", what, cli_quote(q, path, strlen(path)));
+        free(buf);
+        buf = NULL;
+    }
+    fclose(f);
+    if (buf) {
+        buf[n] = '\0';
+        *len = n;
+    }
+    return buf;
+}
+
+/* ---- the report directory ---- */
+
+static bool is_report_file(const char *name)
+{
+    for (int i = 0; i < 4; i++)
+        if (strcmp(name, report_files[i]) == 0)
+            return true;
+    return false;
+}
+
+/* dir without trailing slashes, split into parent and base name (malloc'd). */
+static bool split_dir(const char *dir, char **parent, char **base)
+{
+    size_t n = strlen(dir);
+    while (n > 1 && dir[n - 1] == '/')
+        n--;
+    size_t s = n;
+    while (s > 0 && dir[s - 1] != '/')
+        s--;
+    *parent = malloc(s ? s + 1 : 2);
+    *base = malloc(n - s + 1);
+    if (!*parent || !*base) {
+        free(*parent);
+        free(*base);
+        return false;
+    }
+    if (s == 0) {
+        strcpy(*parent, ".");
+    } else {
+        memcpy(*parent, dir, s);
+        (*parent)[s] = '\0';
+    }
+    memcpy(*base, dir + s, n - s);
+    (*base)[n - s] = '\0';
+    return true;
+}
+
+cli_exit cli_report_check_dir(const char *dir, bool force, const char *opt, cli_error *err)
+{
+    char q[CLI_QUOTE_SIZE], q2[CLI_QUOTE_SIZE];
+    const char *shown = cli_quote(q, dir, strlen(dir));
+    char *parent = NULL, *base = NULL;
+    if (dir[0] == '\0' || !split_dir(dir, &parent, &base) || base[0] == '\0' ||
+        strcmp(base, ".") == 0 || strcmp(base, "..") == 0 || strcmp(base, "/") == 0) {
+        free(parent);
+        free(base);
+        cli_error_set(err, "%s: '%s' is not a directory name (allowed: a new directory)", opt, shown);
+        return CLI_EXIT_USAGE;
+    }
+    free(parent);
+    free(base);
+    struct stat st;
+    if (lstat(dir, &st) != 0)
+        return CLI_EXIT_OK;
+    if (!force) {
+        cli_error_set(err, "%s: '%s' already exists (use --force to overwrite it)", opt, shown);
+        return CLI_EXIT_USAGE;
+    }
+    if (!S_ISDIR(st.st_mode)) {
+        cli_error_set(err, "%s: '%s' is not a directory (allowed: a new directory, or with --force "
+                      "a report directory)", opt, shown);
+        return CLI_EXIT_USAGE;
+    }
+    DIR *d = opendir(dir);
+    if (!d) {
+        cli_error_set(err, "%s: cannot read '%s': %s", opt, shown, strerror(errno));
+        return CLI_EXIT_FAILURE;
+    }
+    struct dirent *e;
+    cli_exit status = CLI_EXIT_OK;
+    while ((e = readdir(d)) != NULL) {
+        if (strcmp(e->d_name, ".") == 0 || strcmp(e->d_name, "..") == 0 || is_report_file(e->d_name))
+            continue;
+        cli_error_set(err, "%s: '%s' is not a report directory: it holds '%s' (--force replaces "
+                      "only report.html, report.md, result.json and sigma.csv)",
+                      opt, shown, cli_quote(q2, e->d_name, strlen(e->d_name)));
+        status = CLI_EXIT_USAGE;
+        break;
+    }
+    closedir(d);
+    return status;
+}
+
+/* buf = a + b + c; false when it does not fit. */
+static bool join(char *buf, size_t size, const char *a, const char *b, const char *c)
+{
+    int n = snprintf(buf, size, "%s%s%s", a, b, c);
+    return n >= 0 && (size_t)n < size;
+}
+
+/* Removes the report files of dir and dir itself (best effort). */
+static void remove_report_dir(const char *dir)
+{
+    char path[PATH_MAX];
+    char name[32];
+    for (int i = 0; i < 4; i++) {
+        if (join(path, sizeof path, dir, "/", report_files[i]))
+            (void)unlink(path);
+        if (join(name, sizeof name, ".", report_files[i], ".tmp") && join(path, sizeof path, dir, "/", name))
+            (void)unlink(path);
+    }
+    (void)rmdir(dir);
+}
+
+/* dir/name = text: written as dir/.name.tmp, synced, renamed. */
+static int write_one(const char *dir, const char *name, const char *text)
+{
+    char tmp[PATH_MAX], final[PATH_MAX], dot[32];
+    if (!join(dot, sizeof dot, ".", name, ".tmp") || !join(tmp, sizeof tmp, dir, "/", dot) ||
+        !join(final, sizeof final, dir, "/", name))
+        return ENAMETOOLONG;
+    FILE *f = fopen(tmp, "wx");
+    if (!f)
+        return errno ? errno : EIO;
+    size_t n = strlen(text);
+    int e = 0;
+    if (fwrite(text, 1, n, f) != n || fflush(f) != 0 || fsync(fileno(f)) != 0)
+        e = errno ? errno : EIO;
+    if (fclose(f) != 0 && !e)
+        e = errno ? errno : EIO;
+    if (!e && rename(tmp, final) != 0)
+        e = errno;
+    if (e)
+        (void)unlink(tmp);
+    return e;
+}
+
+static cli_exit write_dir(const char *dir, bool force, const char *opt, char *const text[4],
+                          cli_error *err)
+{
+    char q[CLI_QUOTE_SIZE];
+    const char *shown = cli_quote(q, dir, strlen(dir));
+    char *parent = NULL, *base = NULL;
+    if (!split_dir(dir, &parent, &base)) {
+        cli_error_set(err, "out of memory");
+        return CLI_EXIT_FAILURE;
+    }
+    char tmp[PATH_MAX], target[PATH_MAX], pdot[PATH_MAX];
+    bool fits = join(target, sizeof target, parent, "/", base) &&
+                join(pdot, sizeof pdot, parent, "/.", base) && join(tmp, sizeof tmp, pdot, ".XXXXXX", "");
+    free(parent);
+    free(base);
+    if (!fits) {
+        cli_error_set(err, "%s: '%s' is too long a name", opt, shown);
+        return CLI_EXIT_USAGE;
+    }
+    if (!mkdtemp(tmp)) {
+        cli_error_set(err, "%s: cannot create '%s': %s", opt, shown, strerror(errno));
+        return CLI_EXIT_FAILURE;
+    }
+    for (int i = 0; i < 4; i++) {
+        int e = write_one(tmp, report_files[i], text[i]);
+        if (e) {
+            remove_report_dir(tmp);
+            cli_error_set(err, "%s: cannot write '%s/%s': %s", opt, shown, report_files[i], strerror(e));
+            return CLI_EXIT_FAILURE;
+        }
+    }
+    mode_t um = umask(0);
+    (void)umask(um);
+    (void)chmod(tmp, (mode_t)(0777 & ~um));
+    int fd = open(tmp, O_RDONLY | O_DIRECTORY);
+    if (fd >= 0) {
+        (void)fsync(fd);
+        (void)close(fd);
+    }
+    struct stat st;
+    bool exists = lstat(target, &st) == 0;
+    int r;
+    if (!exists || !force) {
+        /* fails with EEXIST rather than take the place of a directory that appeared */
+        r = renameat2(AT_FDCWD, tmp, AT_FDCWD, target, RENAME_NOREPLACE);
+        if (r != 0 && (errno == EINVAL || errno == ENOSYS)) {
+            r = lstat(target, &st) == 0 ? (errno = EEXIST, -1) : rename(tmp, target);
+        }
+        if (r != 0) {
+            int e = errno;
+            remove_report_dir(tmp);
+            if (e == EEXIST || e == ENOTEMPTY) {
+                cli_error_set(err, "%s: '%s' already exists (use --force to overwrite it)", opt, shown);
+                return CLI_EXIT_USAGE;
+            }
+            cli_error_set(err, "%s: cannot create '%s': %s", opt, shown, strerror(e));
+            return CLI_EXIT_FAILURE;
+        }
+        return CLI_EXIT_OK;
+    }
+    /* --force over a report directory: exchange the two in one step, then
+     * remove the old files (now under the temporary name) */
+    r = renameat2(AT_FDCWD, tmp, AT_FDCWD, target, RENAME_EXCHANGE);
+    if (r != 0 && (errno == EINVAL || errno == ENOSYS)) {
+        char old[PATH_MAX + 8];
+        (void)join(old, sizeof old, tmp, ".old", "");
+        r = rename(target, old);
+        if (r == 0 && (r = rename(tmp, target)) != 0) {
+            int e = errno;
+            (void)rename(old, target);
+            errno = e;
+        }
+        if (r == 0)
+            remove_report_dir(old);
+        else
+            remove_report_dir(tmp);
+    } else if (r == 0) {
+        remove_report_dir(tmp);
+    } else {
+        int e = errno;
+        remove_report_dir(tmp);
+        errno = e;
+    }
+    if (r != 0) {
+        cli_error_set(err, "%s: cannot replace '%s': %s", opt, shown, strerror(errno));
+        return CLI_EXIT_FAILURE;
+    }
+    return CLI_EXIT_OK;
+}
+
+/* ---- building the report ---- */
+
+typedef struct built {
+    arw_mission **missions;
+    arw_requirement_set **reqs; /* per mission (shared points to the same set) */
+    arw_requirement_set *shared;
+    arw__report_mission *info;
+    size_t n;
+    arw_report *content;
+    arw_json_report_row *rows;
+    char (*ids)[72];
+} built;
+
+static void built_free(built *b)
+{
+    for (size_t i = 0; i < b->n; i++) {
+        if (b->reqs && b->reqs[i] != b->shared)
+            arw_requirements_destroy(b->reqs[i]);
+        if (b->missions)
+            arw_mission_destroy(b->missions[i]);
+    }
+    arw_requirements_destroy(b->shared);
+    free(b->missions);
+    free(b->reqs);
+    free(b->info);
+    free(b->rows);
+    free(b->ids);
+    arw_report_destroy(b->content);
+}
+
+static cli_exit load(built *b, const arw_json_inputs *in, cli_error *err)
+{
+    char msg[512];
+    size_t n = in->profile_count;
+    b->missions = calloc(n, sizeof *b->missions);
+    b->reqs = calloc(n, sizeof *b->reqs);
+    b->info = calloc(n, sizeof *b->info);
+    if (!b->missions || !b->reqs || !b->info) {
+        cli_error_set(err, "out of memory");
+        return CLI_EXIT_FAILURE;
+    }
+    if (in->requirements) {
+        arw_status st = arw_requirements_parse(in->requirements->text, in->requirements->len,
+                                               in->requirements->label, 0.0, &b->shared, msg, sizeof msg);
+        if (st != ARW_OK) {
+            cli_error_set(err, "%s", msg);
+            return st == ARW_ERR_NO_MEMORY ? CLI_EXIT_FAILURE : CLI_EXIT_USAGE;
+        }
+    }
+    for (size_t i = 0; i < n; i++) {
+        const arw_json_input *p = &in->profiles[i];
+        arw_status st = arw_mission_parse(p->text, p->len, p->label, p->base_dir, &b->missions[i], msg,
+                                          sizeof msg);
+        if (st != ARW_OK) {
+            cli_error_set(err, "%s", msg);
+            return st == ARW_ERR_NO_MEMORY ? CLI_EXIT_FAILURE : CLI_EXIT_USAGE;
+        }
+        b->n = i + 1;
+        const arw_mission *m = b->missions[i];
+        double dur = arw_mission_duration_s(m);
+        if (b->shared) {
+            st = arw_requirements_check_duration(b->shared, dur, in->requirements->label, msg, sizeof msg);
+            b->reqs[i] = b->shared;
+        } else {
+            const char *rj = arw_mission_requirements_json(m);
+            if (!rj) {
+                cli_error_set(err, "%s: no requirements", p->label);
+                return CLI_EXIT_USAGE;
+            }
+            size_t len = strlen(rj) + 32;
+            char *wrapped = malloc(len);
+            if (!wrapped) {
+                cli_error_set(err, "out of memory");
+                return CLI_EXIT_FAILURE;
+            }
+            snprintf(wrapped, len, "{\"requirements\": %s}", rj);
+            st = arw_requirements_parse(wrapped, strlen(wrapped), p->label, dur, &b->reqs[i], msg, sizeof msg);
+            free(wrapped);
+        }
+        if (st != ARW_OK) {
+            cli_error_set(err, "%s", msg);
+            return st == ARW_ERR_NO_MEMORY ? CLI_EXIT_FAILURE : CLI_EXIT_USAGE;
+        }
+        const char *name = arw_mission_name(m);
+        b->info[i] = (arw__report_mission){name[0] ? name : p->label, arw_mission_description(m),
+                                           arw_mission_latitude_rad(m) / ARW_DEG_TO_RAD, dur / ARW_HOUR_S};
+    }
+    return CLI_EXIT_OK;
+}
+
+cli_exit cli_report_write(const arw_json_allocation *al, const arw_json_inputs *in, const char *source,
+                          const char *dir, bool force, const char *opt, cli_error *err)
+{
+    built b;
+    memset(&b, 0, sizeof b);
+    char *text[4] = {NULL, NULL, NULL, NULL};
+    cli_exit status = load(&b, in, err);
+    /* the allocation's rows must be the inputs' requirements, in order */
+    size_t total = 0;
+    for (size_t i = 0; status == CLI_EXIT_OK && i < b.n; i++)
+        total += arw_requirements_count(b.reqs[i]);
+    if (status == CLI_EXIT_OK && total != al->row_count) {
+        cli_error_set(err, "%s: $.requirements: %zu rows, but the embedded inputs hold %zu requirements",
+                      source, al->row_count, total);
+        status = CLI_EXIT_USAGE;
+    }
+    if (status == CLI_EXIT_OK) {
+        b.content = arw_report_create();
+        b.rows = calloc(total ? total : 1, sizeof *b.rows);
+        b.ids = calloc(total ? total : 1, sizeof *b.ids);
+        if (!b.content || !b.rows || !b.ids) {
+            cli_error_set(err, "out of memory");
+            status = CLI_EXIT_FAILURE;
+        }
+    }
+    for (size_t i = 0, k = 0; status == CLI_EXIT_OK && i < b.n; i++) {
+        arw_earth e = arw_mission_earth(b.missions[i]);
+        if (arw_report_add_mission(b.content, &e, arw_mission_latitude_rad(b.missions[i]),
+                                   arw_mission_history(b.missions[i]), b.reqs[i]) != ARW_OK) {
+            cli_error_set(err, "%s", arw_report_errmsg(b.content));
+            status = CLI_EXIT_USAGE;
+        }
+        for (size_t j = 0; status == CLI_EXIT_OK && j < arw_requirements_count(b.reqs[i]); j++, k++) {
+            const arw_requirement *q = arw_requirements_get(b.reqs[i], j);
+            if (q->id[0])
+                snprintf(b.ids[k], sizeof b.ids[k], "%s", q->id);
+            else
+                snprintf(b.ids[k], sizeof b.ids[k], "#%zu", j + 1);
+            const arw_json_alloc_row *r = &al->rows[k];
+            if (strcmp(r->id, b.ids[k]) != 0 || strcmp(r->profile, b.info[i].label) != 0) {
+                char q1[CLI_QUOTE_SIZE], q2[CLI_QUOTE_SIZE];
+                cli_error_set(err, "%s: $.requirements[%zu]: '%s' of profile '%s' is not the inputs' "
+                              "requirement '%s' of '%s'", source, k, cli_quote(q1, r->id, strlen(r->id)),
+                              cli_quote(q2, r->profile, strlen(r->profile)), b.ids[k], b.info[i].label);
+                status = CLI_EXIT_USAGE;
+            }
+        }
+    }
+    double k[3];
+    for (int i = 0; i < 3; i++)
+        k[i] = al->arw_deg_per_sqrt_h[i] * ARW_DEG_PER_SQRT_H_TO_RAD_PER_SQRT_S;
+    if (status == CLI_EXIT_OK && arw_report_run(b.content, k, 0) != ARW_OK) {
+        cli_error_set(err, "%s", arw_report_errmsg(b.content));
+        status = CLI_EXIT_FAILURE;
+    }
+    for (size_t j = 0; status == CLI_EXIT_OK && j < total; j++) {
+        arw_report_row row;
+        arw_report_requirement(b.content, j, &row);
+        const arw_requirement *q = arw_requirements_get(b.reqs[row.mission], row.requirement);
+        double u = q->limit_value / q->limit_si;
+        arw_json_report_row *w = &b.rows[j];
+        w->profile = b.info[row.mission].label;
+        w->id = b.ids[j];
+        w->unit = q->limit_unit;
+        w->predicted = row.predicted_si * u;
+        w->exact = row.exact_si * u;
+        double mx = fmax(fabs(row.predicted_si), fabs(row.exact_si));
+        w->relative_difference = mx > 0 ? fabs(row.predicted_si - row.exact_si) / mx : 0.0;
+        w->worst_time_h = row.worst_time_s / ARW_HOUR_S;
+        for (int i = 0; i < 3; i++) {
+            w->share[i] = row.share[i];
+            w->worse_predicted[i] = row.worse_si[i] * u;
+            w->worse_time_h[i] = row.worse_time_s[i] / ARW_HOUR_S;
+            w->worse_margin_percent[i] = row.worse_margin_percent[i];
+            w->worse_linear_margin_percent[i] = row.worse_linear_margin_percent[i];
+        }
+    }
+    arw_json_report rep = {ARW_REPORT_WORSE_FACTOR, total, b.rows};
+    if (status == CLI_EXIT_OK) {
+        char *json = NULL;
+        arw_status st = arw_json_result_render(al, in, &rep, &json);
+        if (st != ARW_OK) {
+            cli_error_set(err, "cannot write result.json: %s", arw_status_to_string(st));
+            status = CLI_EXIT_FAILURE;
+        } else {
+            /* a copy the writer can free() like the others, with a final newline */
+            size_t n = strlen(json);
+            text[0] = malloc(n + 2);
+            if (text[0]) {
+                memcpy(text[0], json, n);
+                text[0][n] = '\n';
+                text[0][n + 1] = '\0';
+            }
+            arw_json_free(json);
+        }
+    }
+    if (status == CLI_EXIT_OK) {
+        const arw_requirement_set *const *rs = (const arw_requirement_set *const *)b.reqs;
+        arw__report_doc doc = {al, &rep, b.content, b.n, b.info, rs, in};
+        text[1] = arw__report_csv(&doc);
+        text[2] = arw__report_markdown(&doc);
+        text[3] = arw__report_html(&doc);
+        if (!text[0] || !text[1] || !text[2] || !text[3]) {
+            cli_error_set(err, "out of memory writing the report");
+            status = CLI_EXIT_FAILURE;
+        }
+    }
+    if (status == CLI_EXIT_OK)
+        status = write_dir(dir, force, opt, text, err);
+    for (int i = 0; i < 4; i++)
+        free(text[i]);
+    built_free(&b);
+    return status;
+}
+
+cli_exit cli_report_from_files(const arw_json_allocation *al, const char *const *profiles,
+                               size_t n_profiles, const unsigned char *default_mission,
+                               size_t default_len, const char *requirements_path,
+                               const char *cost_path, const char *dir, bool force, cli_error *err)
+{
+    size_t n = n_profiles ? n_profiles : 1;
+    arw_json_input *p = calloc(n, sizeof *p);
+    char **texts = calloc(n + 2, sizeof *texts), **dirs = calloc(n, sizeof *dirs);
+    arw_json_input req = {0}, cost = {0};
+    cli_exit status = (p && texts && dirs) ? CLI_EXIT_OK : CLI_EXIT_FAILURE;
+    if (status != CLI_EXIT_OK)
+        cli_error_set(err, "out of memory");
+    if (status == CLI_EXIT_OK && n_profiles == 0) {
+        texts[0] = malloc(default_len + 1);
+        if (!texts[0]) {
+            cli_error_set(err, "out of memory");
+            status = CLI_EXIT_FAILURE;
+        } else {
+            memcpy(texts[0], default_mission, default_len);
+            texts[0][default_len] = '\0';
+            p[0] = (arw_json_input){"default mission", texts[0], default_len, NULL};
+        }
+    }
+    for (size_t i = 0; status == CLI_EXIT_OK && i < n_profiles; i++) {
+        size_t len = 0;
+        texts[i] = slurp(profiles[i], ARW_PROFILE_MAX_BYTES, &len, "", err);
+        if (!texts[i]) {
+            status = CLI_EXIT_USAGE;
+            break;
+        }
+        /* a relative samples_csv is resolved against the profile's directory, by absolute path */
+        char *sl = strrchr(profiles[i], '/');
+        char *d = sl ? strndup(profiles[i], (size_t)(sl - profiles[i]) + (sl == profiles[i])) : strdup(".");
+        dirs[i] = d ? realpath(d, NULL) : NULL;
+        free(d);
+        p[i] = (arw_json_input){profiles[i], texts[i], len, dirs[i]};
+    }
+    const char *paths[2] = {requirements_path, cost_path};
+    arw_json_input *slots[2] = {&req, &cost};
+    static const char *const opts[2] = {"--requirements: ", "--cost: "};
+    for (int j = 0; status == CLI_EXIT_OK && j < 2; j++) {
+        if (!paths[j])
+            continue;
+        size_t len = 0;
+        texts[n + (size_t)j] = slurp(paths[j], ARW_PROFILE_MAX_BYTES, &len, opts[j], err);
+        if (!texts[n + (size_t)j]) {
+            status = CLI_EXIT_USAGE;
+            break;
+        }
+        *slots[j] = (arw_json_input){paths[j], texts[n + (size_t)j], len, NULL};
+    }
+    if (status == CLI_EXIT_OK) {
+        arw_json_inputs in = {n, p, requirements_path ? &req : NULL, cost_path ? &cost : NULL};
+        status = cli_report_write(al, &in, "result.json", dir, force, "--report", err);
+    }
+    for (size_t i = 0; texts && i < n + 2; i++)
+        free(texts[i]);
+    for (size_t i = 0; dirs && i < n; i++)
+        free(dirs[i]);
+    free(texts);
+    free(dirs);
+    free(p);
+    return status;
+}
+
+/* ---- the subcommand ---- */
+
+enum { OPT_OUTPUT, OPT_FORCE, OPT_HELP, OPT_COUNT };
+
+static const cli_option_spec specs[OPT_COUNT] = {
+    [OPT_OUTPUT] = {"-o", "--output", true, "a directory to create"},
+    [OPT_FORCE] = {"--force", NULL, false, NULL},
+    [OPT_HELP] = {"--help", "-h", false, NULL},
+};
+
+static void print_usage(FILE *f)
+{
+    fputs("Usage: arwalloc report RESULT.json -o DIR [--force]\n"
+          "\n"
+          "Rebuild a requirement report from the result.json of an earlier\n"
+          "'arwalloc allocate --report DIR' (it embeds its inputs, whose SHA-256 is checked):\n"
+          "DIR/report.html (plots, prints on A4), report.md, result.json, sigma.csv.\n"
+          "\n"
+          "Options (each also as --option=value):\n"
+          "  -o, --output DIR   the report directory to create\n"
+          "  --force            allow replacing an existing report directory\n"
+          "  -h, --help         show this help\n"
+          "\n"
+          "Exit status: 0 success, 1 runtime failure, 2 bad command line or input.\n",
+          f);
+}
+
+cli_exit cli_report(int argc, char **argv)
+{
+    cli_error err = {{0}};
+    cli_args it;
+    const char *input = NULL, *dir = NULL;
+    bool force = false, help = false, given[OPT_COUNT] = {false};
+    cli_exit status = CLI_EXIT_OK;
+    char q[CLI_QUOTE_SIZE];
+    cli_args_init(&it, argc, argv, PREFIX " --help");
+    for (;;) {
+        const char *value = NULL;
+        int opt = cli_args_next(&it, specs, OPT_COUNT, &value, &err);
+        if (opt == CLI_ARGS_DONE)
+            break;
+        if (opt == CLI_ARGS_ERROR) {
+            status = CLI_EXIT_USAGE;
+            break;
+        }
+        if (opt == CLI_ARGS_POSITIONAL) {
+            if (input) {
+                cli_error_set(&err, "'%s': more than one result file (allowed: one RESULT.json)",
+                              cli_quote(q, value, strlen(value)));
+                status = CLI_EXIT_USAGE;
+                break;
+            }
+            input = value;
+            continue;
+        }
+        if (opt == OPT_HELP) {
+            help = true;
+            break;
+        }
+        if (given[opt]) {
+            cli_error_set(&err, "%s: given more than once", specs[opt].name);
+            status = CLI_EXIT_USAGE;
+            break;
+        }
+        given[opt] = true;
+        if (opt == OPT_OUTPUT)
+            dir = value;
+        else
+            force = true;
+    }
+    if (status == CLI_EXIT_OK && help) {
+        print_usage(stdout);
+        return CLI_EXIT_OK;
+    }
+    if (status == CLI_EXIT_OK && !input) {
+        cli_error_set(&err, "no RESULT.json given (allowed: the result.json of 'arwalloc allocate --report DIR')");
+        status = CLI_EXIT_USAGE;
+    }
+    if (status == CLI_EXIT_OK && !dir) {
+        cli_error_set(&err, "-o: missing (allowed: a directory to create)");
+        status = CLI_EXIT_USAGE;
+    }
+    if (status == CLI_EXIT_OK)
+        status = cli_report_check_dir(dir, force, "-o", &err);
+    char *text = NULL;
+    size_t len = 0;
+    arw_json_result *res = NULL;
+    if (status == CLI_EXIT_OK) {
+        text = slurp(input, MAX_BYTES, &len, "", &err);
+        if (!text)
+            status = CLI_EXIT_USAGE;
+    }
+    if (status == CLI_EXIT_OK) {
+        char msg[512];
+        arw_status st = arw_json_result_parse(text, len, input, &res, msg, sizeof msg);
+        if (st != ARW_OK) {
+            cli_error_set(&err, "%s", msg);
+            status = st == ARW_ERR_NO_MEMORY ? CLI_EXIT_FAILURE : CLI_EXIT_USAGE;
+        }
+    }
+    if (status == CLI_EXIT_OK)
+        status = cli_report_write(&res->alloc, &res->inputs, input, dir, force, "-o", &err);
+    if (status != CLI_EXIT_OK)
+        fprintf(stderr, PREFIX ": %s\n", err.msg);
+    arw_json_result_free(res);
+    free(text);
+    return status;
+}
