@@ -238,6 +238,12 @@ install(FILES ${CMAKE_BINARY_DIR}/arwallocConfig.cmake ${CMAKE_BINARY_DIR}/arwal
 if(ARW_BUILD_TESTS)
   arw_add_test(test_sha256)
   arw_add_test(test_report)
+  add_test(NAME test_report_cli COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/tests/test_report_cli.sh
+           $<TARGET_FILE:arwalloc_cli> ${CMAKE_CURRENT_SOURCE_DIR})
+  # skipped (77) only where chromium is not installed; CI installs it
+  add_test(NAME test_report_render COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/tests/test_report_render.sh
+           $<TARGET_FILE:arwalloc_cli> ${CMAKE_CURRENT_SOURCE_DIR})
+  set_tests_properties(test_report_render PROPERTIES SKIP_RETURN_CODE 77)
 endif()
 # report writers (HTML, Markdown, CSV), linked by the CLI
 add_library(arwalloc_report STATIC src/report/report_write.c)

@@ -327,7 +327,14 @@ static cli_exit write_result(FILE *f, const alloc_options *o, const arw_allocato
                                k[2] / ARW_DEG_PER_SQRT_H_TO_RAD_PER_SQRT_S},
                               arw_allocator_cost(a), n, rows,
                               {grade[0], grade[1], grade[2]}, n_alt, alt_grade, alt_cost};
-    if (o->json) {
+    /* the report first: if it fails, nothing is written */
+    if (o->report_dir)
+        status = cli_report_from_files(&al, o->profiles, o->n_profiles, arw_default_mission,
+                                       sizeof arw_default_mission, o->requirements_path,
+                                       o->cost_path, o->report_dir, o->force, err);
+    if (status != CLI_EXIT_OK) {
+        /* nothing more */
+    } else if (o->json) {
         char *text = NULL;
         arw_status st = arw_json_allocation_render(&al, &text);
         if (st != ARW_OK) {
@@ -368,10 +375,6 @@ static cli_exit write_result(FILE *f, const alloc_options *o, const arw_allocato
                     r->binding ? "yes" : "no", r->worst_time_h, r->cost_per_percent);
         }
     }
-    if (status == CLI_EXIT_OK && o->report_dir)
-        status = cli_report_from_files(&al, o->profiles, o->n_profiles, arw_default_mission,
-                                       sizeof arw_default_mission, o->requirements_path,
-                                       o->cost_path, o->report_dir, o->force, err);
     if (status == CLI_EXIT_OK && !feasible) {
         size_t bad = 0;
         for (size_t i = 0; i < n; i++)

@@ -356,8 +356,8 @@ char *arw__report_html(const arw__report_doc *d)
         sb_str(&b, "<tr><td>");
         sb_esc(&b, d->missions[m].label);
         sb_str(&b, "</td>");
-        sb_data(&b, "td", "latitude_deg", -1, -1, d->missions[m].latitude_deg, 10, NULL);
-        sb_data(&b, "td", "duration_h", -1, -1, d->missions[m].duration_h, 10, NULL);
+        sb_data(&b, "td", "inputs.profiles.latitude_deg", (long)m, -1, d->missions[m].latitude_deg, 10, NULL);
+        sb_data(&b, "td", "inputs.profiles.duration_h", (long)m, -1, d->missions[m].duration_h, 10, NULL);
         sb_str(&b, "<td>");
         sb_esc(&b, d->missions[m].description);
         sb_str(&b, "</td></tr>\n");
@@ -381,7 +381,7 @@ char *arw__report_html(const arw__report_doc *d)
         sb_str(&b, "</td><td>");
         sb_esc(&b, r->statistic);
         sb_str(&b, "</td>");
-        sb_data(&b, "td", "limit", (long)k, -1, r->limit, 10, NULL);
+        sb_data(&b, "td", "requirements.limit", (long)k, -1, r->limit, 10, NULL);
         sb_str(&b, "<td>");
         sb_esc(&b, r->unit);
         sb_str(&b, "</td><td>");
@@ -426,15 +426,15 @@ char *arw__report_html(const arw__report_doc *d)
         sb_str(&b, "</td><td>");
         sb_esc(&b, r->id);
         sb_str(&b, "</td>");
-        sb_data(&b, "td", "predicted", (long)k, -1, r->predicted, 6, NULL);
-        sb_data(&b, "td", "limit", (long)k, -1, r->limit, 10, NULL);
+        sb_data(&b, "td", "requirements.predicted", (long)k, -1, r->predicted, 6, NULL);
+        sb_data(&b, "td", "requirements.limit", (long)k, -1, r->limit, 10, NULL);
         sb_str(&b, "<td>");
         sb_esc(&b, r->unit);
         sb_str(&b, "</td>");
-        sb_data(&b, "td", "margin_percent", (long)k, -1, r->margin_percent, 4, NULL);
-        sb_fmt(&b, "<td data-field=\"binding\" data-req=\"%zu\" data-value=\"%s\">%s</td>", k,
+        sb_data(&b, "td", "requirements.margin_percent", (long)k, -1, r->margin_percent, 4, NULL);
+        sb_fmt(&b, "<td data-field=\"requirements.binding\" data-req=\"%zu\" data-value=\"%s\">%s</td>", k,
                r->binding ? "true" : "false", r->binding ? "yes" : "no");
-        sb_data(&b, "td", "worst_time_h", (long)k, -1, r->worst_time_h, 6, NULL);
+        sb_data(&b, "td", "requirements.worst_time_h", (long)k, -1, r->worst_time_h, 6, NULL);
         sb_str(&b, "</tr>\n");
     }
     sb_str(&b, "</table>\n<p>Binding: ");
@@ -455,8 +455,8 @@ char *arw__report_html(const arw__report_doc *d)
             sb_str(&b, "<tr><td>");
             sb_esc(&b, al->rows[k].id);
             sb_str(&b, "</td>");
-            sb_data(&b, "td", "best_achievable", (long)k, -1, al->rows[k].best, 6, NULL);
-            sb_data(&b, "td", "limit", (long)k, -1, al->rows[k].limit, 10, NULL);
+            sb_data(&b, "td", "requirements.best_achievable", (long)k, -1, al->rows[k].best, 6, NULL);
+            sb_data(&b, "td", "requirements.limit", (long)k, -1, al->rows[k].limit, 10, NULL);
             sb_str(&b, "<td>");
             sb_esc(&b, al->rows[k].unit);
             sb_str(&b, "</td></tr>\n");
@@ -485,10 +485,10 @@ char *arw__report_html(const arw__report_doc *d)
         sb_str(&b, "</td><td>");
         sb_esc(&b, w->id);
         sb_str(&b, "</td>");
-        sb_data(&b, "td", "worst_time_h", (long)k, -1, w->worst_time_h, 6, NULL);
+        sb_data(&b, "td", "report.requirements.worst_time_h", (long)k, -1, w->worst_time_h, 6, NULL);
         for (int i = 0; i < 3; i++) {
             char full[40], shown[40];
-            sb_fmt(&b, "<td class=\"n\" data-field=\"share\" data-req=\"%zu\" data-axis=\"%s\" "
+            sb_fmt(&b, "<td class=\"n\" data-field=\"report.requirements.share\" data-req=\"%zu\" data-axis=\"%s\" "
                        "data-value=\"%s\">%s</td>",
                    k, axes[i], num(full, w->share[i], 17), num(shown, 100.0 * w->share[i], 4));
         }
@@ -509,13 +509,13 @@ char *arw__report_html(const arw__report_doc *d)
         sb_str(&b, "</td><td>");
         sb_esc(&b, w->id);
         sb_str(&b, "</td>");
-        sb_data(&b, "td", "margin_percent", (long)k, -1, al->rows[k].margin_percent, 4, NULL);
+        sb_data(&b, "td", "requirements.margin_percent", (long)k, -1, al->rows[k].margin_percent, 4, NULL);
         for (int i = 0; i < 3; i++)
-            sb_data(&b, "td", "worse_margin_percent", (long)k, i, w->worse_margin_percent[i], 4, NULL);
+            sb_data(&b, "td", "report.requirements.worse_margin_percent", (long)k, i, w->worse_margin_percent[i], 4, NULL);
         sb_str(&b, "<td>");
         for (int i = 0; i < 3; i++) {
             sb_str(&b, i ? " / " : "");
-            sb_data(&b, "span", "worse_linear_margin_percent", (long)k, i,
+            sb_data(&b, "span", "report.requirements.worse_linear_margin_percent", (long)k, i,
                     w->worse_linear_margin_percent[i], 4, NULL);
         }
         sb_str(&b, "</td></tr>\n");
@@ -536,13 +536,13 @@ char *arw__report_html(const arw__report_doc *d)
         sb_str(&b, "</td><td>");
         sb_esc(&b, w->id);
         sb_fmt(&b, "</td><td>%s</td>", al->rows[k].binding ? "yes" : "no");
-        sb_data(&b, "td", "worst_time_h", (long)k, -1, w->worst_time_h, 6, NULL);
-        sb_data(&b, "td", "predicted", (long)k, -1, w->predicted, 12, NULL);
-        sb_data(&b, "td", "exact", (long)k, -1, w->exact, 12, NULL);
+        sb_data(&b, "td", "report.requirements.worst_time_h", (long)k, -1, w->worst_time_h, 6, NULL);
+        sb_data(&b, "td", "report.requirements.predicted", (long)k, -1, w->predicted, 12, NULL);
+        sb_data(&b, "td", "report.requirements.exact", (long)k, -1, w->exact, 12, NULL);
         sb_str(&b, "<td>");
         sb_esc(&b, w->unit);
         sb_str(&b, "</td>");
-        sb_data(&b, "td", "relative_difference", (long)k, -1, w->relative_difference, 3, NULL);
+        sb_data(&b, "td", "report.requirements.relative_difference", (long)k, -1, w->relative_difference, 3, NULL);
         sb_str(&b, "</tr>\n");
     }
     sb_str(&b, "</table>\n");
@@ -564,8 +564,8 @@ char *arw__report_html(const arw__report_doc *d)
         sb_fmt(&b, "<tr><td>%s</td><td>", i < in->profile_count ? "profile"
                                           : i == in->profile_count ? "requirements" : "cost");
         sb_esc(&b, x->label);
-        sb_fmt(&b, "</td><td class=\"n\">%zu</td><td><code data-field=\"sha256\">%s</code></td></tr>\n",
-               x->len, hex);
+        sb_fmt(&b, "</td><td class=\"n\">%zu</td><td><code data-field=\"inputs.sha256\" data-req=\"%zu\">"
+               "%s</code></td></tr>\n", x->len, i, hex);
     }
     sb_str(&b, "</table>\n");
     if (!in->requirements)
@@ -737,7 +737,7 @@ char *arw__report_csv(const arw__report_doc *d)
     };
     sb b = {0};
     char v[40];
-    sb_str(&b, "profile,time_h,heading_deg,pitch_deg,roll_deg");
+    sb_str(&b, "profile,time_h,attitude_heading_deg,attitude_pitch_deg,attitude_roll_deg");
     for (size_t c = 0; c < sizeof cols / sizeof cols[0]; c++)
         sb_fmt(&b, ",%s", cols[c].key);
     sb_str(&b, "\n");

@@ -13,10 +13,14 @@
  * process locale.
  *
  * In report.html every reported number is in an element with data-field
- * (its result.json key), data-req (the requirement's index in
- * result.json's "requirements", where it has one), data-axis (x, y, z) and
- * data-value (the number with 17 significant digits), so that tests can
- * compare the page with result.json.
+ * (its place in result.json: "requirements.predicted",
+ * "report.requirements.share", "arw_deg_per_sqrt_h", ...; for the missions
+ * "inputs.profiles.latitude_deg", a key of the embedded profile), data-req
+ * (the index in that array: a requirement, a profile, or for
+ * "inputs.sha256" the input in the order profiles, requirements, cost),
+ * data-axis (x, y, z) and data-value (the number with 17 significant
+ * digits, which reads back exactly), so that tests can compare the page
+ * with result.json.
  */
 #ifndef ARW_REPORT_REPORT_WRITE_H
 #define ARW_REPORT_REPORT_WRITE_H

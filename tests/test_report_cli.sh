@@ -1,0 +1,241 @@
+#!/bin/sh
+# tests/test_report_cli.sh - requirement reports: 'arwalloc allocate --report
+# DIR' and 'arwalloc report RESULT.json -o DIR'.
+#
+# Usage: sh tests/test_report_cli.sh /path/to/arwalloc /path/to/source
+#
+# Well-formed XHTML and SVG (xmllint), the page's numbers equal
+# result.json's, result.json's and sigma.csv's numbers against separate
+# 'arwalloc predict' runs and hashlib (tests/report/*.py), a rebuilt report
+# byte for byte the same, infeasible reports, --force and no-overwrite,
+# failures that leave no report and no temporary directory, and the exact
+# one-line errors of 'arwalloc report' on bad files.
+# Needs python3 and xmllint (Debian: libxml2-utils).
+
+set -u
+
+if [ $# -ne 2 ]; then
+    echo "usage: sh tests/test_report_cli.sh /path/to/arwalloc /path/to/source" >&2
+    exit 2
+fi
+BIN=$1
+SRC=$2
+case $BIN in /*) ;; *) BIN=$(pwd)/$BIN ;; esac
+case $SRC in /*) ;; *) SRC=$(pwd)/$SRC ;; esac
+command -v python3 >/dev/null 2>&1 || { echo "test_report_cli.sh: python3 not found" >&2; exit 2; }
+command -v xmllint >/dev/null 2>&1 || {
+    echo "test_report_cli.sh: xmllint not found (apt-get install libxml2-utils)" >&2; exit 2; }
+CHECK="$SRC/tests/report/check_report.py"
+PREDICT="$SRC/tests/report/check_predict.py"
+P="$SRC/mission_profiles"
+
+T=$(mktemp -d "${TMPDIR:-/tmp}/arwalloc_report.XXXXXX") || exit 2
+trap 'chmod -R u+w "$T" 2>/dev/null; rm -rf "$T"' EXIT
+trap 'exit 2' HUP INT TERM
+W=$T/w
+mkdir "$W"
+
+passed=0
+failed=0
+pass() { passed=$((passed + 1)); }
+fail() {
+    failed=$((failed + 1))
+    printf 'FAIL: %s\n' "$1"
+    shift
+    for line in "$@"; do printf '      %s\n' "$line"; done
+}
+
+# run ARGS...: arwalloc in $W; stdout $T/out, stderr $T/err, status $status
+run() {
+    (cd "$W" && exec "$BIN" "$@") >"$T/out" 2>"$T/err"
+    status=$?
+}
+
+# expect NAME STATUS: the last run's exit status
+expect() {
+    if [ "$status" -eq "$2" ]; then pass; else fail "$1: exit status $status, expected $2" "$(cat "$T/err")"; fi
+}
+
+# expect_err NAME STATUS MESSAGE: status, exactly MESSAGE on stderr, empty stdout
+expect_err() {
+    printf '%s\n' "$3" >"$T/want"
+    if [ "$status" -ne "$2" ]; then
+        fail "$1: exit status $status, expected $2" "stderr: $(cat "$T/err")"
+    elif ! cmp -s "$T/err" "$T/want"; then
+        fail "$1: wrong stderr" "got:      $(cat "$T/err")" "expected: $3"
+    elif [ -s "$T/out" ]; then
+        fail "$1: stdout is not empty" "$(head -c 200 "$T/out")"
+    else
+        pass
+    fi
+}
+
+# no_temp NAME: no temporary report directory left in $W
+no_temp() {
+    left=$(cd "$W" && ls -A | grep '^\.' || true)
+    if [ -n "$left" ]; then fail "$1: temporary files left" "$left"; else pass; fi
+}
+
+# well_formed NAME DIR: xmllint on the page and on each of its SVGs, then
+# the page-against-result.json and hashlib checks (check_report.py)
+well_formed() {
+    name=$1
+    dir=$2
+    shift 2
+    for f in report.html report.md result.json sigma.csv; do
+        [ -s "$dir/$f" ] || { fail "$name: $f missing or empty"; return; }
+    done
+    if xmllint --noout "$dir/report.html" 2>"$T/xerr"; then pass; else
+        fail "$name: report.html is not well-formed" "$(head -3 "$T/xerr")"; fi
+    rm -rf "$T/svg" && mkdir "$T/svg"
+    if CHECK_SVG_DIR="$T/svg" python3 "$CHECK" "$dir" "$@" >"$T/pyout" 2>&1; then pass; else
+        fail "$name: check_report.py" "$(tail -3 "$T/pyout")"; fi
+    nsvg=0
+    for s in "$T"/svg/*.svg; do
+        [ -f "$s" ] || continue
+        nsvg=$((nsvg + 1))
+        if xmllint --noout "$s" 2>"$T/xerr"; then pass; else
+            fail "$name: $(basename "$s") is not well-formed" "$(head -3 "$T/xerr")"; fi
+    done
+    [ "$nsvg" -ge 3 ] && pass || fail "$name: only $nsvg SVG plots"
+}
+
+# ---- the default mission ----
+run allocate --report rep --format json -o alloc.json
+expect "allocate --report" 0
+[ -s "$T/out" ] && fail "allocate --report -o: stdout not empty" || pass
+well_formed "default mission" "$W/rep" "$P/default.json"
+no_temp "default mission"
+# result.json holds allocate's JSON keys unchanged
+if python3 - "$W/alloc.json" "$W/rep/result.json" <<'PY'
+import json, sys
+a = json.load(open(sys.argv[1])); r = json.load(open(sys.argv[2]))
+bad = [k for k in a if r.get(k) != a[k]]
+extra = sorted(set(r) - set(a))
+sys.exit(1 if bad or extra != ["inputs", "report"] else 0)
+PY
+then pass; else fail "result.json does not hold allocate's JSON keys unchanged"; fi
+if python3 "$PREDICT" "$BIN" "$W/rep" 0 >"$T/pyout" 2>&1; then pass; else
+    fail "default mission against predict" "$(tail -3 "$T/pyout")"; fi
+# rebuilt from result.json alone (in another directory): the same files
+mkdir "$W/elsewhere" && cp "$W/rep/result.json" "$W/elsewhere/r.json"
+(cd "$W/elsewhere" && "$BIN" report r.json -o again) >"$T/out" 2>"$T/err"
+status=$?
+expect "report r.json" 0
+for f in report.html report.md result.json sigma.csv; do
+    if cmp -s "$W/rep/$f" "$W/elsewhere/again/$f"; then pass; else fail "rebuilt $f differs"; fi
+done
+
+# ---- two profiles, shared requirements and cost files ----
+cat >"$W/reqs.json" <<'J'
+{"requirements": [
+  {"id": "cep24", "quantity": "position_horizontal", "statistic": "cep", "limit_nmi": 2, "window_h": [0, 24]},
+  {"id": "hdg", "quantity": "heading", "limit_arcmin": 1.2, "at_h": [12, 24]},
+  {"id": "pn", "quantity": "position_north", "statistic": "2sigma", "limit_km": 6, "window_h": [2, 20]},
+  {"id": "tilt", "quantity": "tilt_east", "statistic": {"probability": 0.95}, "limit_arcsec": 40, "at_h": [6]}
+]}
+J
+cat >"$W/cost.json" <<'J'
+{"model": "power", "reference_arw_deg_per_sqrt_h": 0.01, "reference_cost": 1, "exponent": 1}
+J
+run allocate "$P/patrol_72h.json" "$P/equator.json" --requirements reqs.json --cost cost.json --report two
+expect "allocate two profiles --report" 0
+well_formed "two profiles" "$W/two" "$P/patrol_72h.json" "$P/equator.json" "$W/reqs.json" "$W/cost.json"
+if python3 "$PREDICT" "$BIN" "$W/two" 0 "$P/patrol_72h.json" >"$T/pyout" 2>&1; then pass; else
+    fail "patrol against predict" "$(tail -3 "$T/pyout")"; fi
+if python3 "$PREDICT" "$BIN" "$W/two" 1 "$P/equator.json" >"$T/pyout" 2>&1; then pass; else
+    fail "equator against predict" "$(tail -3 "$T/pyout")"; fi
+
+# ---- infeasible: exit 3, and a report that says so ----
+cat >"$W/tight.json" <<'J'
+[{"id": "cep10", "quantity": "position_horizontal", "statistic": "cep", "limit_nmi": 0.01, "at_h": [10]},
+ {"id": "hdg10", "quantity": "heading", "limit_deg": 1, "at_h": [10]}]
+J
+cat >"$W/bounded.json" <<'J'
+{"model": "power", "reference_arw_deg_per_sqrt_h": 0.01, "reference_cost": 1, "exponent": 1,
+ "arw_bounds_deg_per_sqrt_h": [0.001, 1]}
+J
+run allocate --requirements tight.json --cost bounded.json --report inf
+expect "infeasible --report" 3
+well_formed "infeasible" "$W/inf"
+if grep -q 'data-field="feasible" data-value="false">INFEASIBLE' "$W/inf/report.html" &&
+   grep -q '^\*\*INFEASIBLE\*\*' "$W/inf/report.md" &&
+   grep -q 'data-field="requirements.best_achievable"' "$W/inf/report.html"; then pass; else
+    fail "the infeasible report does not say so"; fi
+run report inf/result.json -o inf2
+expect "report of an infeasible result" 0
+cmp -s "$W/inf/report.html" "$W/inf2/report.html" && pass || fail "rebuilt infeasible report differs"
+
+# ---- no overwrite without --force; --force replaces a report directory only ----
+sum_before=$(cat "$W"/two/* | cksum)
+run allocate --report two
+expect_err "existing DIR" 2 "arwalloc allocate: --report: 'two' already exists (use --force to overwrite it)"
+[ "$(cat "$W"/two/* | cksum)" = "$sum_before" ] && pass || fail "existing DIR was changed"
+run report rep/result.json -o two
+expect_err "report: existing DIR" 2 "arwalloc report: -o: 'two' already exists (use --force to overwrite it)"
+run report rep/result.json -o two --force
+expect "report --force" 0
+cmp -s "$W/rep/report.md" "$W/two/report.md" && pass || fail "--force did not replace the report"
+[ "$(ls -A "$W/two" | wc -l)" -eq 4 ] && pass || fail "--force left $(ls -A "$W/two")"
+no_temp "--force"
+mkdir "$W/notes" && echo keep >"$W/notes/todo.txt"
+run allocate --report notes --force
+expect_err "--force on a foreign directory" 2 \
+    "arwalloc allocate: --report: 'notes' is not a report directory: it holds 'todo.txt' (--force replaces only report.html, report.md, result.json and sigma.csv)"
+[ "$(cat "$W/notes/todo.txt")" = keep ] && pass || fail "a foreign directory was touched"
+echo data >"$W/plain"
+run allocate --report plain --force
+expect_err "--force on a file" 2 \
+    "arwalloc allocate: --report: 'plain' is not a directory (allowed: a new directory, or with --force a report directory)"
+
+# ---- failures leave no report and nothing temporary ----
+run allocate --report plain/sub
+expect_err "parent is a file" 1 "arwalloc allocate: --report: cannot create 'plain/sub': Not a directory"
+# writing fails part-way: the file size limit lets result.json through and stops sigma.csv
+sum_before=$(cat "$W"/rep/* | cksum)
+(cd "$W" && trap '' XFSZ && ulimit -f 32 && exec "$BIN" allocate --report part) >"$T/out" 2>"$T/err"
+status=$?
+expect_err "write fails part-way" 1 "arwalloc allocate: --report: cannot write 'part/sigma.csv': File too large"
+[ -e "$W/part" ] && fail "a half report was left" || pass
+(cd "$W" && trap '' XFSZ && ulimit -f 32 && exec "$BIN" report rep/result.json -o rep --force) >"$T/out" 2>"$T/err"
+status=$?
+expect_err "write fails part-way with --force" 1 "arwalloc report: -o: cannot write 'rep/sigma.csv': File too large"
+[ "$(cat "$W"/rep/* | cksum)" = "$sum_before" ] && pass || fail "a failed --force changed the old report"
+no_temp "failures"
+
+# ---- arwalloc report on bad input: one line, exit 2, nothing written ----
+run report
+expect_err "no file" 2 "arwalloc report: no RESULT.json given (allowed: the result.json of 'arwalloc allocate --report DIR')"
+run report rep/result.json
+expect_err "no -o" 2 "arwalloc report: -o: missing (allowed: a directory to create)"
+run report nope.json -o out
+expect_err "missing file" 2 "arwalloc report: 'nope.json': cannot open: No such file or directory"
+printf '{"feasible": true,\n  "model": }\n' >"$W/bad.json"
+run report bad.json -o out
+expect_err "malformed" 2 "arwalloc report: bad.json:2:12: malformed JSON (allowed: the result.json that 'arwalloc allocate --report' writes)"
+python3 - "$W/rep/result.json" "$W/tampered.json" "$W/noinputs.json" "$W/badarw.json" <<'PY'
+import json, sys
+r = json.load(open(sys.argv[1]))
+t = json.loads(json.dumps(r))
+t["inputs"]["profiles"][0]["text"] = t["inputs"]["profiles"][0]["text"].replace("39.9121", "39.9122")
+json.dump(t, open(sys.argv[2], "w"), indent=1)
+n = dict(r); del n["inputs"]
+json.dump(n, open(sys.argv[3], "w"))
+b = json.loads(json.dumps(r)); b["arw_deg_per_sqrt_h"]["y"] = -1
+json.dump(b, open(sys.argv[4], "w"))
+PY
+good=$(python3 -c 'import json,sys; print(json.load(open(sys.argv[1]))["inputs"]["profiles"][0]["sha256"][:16])' "$W/rep/result.json")
+now=$(python3 -c 'import json,sys,hashlib; print(hashlib.sha256(json.load(open(sys.argv[1]))["inputs"]["profiles"][0]["text"].encode()).hexdigest()[:16])' "$W/tampered.json")
+run report tampered.json -o out
+expect_err "tampered input" 2 "arwalloc report: tampered.json: \$.inputs.profiles[0]: sha256 '$good...' does not match the embedded text (sha256 $now...): the file was changed after it was written"
+run report noinputs.json -o out
+expect_err "no inputs" 2 "arwalloc report: noinputs.json: \$: missing member \"inputs\" (allowed: the result.json that 'arwalloc allocate --report' writes)"
+run report badarw.json -o out
+expect_err "bad ARW" 2 "arwalloc report: badarw.json: \$.arw_deg_per_sqrt_h: y: -1 is out of range (allowed: > 0 deg/sqrt(h))"
+run report rep/result.json rep/result.json -o out
+expect_err "two files" 2 "arwalloc report: 'rep/result.json': more than one result file (allowed: one RESULT.json)"
+[ -e "$W/out" ] && fail "a bad input left a report" || pass
+no_temp "bad input"
+
+echo "$passed passed, $failed failed"
+[ "$failed" -eq 0 ]
