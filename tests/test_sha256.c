@@ -1,8 +1,10 @@
-/* test_sha256.c - SHA-256 against the FIPS 180-4 example vectors (NIST CSRC
- * "SHA-256" examples and the FIPS 180-2 appendix: "abc", the 448- and
- * 896-bit messages, one million 'a'), and against Python's hashlib for
- * messages whose lengths straddle the padding and block boundaries (55, 56,
- * 64, 119, 120, 128 bytes ...), fed whole and split at every point. */
+/* test_sha256.c - SHA-256 against the NIST example vectors (FIPS 180-2
+ * Appendix B and the NIST CSRC SHA-256 examples: "", "abc", the 448-bit
+ * two-block message, one million 'a'), the 896-bit message of the SHA-512
+ * examples (its SHA-256 digest as commonly published, confirmed with Python's
+ * hashlib), and hashlib's digests of messages whose lengths straddle the
+ * padding and block boundaries (55, 56, 64, 119, 120, 128 bytes ...), fed
+ * whole and split at every point. */
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>

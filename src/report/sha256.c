@@ -4,9 +4,9 @@
  * requirement report.
  *
  * Written from the standard; tests/test_sha256.c checks it against the NIST
- * example vectors ("abc", the 448-bit message, one million 'a') and messages
- * of every length around the 55/56/64-byte padding boundaries, fed whole and
- * in pieces.
+ * example vectors ("abc", the 448-bit message, one million 'a') and against
+ * hashlib for lengths around the 55/56/64-byte padding boundaries, fed whole
+ * and in pieces.
  */
 #include <string.h>
 
