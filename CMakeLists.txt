@@ -238,6 +238,10 @@ install(FILES ${CMAKE_BINARY_DIR}/arwallocConfig.cmake ${CMAKE_BINARY_DIR}/arwal
 if(ARW_BUILD_TESTS)
   arw_add_test(test_sha256)
   arw_add_test(test_report)
+  if(CMAKE_C_COMPILER_ID MATCHES "GNU|Clang" AND NOT APPLE)
+    target_compile_definitions(test_report PRIVATE ARW_TEST_WRAP_MALLOC)
+    target_link_options(test_report PRIVATE -Wl,--wrap=malloc,--wrap=calloc,--wrap=realloc,--wrap=free)
+  endif()
   add_test(NAME test_report_cli COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/tests/test_report_cli.sh
            $<TARGET_FILE:arwalloc_cli> ${CMAKE_CURRENT_SOURCE_DIR})
   # skipped (77) only where chromium is not installed; CI installs it

@@ -253,6 +253,60 @@ static void report_refuses_bad_arguments(void **state)
     arw_report_destroy(r);
 }
 
+/* ---- out of memory ---- */
+
+#ifdef ARW_TEST_WRAP_MALLOC
+#include "oom_wrap.h"
+
+/* Allocation k = 0, 1, ... of create + add + run fails, until they succeed:
+ * each failure is ARW_ERR_NO_MEMORY (or create's NULL) and leaks nothing. */
+static void report_out_of_memory_is_reported_without_leaks(void **state)
+{
+    (void)state;
+    static const char rj[] =
+        "[{\"id\": \"h\", \"quantity\": \"heading\", \"limit_deg\": 1, \"at_h\": [2, 4]},"
+        " {\"quantity\": \"position_horizontal\", \"statistic\": \"cep\", \"limit_nmi\": 5,"
+        "  \"window_h\": [0, 1]}]";
+    char err[300];
+    arw_requirement_set *rs = NULL;
+    arw_attitude_history *h = NULL;
+    assert_int_equal(arw_requirements_parse(rj, strlen(rj), "r", 4 * 3600.0, &rs, err, sizeof err), ARW_OK);
+    assert_int_equal(arw_history_constant(0.3, 0.01, -0.02, 4 * 3600.0, &h), ARW_OK);
+    long k;
+    for (k = 0; k < 100000; k++) {
+        long before = live;
+        countdown = k;
+        arw_report *r = arw_report_create();
+        arw_status st = r ? arw_report_add_mission(r, NULL, 0.7, h, rs) : ARW_ERR_NO_MEMORY;
+        if (st == ARW_OK)
+            st = arw_report_run(r, karw, 5);
+        countdown = -1;
+        if (st != ARW_OK && st != ARW_ERR_NO_MEMORY) {
+            print_error("allocation %ld fails: status %d: %s\n", k, (int)st, arw_report_errmsg(r));
+            fail();
+        }
+        if (st == ARW_OK)
+            assert_int_equal(arw_report_requirement_count(r), 2);
+        arw_report_destroy(r);
+        if (live != before) {
+            print_error("allocation %ld fails: %ld blocks leaked\n", k, live - before);
+            fail();
+        }
+        if (st == ARW_OK)
+            break;
+    }
+    assert_true(k > 5);
+    arw_history_destroy(h);
+    arw_requirements_destroy(rs);
+}
+#else
+static void report_out_of_memory_is_reported_without_leaks(void **state)
+{
+    (void)state;
+    skip(); /* needs ARW_TEST_WRAP_MALLOC and the --wrap link options */
+}
+#endif
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -266,6 +320,7 @@ int main(void)
                                         teardown),
         cmocka_unit_test(attitude_angles_invert_the_dcm),
         cmocka_unit_test(report_refuses_bad_arguments),
+        cmocka_unit_test(report_out_of_memory_is_reported_without_leaks),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
