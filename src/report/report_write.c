@@ -121,14 +121,25 @@ static char *sb_done(sb *b)
     return b->s;
 }
 
-/* %.*g with a '.' whatever the locale. */
+/* Margins in percent: three decimals, a binding limit's round-off as 0.000
+ * (as the allocate table prints them). */
+#define PCT (-3)
+
+/* %.*g with a '.' whatever the locale; digits < 0: %.*f with -digits
+ * decimals, values that round to 0 printed as 0. */
 static const char *num(char buf[40], double v, int digits)
 {
     if (!isfinite(v)) {
         snprintf(buf, 40, "nan");
         return buf;
     }
-    snprintf(buf, 40, "%.*g", digits, v);
+    if (digits < 0) {
+        if (fabs(v) < 0.5 * pow(10.0, digits))
+            v = 0.0;
+        snprintf(buf, 40, "%.*f", -digits, v);
+    } else {
+        snprintf(buf, 40, "%.*g", digits, v);
+    }
     for (char *p = buf; *p; p++)
         if (*p == ',')
             *p = '.';
@@ -431,7 +442,7 @@ char *arw__report_html(const arw__report_doc *d)
         sb_str(&b, "<td>");
         sb_esc(&b, r->unit);
         sb_str(&b, "</td>");
-        sb_data(&b, "td", "requirements.margin_percent", (long)k, -1, r->margin_percent, 4, NULL);
+        sb_data(&b, "td", "requirements.margin_percent", (long)k, -1, r->margin_percent, PCT, NULL);
         sb_fmt(&b, "<td data-field=\"requirements.binding\" data-req=\"%zu\" data-value=\"%s\">%s</td>", k,
                r->binding ? "true" : "false", r->binding ? "yes" : "no");
         sb_data(&b, "td", "requirements.worst_time_h", (long)k, -1, r->worst_time_h, 6, NULL);
@@ -509,14 +520,14 @@ char *arw__report_html(const arw__report_doc *d)
         sb_str(&b, "</td><td>");
         sb_esc(&b, w->id);
         sb_str(&b, "</td>");
-        sb_data(&b, "td", "requirements.margin_percent", (long)k, -1, al->rows[k].margin_percent, 4, NULL);
+        sb_data(&b, "td", "requirements.margin_percent", (long)k, -1, al->rows[k].margin_percent, PCT, NULL);
         for (int i = 0; i < 3; i++)
-            sb_data(&b, "td", "report.requirements.worse_margin_percent", (long)k, i, w->worse_margin_percent[i], 4, NULL);
+            sb_data(&b, "td", "report.requirements.worse_margin_percent", (long)k, i, w->worse_margin_percent[i], PCT, NULL);
         sb_str(&b, "<td>");
         for (int i = 0; i < 3; i++) {
             sb_str(&b, i ? " / " : "");
             sb_data(&b, "span", "report.requirements.worse_linear_margin_percent", (long)k, i,
-                    w->worse_linear_margin_percent[i], 4, NULL);
+                    w->worse_linear_margin_percent[i], PCT, NULL);
         }
         sb_str(&b, "</td></tr>\n");
     }
@@ -637,7 +648,7 @@ char *arw__report_markdown(const arw__report_doc *d)
         sb_str(&b, " | ");
         sb_md(&b, r->id);
         sb_fmt(&b, " | %s | %s | %s | %s | %s | %s |\n", num(v1, r->predicted, 6), num(v2, r->limit, 10),
-               r->unit, num(v3, r->margin_percent, 4), r->binding ? "**yes**" : "no",
+               r->unit, num(v3, r->margin_percent, PCT), r->binding ? "**yes**" : "no",
                num(v4, r->worst_time_h, 6));
     }
     if (!al->feasible) {
@@ -670,11 +681,11 @@ char *arw__report_markdown(const arw__report_doc *d)
         sb_md(&b, w->profile);
         sb_str(&b, " | ");
         sb_md(&b, w->id);
-        sb_fmt(&b, " | %s | %s | %s | %s | ", num(v1, al->rows[k].margin_percent, 4),
-               num(v2, w->worse_margin_percent[0], 4), num(v3, w->worse_margin_percent[1], 4),
-               num(v4, w->worse_margin_percent[2], 4));
-        sb_fmt(&b, "%s / %s / %s |\n", num(v1, w->worse_linear_margin_percent[0], 4),
-               num(v2, w->worse_linear_margin_percent[1], 4), num(v3, w->worse_linear_margin_percent[2], 4));
+        sb_fmt(&b, " | %s | %s | %s | %s | ", num(v1, al->rows[k].margin_percent, PCT),
+               num(v2, w->worse_margin_percent[0], PCT), num(v3, w->worse_margin_percent[1], PCT),
+               num(v4, w->worse_margin_percent[2], PCT));
+        sb_fmt(&b, "%s / %s / %s |\n", num(v1, w->worse_linear_margin_percent[0], PCT),
+               num(v2, w->worse_linear_margin_percent[1], PCT), num(v3, w->worse_linear_margin_percent[2], PCT));
     }
     sb_str(&b, "\n## 7. Model\n\nThe allocation and the curves use the closed model; the exact model "
                "(Van Loan) re-evaluates each requirement at its worst time.\n\n| profile | id | binding | "
