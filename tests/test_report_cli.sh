@@ -232,6 +232,38 @@ run report noinputs.json -o out
 expect_err "no inputs" 2 "arwalloc report: noinputs.json: \$: missing member \"inputs\" (allowed: the result.json that 'arwalloc allocate --report' writes)"
 run report badarw.json -o out
 expect_err "bad ARW" 2 "arwalloc report: badarw.json: \$.arw_deg_per_sqrt_h: y: -1 is out of range (allowed: > 0 deg/sqrt(h))"
+# ---- an attitude CSV: recorded by path and SHA-256, checked again on rebuild ----
+mkdir "$W/csvp"
+python3 - "$W/csvp" <<'PY'
+import json, math, sys
+d = sys.argv[1]
+with open(d + "/att.csv", "w") as f:
+    f.write("time_s,heading_deg,pitch_deg,roll_deg\n")
+    for i in range(0, 7200, 10):
+        f.write("%d,%.6f,%.6f,%.6f\n" % (i, 30 + 20 * math.sin(i / 900.0), 1.0, -2.0 * math.sin(i / 60.0)))
+json.dump({"name": "csv_case", "latitude_deg": 45, "duration_h": 2,
+           "attitude": {"samples_csv": "att.csv"},
+           "requirements": [{"id": "hdg", "quantity": "heading", "limit_arcmin": 1, "at_h": [2]},
+                            {"id": "pos", "quantity": "position_horizontal", "limit_m": 800,
+                             "window_h": [0.5, 2]}],
+           "cost": {"model": "power", "reference_arw_deg_per_sqrt_h": 0.01, "reference_cost": 1,
+                    "exponent": 1}}, open(d + "/p.json", "w"))
+PY
+run allocate csvp/p.json --report csvrep
+expect "allocate --report with an attitude CSV" 0
+well_formed "attitude CSV" "$W/csvrep" "$W/csvp/p.json"
+csvsum=$(python3 -c 'import hashlib,sys; print(hashlib.sha256(open(sys.argv[1],"rb").read()).hexdigest())' "$W/csvp/att.csv")
+grep -q "$csvsum" "$W/csvrep/report.html" && grep -q "$csvsum" "$W/csvrep/report.md" && pass ||
+    fail "the attitude CSV's SHA-256 is not in the report"
+run report csvrep/result.json -o csvagain
+expect "report with an unchanged attitude CSV" 0
+cmp -s "$W/csvrep/report.html" "$W/csvagain/report.html" && pass || fail "rebuilt CSV report differs"
+sed -i "s/^10,/10.5,/" "$W/csvp/att.csv"
+nowsum=$(python3 -c 'import hashlib,sys; print(hashlib.sha256(open(sys.argv[1],"rb").read()).hexdigest()[:16])' "$W/csvp/att.csv")
+run report csvrep/result.json -o csvbad
+expect_err "changed attitude CSV" 2 "arwalloc report: csvp/p.json: attitude CSV '$W/csvp/att.csv': sha256 $nowsum... is not the recorded $(echo "$csvsum" | cut -c1-16)...: the file changed after the report was made"
+[ -e "$W/csvbad" ] && fail "a changed CSV left a report" || pass
+
 run report rep/result.json rep/result.json -o out
 expect_err "two files" 2 "arwalloc report: 'rep/result.json': more than one result file (allowed: one RESULT.json)"
 [ -e "$W/out" ] && fail "a bad input left a report" || pass

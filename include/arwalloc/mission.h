@@ -145,6 +145,11 @@ ARW_API int arw_mission_gyros(const arw_mission *m, double arw_rad_per_sqrt_s[3]
  * or NULL when absent; their meaning belongs to the allocator. */
 ARW_API const char *arw_mission_requirements_json(const arw_mission *m);
 ARW_API const char *arw_mission_cost_json(const arw_mission *m);
+/* A profile whose attitude is a "samples_csv" file: the file's path as
+ * opened (resolved against the profile's directory) and the SHA-256 of the
+ * bytes read, 64 lowercase hex digits; "" for both otherwise. */
+ARW_API const char *arw_mission_attitude_csv_path(const arw_mission *m);
+ARW_API const char *arw_mission_attitude_csv_sha256(const arw_mission *m);
 
 #ifdef __cplusplus
 }

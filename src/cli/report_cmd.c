@@ -360,6 +360,19 @@ static cli_exit load(built *b, const arw_json_inputs *in, cli_error *err)
         }
         b->n = i + 1;
         const arw_mission *m = b->missions[i];
+        /* an attitude CSV recorded by digest must be the same bytes now */
+        const char *now = arw_mission_attitude_csv_sha256(m);
+        if (in->from_result && strcmp(p->csv_sha256 ? p->csv_sha256 : "", now) != 0) {
+            char q1[CLI_QUOTE_SIZE], q2[CLI_QUOTE_SIZE];
+            const char *path = arw_mission_attitude_csv_path(m);
+            cli_error_set(err, "%s: attitude CSV '%s': sha256 %.16s... is not the recorded %s...: "
+                               "the file changed after the report was made",
+                          p->label, cli_quote(q1, path, strlen(path)), now,
+                          p->csv_sha256 ? cli_quote(q2, p->csv_sha256, strlen(p->csv_sha256) < 16
+                                                                           ? strlen(p->csv_sha256) : 16)
+                                        : "(none)");
+            return CLI_EXIT_USAGE;
+        }
         double dur = arw_mission_duration_s(m);
         if (b->shared) {
             st = arw_requirements_check_duration(b->shared, dur, in->requirements->label, msg, sizeof msg);
@@ -469,6 +482,21 @@ cli_exit cli_report_write(const arw_json_allocation *al, const arw_json_inputs *
         }
     }
     arw_json_report rep = {ARW_REPORT_WORSE_FACTOR, total, b.rows};
+    /* the inputs as written: each profile with its attitude CSV's digest */
+    arw_json_input *pw = status == CLI_EXIT_OK ? calloc(b.n ? b.n : 1, sizeof *pw) : NULL;
+    arw_json_inputs inw = *in;
+    if (status == CLI_EXIT_OK && !pw) {
+        cli_error_set(err, "out of memory");
+        status = CLI_EXIT_FAILURE;
+    }
+    for (size_t i = 0; status == CLI_EXIT_OK && i < b.n; i++) {
+        pw[i] = in->profiles[i];
+        const char *path = arw_mission_attitude_csv_path(b.missions[i]);
+        pw[i].csv_path = path[0] ? path : NULL;
+        pw[i].csv_sha256 = path[0] ? arw_mission_attitude_csv_sha256(b.missions[i]) : NULL;
+    }
+    inw.profiles = pw;
+    in = &inw;
     if (status == CLI_EXIT_OK) {
         char *json = NULL;
         arw_status st = arw_json_result_render(al, in, &rep, &json);
@@ -503,6 +531,7 @@ cli_exit cli_report_write(const arw_json_allocation *al, const arw_json_inputs *
     for (int i = 0; i < 4; i++)
         free(text[i]);
     built_free(&b);
+    free(pw);
     return status;
 }
 
@@ -526,7 +555,7 @@ cli_exit cli_report_from_files(const arw_json_allocation *al, const char *const 
         } else {
             memcpy(texts[0], default_mission, default_len);
             texts[0][default_len] = '\0';
-            p[0] = (arw_json_input){"default mission", texts[0], default_len, NULL};
+            p[0] = (arw_json_input){"default mission", texts[0], default_len, NULL, NULL, NULL};
         }
     }
     for (size_t i = 0; status == CLI_EXIT_OK && i < n_profiles; i++) {
@@ -541,7 +570,7 @@ cli_exit cli_report_from_files(const arw_json_allocation *al, const char *const 
         char *d = sl ? strndup(profiles[i], (size_t)(sl - profiles[i]) + (sl == profiles[i])) : strdup(".");
         dirs[i] = d ? realpath(d, NULL) : NULL;
         free(d);
-        p[i] = (arw_json_input){profiles[i], texts[i], len, dirs[i]};
+        p[i] = (arw_json_input){profiles[i], texts[i], len, dirs[i], NULL, NULL};
     }
     const char *paths[2] = {requirements_path, cost_path};
     arw_json_input *slots[2] = {&req, &cost};
@@ -555,10 +584,10 @@ cli_exit cli_report_from_files(const arw_json_allocation *al, const char *const 
             status = CLI_EXIT_USAGE;
             break;
         }
-        *slots[j] = (arw_json_input){paths[j], texts[n + (size_t)j], len, NULL};
+        *slots[j] = (arw_json_input){paths[j], texts[n + (size_t)j], len, NULL, NULL, NULL};
     }
     if (status == CLI_EXIT_OK) {
-        arw_json_inputs in = {n, p, requirements_path ? &req : NULL, cost_path ? &cost : NULL};
+        arw_json_inputs in = {n, p, requirements_path ? &req : NULL, cost_path ? &cost : NULL, 0};
         status = cli_report_write(al, &in, "result.json", dir, force, "--report", err);
     }
     for (size_t i = 0; texts && i < n + 2; i++)

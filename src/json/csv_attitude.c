@@ -427,8 +427,8 @@ static arw_status read_error(FILE *f, const char *label, char *err, size_t err_s
 }
 
 arw_status arw__csv_read_file(FILE *f, const char *label, double duration_s,
-                              arw_attitude_sample **samples, size_t *n, char *err,
-                              size_t err_size)
+                              arw_attitude_sample **samples, size_t *n, arw_sha256 *hash,
+                              char *err, size_t err_size)
 {
     char chunk[8192];
     arw__csv_reader rd;
@@ -464,6 +464,8 @@ arw_status arw__csv_read_file(FILE *f, const char *label, double duration_s,
                 }
             }
         }
+        if (hash)
+            arw_sha256_update(hash, chunk, got);
         st = arw__csv_feed(&rd, chunk, got);
         if (st != ARW_OK)
             break;

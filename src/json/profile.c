@@ -52,6 +52,8 @@ struct arw_mission {
     int has_gyros;
     double gyros_rad_per_sqrt_s[3];
     char *requirements_json, *cost_json; /* NULL when absent */
+    char *attitude_csv_path;                  /* NULL unless "samples_csv" */
+    char attitude_csv_sha256[ARW_SHA256_HEX_SIZE]; /* its bytes' digest, or "" */
 };
 
 /* ---- message helpers ---- */
@@ -386,7 +388,8 @@ cleanup:
 
 /* "samples_csv": "path" (relative to the profile's directory). */
 static arw_status read_samples_csv(arw__jctx *c, const cJSON *item, double duration_s,
-                                   arw_attitude_history **h)
+                                   arw_attitude_history **h, char **csv_path,
+                                   char csv_sha256[ARW_SHA256_HEX_SIZE])
 {
     arw_status st = arw__j_expect_type(c, item, cJSON_IsString(item) && item->valuestring,
                                 "a string (the CSV path, relative to the profile's directory)");
@@ -423,9 +426,17 @@ static arw_status read_samples_csv(arw__jctx *c, const cJSON *item, double durat
                   e ? arw__errno_text(e, text, sizeof text) : "cannot open");
         goto cleanup;
     }
-    st = arw__csv_read_file(f, path, duration_s, &s, &n, c->err, c->err_size);
+    arw_sha256 hash;
+    arw_sha256_init(&hash);
+    st = arw__csv_read_file(f, path, duration_s, &s, &n, &hash, c->err, c->err_size);
     fclose(f);
     if (st == ARW_OK) {
+        unsigned char digest[ARW_SHA256_BYTES];
+        arw_sha256_final(&hash, digest);
+        for (int i = 0; i < ARW_SHA256_BYTES; i++)
+            snprintf(csv_sha256 + 2 * i, 3, "%02x", digest[i]);
+        *csv_path = path;
+        path = NULL;
         char msg[256] = "";
         st = arw_history_from_samples(s, n, duration_s, h, msg, sizeof msg);
         if (st != ARW_OK)
@@ -753,7 +764,8 @@ static arw_status read_rotation(arw__jctx *c, const cJSON *obj, double duration_
 }
 
 static arw_status read_attitude(arw__jctx *c, const cJSON *root, double duration_s,
-                                arw_attitude_history **h)
+                                arw_attitude_history **h, char **csv_path,
+                                char csv_sha256[ARW_SHA256_HEX_SIZE])
 {
     static const char *const forms[] = {"segments", "samples", "samples_csv", "rotation"};
     const cJSON *obj = arw__j_member(root, "attitude");
@@ -798,7 +810,7 @@ static arw_status read_attitude(arw__jctx *c, const cJSON *root, double duration
         st = read_samples(c, form, duration_s, h);
         break;
     case 2:
-        st = read_samples_csv(c, form, duration_s, h);
+        st = read_samples_csv(c, form, duration_s, h, csv_path, csv_sha256);
         break;
     default:
         st = read_rotation(c, form, duration_s, h);
@@ -869,7 +881,8 @@ static arw_status build(arw__jctx *c, const cJSON *root, arw_mission *m)
     if (st == ARW_OK)
         st = json_text_member(c, root, "cost", 0, &m->cost_json);
     if (st == ARW_OK) /* last: it may read a large CSV */
-        st = read_attitude(c, root, m->duration_s, &m->history);
+        st = read_attitude(c, root, m->duration_s, &m->history, &m->attitude_csv_path,
+                           m->attitude_csv_sha256);
     return st;
 }
 
@@ -1079,6 +1092,7 @@ void arw_mission_destroy(arw_mission *m)
     arw_history_destroy(m->history);
     free(m->requirements_json);
     free(m->cost_json);
+    free(m->attitude_csv_path);
     free(m);
 }
 
@@ -1131,4 +1145,14 @@ const char *arw_mission_requirements_json(const arw_mission *m)
 const char *arw_mission_cost_json(const arw_mission *m)
 {
     return m ? m->cost_json : NULL;
+}
+
+const char *arw_mission_attitude_csv_path(const arw_mission *m)
+{
+    return m && m->attitude_csv_path ? m->attitude_csv_path : "";
+}
+
+const char *arw_mission_attitude_csv_sha256(const arw_mission *m)
+{
+    return m ? m->attitude_csv_sha256 : "";
 }

@@ -14,6 +14,7 @@
 #include <stdio.h>
 
 #include "arwalloc/mission.h"
+#include "arwalloc/report.h"
 
 #if defined(__GNUC__)
 #define ARW__PRINTF(f, a) __attribute__((format(printf, f, a)))
@@ -110,10 +111,11 @@ void arw__csv_release(arw__csv_reader *rd);
 
 /* Reads an open CSV to its end: size limit ARW_SAMPLES_CSV_MAX_BYTES (checked
  * from the file size after the first read, when the file is seekable, and
- * while reading), read errors, then the reader.  Does not close f. */
+ * while reading), read errors, then the reader; hash (NULL: none) takes
+ * every byte read.  Does not close f. */
 arw_status arw__csv_read_file(FILE *f, const char *label, double duration_s,
-                              arw_attitude_sample **samples, size_t *n, char *err,
-                              size_t err_size);
+                              arw_attitude_sample **samples, size_t *n, arw_sha256 *hash,
+                              char *err, size_t err_size);
 
 /* Parses a number written as in JSON (RFC 8259: -?int frac? exp?), at most
  * ARW__MAX_NUMBER_CHARS characters, locale-independent.  Returns 1 and *out

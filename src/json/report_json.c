@@ -76,6 +76,17 @@ static arw_status add_input(cJSON *parent, const char *key, const arw_json_input
     if (array && !(in->base_dir ? cJSON_AddStringToObject(o, "base_dir", in->base_dir)
                                 : cJSON_AddNullToObject(o, "base_dir")))
         return ARW_ERR_NO_MEMORY;
+    if (array) {
+        /* an attitude CSV is not embedded: its path and digest are recorded */
+        if (in->csv_path && in->csv_sha256) {
+            cJSON *csv = cJSON_AddObjectToObject(o, "attitude_csv");
+            if (!csv || !cJSON_AddStringToObject(csv, "path", in->csv_path) ||
+                !cJSON_AddStringToObject(csv, "sha256", in->csv_sha256))
+                return ARW_ERR_NO_MEMORY;
+        } else if (!cJSON_AddNullToObject(o, "attitude_csv")) {
+            return ARW_ERR_NO_MEMORY;
+        }
+    }
     return cJSON_AddStringToObject(o, "text", in->text) ? ARW_OK : ARW_ERR_NO_MEMORY;
 }
 
@@ -285,6 +296,17 @@ static void parse_input(pctx *c, const cJSON *o, const char *path, int profile, 
     if (profile) {
         const cJSON *b = cJSON_GetObjectItemCaseSensitive(o, "base_dir");
         in->base_dir = cJSON_IsString(b) ? string_of(c, o, path, "base_dir") : NULL;
+        const cJSON *csv = cJSON_GetObjectItemCaseSensitive(o, "attitude_csv");
+        if (csv && !cJSON_IsNull(csv)) {
+            char sub[96];
+            snprintf(sub, sizeof sub, "%s.attitude_csv", path);
+            if (!cJSON_IsObject(csv)) {
+                bad(c, sub, "not an object (allowed: null or {\"path\", \"sha256\"})");
+            } else {
+                in->csv_path = string_of(c, csv, sub, "path");
+                in->csv_sha256 = string_of(c, csv, sub, "sha256");
+            }
+        }
     }
     if (c->status != ARW_OK)
         return;
@@ -475,6 +497,7 @@ arw_status arw_json_result_parse(const char *text, size_t len, const char *label
     }
     r->inputs.profiles = profiles;
     r->inputs.profile_count = np;
+    r->inputs.from_result = 1;
     size_t i = 0;
     const cJSON *o;
     cJSON_ArrayForEach(o, pr) {

@@ -6,7 +6,8 @@
  *
  *   {"feasible", "model", "arwalloc_version", "arw_deg_per_sqrt_h", ...,
  *    "requirements": [...], "sensitivity": [...]      (as allocate writes them)
- *    "inputs": {"profiles": [{"label", "sha256", "bytes", "base_dir", "text"}],
+ *    "inputs": {"profiles": [{"label", "sha256", "bytes", "base_dir", "text",
+ *                             "attitude_csv": null | {"path", "sha256"}}],
  *               "requirements": null | {"label", "sha256", "bytes", "text"},
  *               "cost": null | {...}},
  *    "report": {"reference_model": "exact", "worse_factor": 1.1,
@@ -32,6 +33,9 @@ typedef struct arw_json_input {
     const char *text;     /* its bytes (NUL-terminated) */
     size_t len;
     const char *base_dir; /* profiles: directory that resolves a relative samples_csv (NULL: none) */
+    /* profiles whose attitude is a "samples_csv" file (not embedded): the
+     * path it was read from and the SHA-256 of its bytes; NULL otherwise */
+    const char *csv_path, *csv_sha256;
 } arw_json_input;
 
 typedef struct arw_json_inputs {
@@ -39,6 +43,7 @@ typedef struct arw_json_inputs {
     const arw_json_input *profiles;
     const arw_json_input *requirements; /* NULL: each profile's own */
     const arw_json_input *cost;         /* NULL: the first profile's that has one */
+    int from_result; /* 1: read from a result.json (its CSV digests must hold) */
 } arw_json_inputs;
 
 /* The report's numbers for one requirement, in the unit of its limit. */

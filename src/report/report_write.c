@@ -577,6 +577,12 @@ char *arw__report_html(const arw__report_doc *d)
         sb_esc(&b, x->label);
         sb_fmt(&b, "</td><td class=\"n\">%zu</td><td><code data-field=\"inputs.sha256\" data-req=\"%zu\">"
                "%s</code></td></tr>\n", x->len, i, hex);
+        if (i < in->profile_count && x->csv_path && x->csv_sha256) {
+            sb_str(&b, "<tr><td>attitude CSV (read, not embedded)</td><td>");
+            sb_esc(&b, x->csv_path);
+            sb_fmt(&b, "</td><td class=\"n\"></td><td><code data-field=\"inputs.attitude_csv.sha256\" "
+                       "data-req=\"%zu\">%s</code></td></tr>\n", i, x->csv_sha256);
+        }
     }
     sb_str(&b, "</table>\n");
     if (!in->requirements)
@@ -714,6 +720,11 @@ char *arw__report_markdown(const arw__report_doc *d)
         sb_fmt(&b, "| %s | ", i < in->profile_count ? "profile" : i == in->profile_count ? "requirements" : "cost");
         sb_md(&b, x->label);
         sb_fmt(&b, " | %zu | `%s` |\n", x->len, hex);
+        if (i < in->profile_count && x->csv_path && x->csv_sha256) {
+            sb_str(&b, "| attitude CSV (read, not embedded) | ");
+            sb_md(&b, x->csv_path);
+            sb_fmt(&b, " | | `%s` |\n", x->csv_sha256);
+        }
     }
     return sb_done(&b);
 }

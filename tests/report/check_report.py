@@ -81,6 +81,8 @@ def lookup(field, idx, axis):
         return profiles[idx][parts[2]]
     if field == "inputs.sha256":
         return inputs[idx]["sha256"]
+    if field == "inputs.attitude_csv.sha256":
+        return res["inputs"]["profiles"][idx]["attitude_csv"]["sha256"]
     node = res
     for p in parts:
         node = node[p]
@@ -132,6 +134,11 @@ for x in inputs:
     h = hashlib.sha256(x["text"].encode("utf-8")).hexdigest()
     check(h == x["sha256"], "sha256 of the embedded " + x["label"])
     check(len(x["text"].encode("utf-8")) == x["bytes"], "bytes of " + x["label"])
+for x in res["inputs"]["profiles"]:  # an attitude CSV is recorded by path and digest
+    csv_in = x["attitude_csv"]
+    if csv_in is not None:
+        check(hashlib.sha256(open(csv_in["path"], "rb").read()).hexdigest() == csv_in["sha256"],
+              "sha256 of the attitude CSV " + csv_in["path"])
 for path, x in zip(sources, inputs):
     check(hashlib.sha256(open(path, "rb").read()).hexdigest() == x["sha256"], "sha256 of " + path)
 
