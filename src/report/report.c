@@ -17,6 +17,7 @@
 
 #include "arwalloc/attitude.h"
 #include "arwalloc/report.h"
+#include "model/model_internal.h"
 
 typedef struct rep_mission {
     arw_model closed, exact;
@@ -24,6 +25,7 @@ typedef struct rep_mission {
     const arw_requirement_set *reqs;
     size_t n_points;
     arw_report_point *points;
+    arw__history_eval *ev; /* the closed pass with checkpoints (varying attitude), built at run */
 } rep_mission;
 
 struct arw_report {
@@ -70,8 +72,10 @@ void arw_report_destroy(arw_report *r)
     if (!r)
         return;
     clear_results(r);
-    for (size_t m = 0; m < r->n_missions; m++)
+    for (size_t m = 0; m < r->n_missions; m++) {
+        arw__history_eval_destroy(r->missions[m].ev);
         arw_history_destroy(r->missions[m].h);
+    }
     free(r->missions);
     free(r);
 }
@@ -100,6 +104,10 @@ arw_status arw_report_add_mission(arw_report *r, const arw_earth *earth, double 
                         r->n_missions, i + 1, last / ARW_HOUR_S, dur / ARW_HOUR_S);
     }
     ms.h = arw_history_copy(h);
+    for (size_t m = 0; m < r->n_missions; m++) { /* they point into the array, which may move */
+        arw__history_eval_destroy(r->missions[m].ev);
+        r->missions[m].ev = NULL;
+    }
     rep_mission *grown = ms.h ? realloc(r->missions, (r->n_missions + 1) * sizeof *grown) : NULL;
     if (!grown) {
         arw_history_destroy(ms.h);
@@ -123,6 +131,8 @@ static arw_status sens_cb(void *ctx, const double *t, size_t n, double (*s)[ARW_
     double cbn[3][3];
     if (arw_history_is_constant(c->ms->h, cbn))
         return arw_model_sensitivity(m, cbn, t, n, s);
+    if (!c->exact && c->ms->ev) /* many scattered times over one history */
+        return arw__history_eval_sensitivity(c->ms->ev, t, n, s);
     return arw_model_sensitivity_history(m, c->ms->h, t, n, s);
 }
 
@@ -296,6 +306,16 @@ arw_status arw_report_run(arw_report *r, const double arw_rad_per_sqrt_s[3], siz
     }
     r->n_reqs = n;
     arw_status st = ARW_OK;
+    for (size_t m = 0; st == ARW_OK && m < r->n_missions; m++) {
+        rep_mission *ms = &r->missions[m];
+        double cbn[3][3];
+        if (!ms->ev && !arw_history_is_constant(ms->h, cbn))
+            st = arw__history_eval_create(&ms->closed, ms->h, &ms->ev);
+        if (st != ARW_OK) {
+            clear_results(r);
+            return fail(r, st, "mission %zu: %s", m, arw_status_to_string(st));
+        }
+    }
     size_t k = 0;
     for (size_t m = 0; st == ARW_OK && m < r->n_missions; m++) {
         const rep_mission *ms = &r->missions[m];
