@@ -115,6 +115,7 @@ add_executable(arwalloc_cli
   src/cli/args.c
   src/cli/predict_cmd.c
   src/cli/allocate_cmd.c
+  src/cli/alloc_inputs.c
 )
 target_include_directories(arwalloc_cli PRIVATE ${CMAKE_BINARY_DIR}/generated)
 set_target_properties(arwalloc_cli PROPERTIES OUTPUT_NAME arwalloc)

@@ -15,9 +15,9 @@
 #include <arwalloc/allocate.h>
 #include <arwalloc/arwalloc.h>
 
+#include "cli/alloc_inputs.h"
 #include "cli/args.h"
 #include "cli/cli.h"
-#include "default_mission.h"
 #include "json/json_out.h"
 
 #define PREFIX CLI_PROGRAM " allocate"
@@ -68,55 +68,6 @@ static void print_usage(FILE *f)
           "Exit status: 0 success, 1 runtime failure, 2 bad command line or input,\n"
           "3 infeasible (no allowed gyros meet the requirements).\n",
           f);
-}
-
-/* The whole file, NUL-terminated; NULL with a message on error. */
-static char *read_file(const char *path, size_t *len, const char *opt, cli_error *err)
-{
-    char q[CLI_QUOTE_SIZE];
-    FILE *f = fopen(path, "rb");
-    if (!f) {
-        cli_error_set(err, "%s: cannot open '%s': %s", opt, cli_quote(q, path, strlen(path)),
-                      strerror(errno));
-        return NULL;
-    }
-    size_t cap = 4096, n = 0;
-    char *buf = malloc(cap);
-    while (buf) {
-        if (n + 1 >= cap) {
-            if (cap >= ARW_PROFILE_MAX_BYTES) {
-                cli_error_set(err, "%s: '%s' is larger than 16 MiB", opt, cli_quote(q, path, strlen(path)));
-                free(buf);
-                buf = NULL;
-                break;
-            }
-            char *g = realloc(buf, cap * 2);
-            if (!g) {
-                free(buf);
-                buf = NULL;
-                break;
-            }
-            buf = g;
-            cap *= 2;
-        }
-        size_t got = fread(buf + n, 1, cap - n - 1, f);
-        n += got;
-        if (got == 0)
-            break;
-    }
-    if (buf && ferror(f)) {
-        cli_error_set(err, "%s: cannot read '%s'", opt, cli_quote(q, path, strlen(path)));
-        free(buf);
-        buf = NULL;
-    } else if (!buf && err->msg[0] == '\0') {
-        cli_error_set(err, "out of memory reading '%s'", cli_quote(q, path, strlen(path)));
-    }
-    fclose(f);
-    if (buf) {
-        buf[n] = '\0';
-        *len = n;
-    }
-    return buf;
 }
 
 static cli_exit parse_options(int argc, char **argv, alloc_options *o, cli_error *err)
@@ -173,93 +124,8 @@ static cli_exit parse_options(int argc, char **argv, alloc_options *o, cli_error
 
 static cli_exit load_inputs(alloc_options *o, cli_error *err)
 {
-    char msg[512];
-    arw_status st;
-    if (o->n_profiles == 0) {
-        st = arw_mission_parse((const char *)arw_default_mission, sizeof arw_default_mission,
-                               "default mission", NULL, &o->missions[0], msg, sizeof msg);
-        if (st != ARW_OK) {
-            cli_error_set(err, "%s", msg);
-            return CLI_EXIT_FAILURE;
-        }
-        o->n_missions = 1;
-    }
-    for (size_t i = 0; i < o->n_profiles; i++) {
-        st = arw_mission_load(o->profiles[i], &o->missions[i], msg, sizeof msg);
-        if (st != ARW_OK) {
-            cli_error_set(err, "%s", msg);
-            return st == ARW_ERR_NO_MEMORY ? CLI_EXIT_FAILURE : CLI_EXIT_USAGE;
-        }
-        o->n_missions = i + 1;
-    }
-    size_t len = 0;
-    if (o->requirements_path) {
-        char *text = read_file(o->requirements_path, &len, "--requirements", err);
-        if (!text)
-            return CLI_EXIT_USAGE;
-        st = arw_requirements_parse(text, len, o->requirements_path, 0.0, &o->shared_reqs, msg, sizeof msg);
-        free(text);
-        if (st != ARW_OK) {
-            cli_error_set(err, "%s", msg);
-            return CLI_EXIT_USAGE;
-        }
-    }
-    for (size_t i = 0; i < o->n_missions; i++) {
-        const char *label = o->n_profiles ? o->profiles[i] : "default mission";
-        if (o->shared_reqs) {
-            st = arw_requirements_check_duration(o->shared_reqs, arw_mission_duration_s(o->missions[i]),
-                                                 o->requirements_path, msg, sizeof msg);
-            if (st != ARW_OK) {
-                cli_error_set(err, "%s (mission %s)", msg, label);
-                return CLI_EXIT_USAGE;
-            }
-            continue;
-        }
-        const char *rj = arw_mission_requirements_json(o->missions[i]);
-        if (!rj) {
-            cli_error_set(err, "%s: no requirements (give them in the profile's \"requirements\" "
-                          "or with --requirements FILE)", label);
-            return CLI_EXIT_USAGE;
-        }
-        /* wrapped so that messages say $.requirements[i] */
-        size_t n = strlen(rj) + 32;
-        char *wrapped = malloc(n);
-        if (!wrapped) {
-            cli_error_set(err, "out of memory");
-            return CLI_EXIT_FAILURE;
-        }
-        snprintf(wrapped, n, "{\"requirements\": %s}", rj);
-        st = arw_requirements_parse(wrapped, strlen(wrapped), label,
-                                    arw_mission_duration_s(o->missions[i]), &o->reqs[i], msg, sizeof msg);
-        free(wrapped);
-        if (st != ARW_OK) {
-            cli_error_set(err, "%s", msg);
-            return CLI_EXIT_USAGE;
-        }
-    }
-    if (o->cost_path) {
-        char *text = read_file(o->cost_path, &len, "--cost", err);
-        if (!text)
-            return CLI_EXIT_USAGE;
-        st = arw_cost_parse(text, len, o->cost_path, &o->cost, msg, sizeof msg);
-        free(text);
-    } else {
-        const char *cj = NULL, *label = NULL;
-        for (size_t i = 0; i < o->n_missions && !cj; i++) {
-            cj = arw_mission_cost_json(o->missions[i]);
-            label = o->n_profiles ? o->profiles[i] : "default mission";
-        }
-        if (!cj) {
-            cli_error_set(err, "no cost model (give one in a profile's \"cost\" or with --cost FILE)");
-            return CLI_EXIT_USAGE;
-        }
-        st = arw_cost_parse(cj, strlen(cj), label, &o->cost, msg, sizeof msg);
-    }
-    if (st != ARW_OK) {
-        cli_error_set(err, "%s", msg);
-        return CLI_EXIT_USAGE;
-    }
-    return CLI_EXIT_OK;
+    return alloc_inputs_load(o->profiles, o->n_profiles, o->requirements_path, o->cost_path,
+                             o->missions, &o->n_missions, o->reqs, &o->shared_reqs, &o->cost, err);
 }
 
 static const char *mission_label(const alloc_options *o, size_t i)

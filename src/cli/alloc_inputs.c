@@ -1,0 +1,154 @@
+/*
+ * cli/alloc_inputs.c - profiles, requirements and cost model for the
+ * allocating subcommands (see alloc_inputs.h).
+ */
+#include <errno.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "cli/alloc_inputs.h"
+#include "default_mission.h"
+
+char *cli_read_file(const char *path, size_t *len, const char *opt, cli_error *err)
+{
+    char q[CLI_QUOTE_SIZE];
+    FILE *f = fopen(path, "rb");
+    if (!f) {
+        cli_error_set(err, "%s: cannot open '%s': %s", opt, cli_quote(q, path, strlen(path)),
+                      strerror(errno));
+        return NULL;
+    }
+    size_t cap = 4096, n = 0;
+    char *buf = malloc(cap);
+    while (buf) {
+        if (n + 1 >= cap) {
+            if (cap >= ARW_PROFILE_MAX_BYTES) {
+                cli_error_set(err, "%s: '%s' is larger than 16 MiB", opt, cli_quote(q, path, strlen(path)));
+                free(buf);
+                buf = NULL;
+                break;
+            }
+            char *g = realloc(buf, cap * 2);
+            if (!g) {
+                free(buf);
+                buf = NULL;
+                break;
+            }
+            buf = g;
+            cap *= 2;
+        }
+        size_t got = fread(buf + n, 1, cap - n - 1, f);
+        n += got;
+        if (got == 0)
+            break;
+    }
+    if (buf && ferror(f)) {
+        cli_error_set(err, "%s: cannot read '%s'", opt, cli_quote(q, path, strlen(path)));
+        free(buf);
+        buf = NULL;
+    } else if (!buf && err->msg[0] == '\0') {
+        cli_error_set(err, "out of memory reading '%s'", cli_quote(q, path, strlen(path)));
+    }
+    fclose(f);
+    if (buf) {
+        buf[n] = '\0';
+        *len = n;
+    }
+    return buf;
+}
+
+cli_exit alloc_inputs_load(const char *const *profiles, size_t n_profiles,
+                           const char *requirements_path, const char *cost_path,
+                           arw_mission **missions, size_t *n_missions,
+                           arw_requirement_set **reqs, arw_requirement_set **shared_reqs,
+                           arw_cost_model **cost, cli_error *err)
+{
+    char msg[512];
+    arw_status st;
+    if (n_profiles == 0) {
+        st = arw_mission_parse((const char *)arw_default_mission, sizeof arw_default_mission,
+                               "default mission", NULL, &missions[0], msg, sizeof msg);
+        if (st != ARW_OK) {
+            cli_error_set(err, "%s", msg);
+            return CLI_EXIT_FAILURE;
+        }
+        *n_missions = 1;
+    }
+    for (size_t i = 0; i < n_profiles; i++) {
+        st = arw_mission_load(profiles[i], &missions[i], msg, sizeof msg);
+        if (st != ARW_OK) {
+            cli_error_set(err, "%s", msg);
+            return st == ARW_ERR_NO_MEMORY ? CLI_EXIT_FAILURE : CLI_EXIT_USAGE;
+        }
+        *n_missions = i + 1;
+    }
+    size_t len = 0;
+    if (requirements_path) {
+        char *text = cli_read_file(requirements_path, &len, "--requirements", err);
+        if (!text)
+            return CLI_EXIT_USAGE;
+        st = arw_requirements_parse(text, len, requirements_path, 0.0, shared_reqs, msg, sizeof msg);
+        free(text);
+        if (st != ARW_OK) {
+            cli_error_set(err, "%s", msg);
+            return CLI_EXIT_USAGE;
+        }
+    }
+    for (size_t i = 0; i < *n_missions; i++) {
+        const char *label = n_profiles ? profiles[i] : "default mission";
+        if (*shared_reqs) {
+            st = arw_requirements_check_duration(*shared_reqs, arw_mission_duration_s(missions[i]),
+                                                 requirements_path, msg, sizeof msg);
+            if (st != ARW_OK) {
+                cli_error_set(err, "%s (mission %s)", msg, label);
+                return CLI_EXIT_USAGE;
+            }
+            continue;
+        }
+        const char *rj = arw_mission_requirements_json(missions[i]);
+        if (!rj) {
+            cli_error_set(err, "%s: no requirements (give them in the profile's \"requirements\" "
+                          "or with --requirements FILE)", label);
+            return CLI_EXIT_USAGE;
+        }
+        /* wrapped so that messages say $.requirements[i] */
+        size_t n = strlen(rj) + 32;
+        char *wrapped = malloc(n);
+        if (!wrapped) {
+            cli_error_set(err, "out of memory");
+            return CLI_EXIT_FAILURE;
+        }
+        snprintf(wrapped, n, "{\"requirements\": %s}", rj);
+        st = arw_requirements_parse(wrapped, strlen(wrapped), label,
+                                    arw_mission_duration_s(missions[i]), &reqs[i], msg, sizeof msg);
+        free(wrapped);
+        if (st != ARW_OK) {
+            cli_error_set(err, "%s", msg);
+            return CLI_EXIT_USAGE;
+        }
+    }
+    if (cost_path) {
+        char *text = cli_read_file(cost_path, &len, "--cost", err);
+        if (!text)
+            return CLI_EXIT_USAGE;
+        st = arw_cost_parse(text, len, cost_path, cost, msg, sizeof msg);
+        free(text);
+    } else {
+        const char *cj = NULL, *label = NULL;
+        for (size_t i = 0; i < *n_missions && !cj; i++) {
+            cj = arw_mission_cost_json(missions[i]);
+            label = n_profiles ? profiles[i] : "default mission";
+        }
+        if (!cj) {
+            cli_error_set(err, "no cost model (give one in a profile's \"cost\" or with --cost FILE)");
+            return CLI_EXIT_USAGE;
+        }
+        st = arw_cost_parse(cj, strlen(cj), label, cost, msg, sizeof msg);
+    }
+    if (st != ARW_OK) {
+        cli_error_set(err, "%s", msg);
+        return CLI_EXIT_USAGE;
+    }
+    return CLI_EXIT_OK;
+}
