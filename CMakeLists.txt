@@ -64,6 +64,8 @@ set(ARW_LIB_SOURCES
   src/alloc/evaluate.c
   src/json/requirements.c
   src/alloc/allocate.c
+  src/sweep/apply.c
+  src/sweep/sweep.c
 )
 add_library(arwalloc_objects OBJECT ${ARW_LIB_SOURCES})
 # the inner loops of the closed model and the history pass
@@ -79,9 +81,13 @@ target_include_directories(arwalloc_objects PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 
+# sweeps run their cases in parallel (OpenMP; Debian's gcc has libgomp)
+find_package(OpenMP REQUIRED COMPONENTS C)
+set_source_files_properties(src/sweep/sweep.c PROPERTIES COMPILE_OPTIONS "${OpenMP_C_FLAGS}")
+
 # The installed shared library (public symbols only) ...
 add_library(arwalloc SHARED $<TARGET_OBJECTS:arwalloc_objects>)
-target_link_libraries(arwalloc PRIVATE PkgConfig::CJSON PkgConfig::NLOPT m)
+target_link_libraries(arwalloc PRIVATE PkgConfig::CJSON PkgConfig::NLOPT OpenMP::OpenMP_C m)
 target_include_directories(arwalloc PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
@@ -91,12 +97,12 @@ add_library(arwalloc::arwalloc ALIAS arwalloc)
 
 # ... and a static one with every symbol, for the CLI and the tests.
 add_library(arwalloc_static STATIC $<TARGET_OBJECTS:arwalloc_objects>)
-target_link_libraries(arwalloc_static PUBLIC PkgConfig::CJSON PkgConfig::NLOPT m)
+target_link_libraries(arwalloc_static PUBLIC PkgConfig::CJSON PkgConfig::NLOPT OpenMP::OpenMP_C m)
 target_include_directories(arwalloc_static PUBLIC
   ${CMAKE_CURRENT_SOURCE_DIR}/include ${CMAKE_CURRENT_SOURCE_DIR}/src)
 
 # JSON layer: the only code that includes cJSON.
-add_library(arwalloc_json STATIC src/json/json_out.c)
+add_library(arwalloc_json STATIC src/json/json_out.c src/json/sweep_out.c)
 target_compile_options(arwalloc_json PRIVATE ${ARW_WARNINGS})
 target_link_libraries(arwalloc_json PUBLIC arwalloc_static PkgConfig::CJSON)
 
@@ -123,11 +129,12 @@ add_executable(arwalloc_cli
   src/cli/predict_cmd.c
   src/cli/allocate_cmd.c
   src/cli/alloc_inputs.c
+  src/cli/sweep_cmd.c
 )
 target_include_directories(arwalloc_cli PRIVATE ${CMAKE_BINARY_DIR}/generated)
 set_target_properties(arwalloc_cli PROPERTIES OUTPUT_NAME arwalloc)
 target_compile_options(arwalloc_cli PRIVATE ${ARW_WARNINGS})
-target_link_libraries(arwalloc_cli PRIVATE arwalloc_json arwalloc_static)
+target_link_libraries(arwalloc_cli PRIVATE arwalloc_json arwalloc_static arwalloc_plot)
 
 # ---- example: public API only, against the shared library ----
 add_executable(example_predict examples/predict_example.c)

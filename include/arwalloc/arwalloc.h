@@ -8,4 +8,6 @@
 #include "arwalloc/mission.h"
 #include "arwalloc/statistics.h"
 #include "arwalloc/requirements.h"
+#include "arwalloc/allocate.h"
+#include "arwalloc/sweep.h"
 #endif

@@ -128,6 +128,8 @@ cli_exit alloc_inputs_load(const char *const *profiles, size_t n_profiles,
             return CLI_EXIT_USAGE;
         }
     }
+    if (!cost) /* the caller needs no cost model */
+        return CLI_EXIT_OK;
     if (cost_path) {
         char *text = cli_read_file(cost_path, &len, "--cost", err);
         if (!text)

@@ -26,7 +26,8 @@ char *cli_read_file(const char *path, size_t *len, const char *opt, cli_error *e
  * "default mission") into missions[] and *n_missions; requirements: with
  * requirements_path, one set in *shared_reqs checked against every
  * mission's duration, else each profile's own in reqs[i]; the cost model in
- * *cost (cost_path, or the first profile that has one).  missions[] and
+ * *cost (cost_path, or the first profile that has one; cost NULL: none is
+ * loaded).  missions[] and
  * reqs[] have room for max(n_profiles, 1) entries and start NULL.
  * CLI_EXIT_USAGE for bad input, CLI_EXIT_FAILURE when out of memory. */
 cli_exit alloc_inputs_load(const char *const *profiles, size_t n_profiles,

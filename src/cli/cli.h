@@ -25,5 +25,7 @@ typedef enum cli_exit {
 cli_exit cli_predict(int argc, char **argv);
 /* 'arwalloc allocate ...', the same way. */
 cli_exit cli_allocate(int argc, char **argv);
+/* 'arwalloc sweep ...': what-if studies over profiles and a grid. */
+cli_exit cli_sweep(int argc, char **argv);
 
 #endif

@@ -20,6 +20,7 @@ static void print_usage(FILE *f)
           "Commands:\n"
           "  allocate    the least-cost gyro ARW that meets the requirements\n"
           "  predict     predict position, velocity, heading and tilt errors\n"
+          "  sweep       allocate or predict over many missions (a grid, profiles)\n"
           "\n"
           "Options:\n"
           "  -h, --help  show this help\n"
@@ -27,7 +28,7 @@ static void print_usage(FILE *f)
           "\n"
           "'arwalloc <command> --help' describes a command.\n"
           "Exit status: 0 success, 1 runtime failure, 2 bad command line,\n"
-          "3 infeasible allocation.\n",
+          "3 infeasible allocation (sweep: some case infeasible).\n",
           f);
 }
 
@@ -52,6 +53,9 @@ static cli_exit dispatch(int argc, char **argv)
     }
     if (strcmp(cmd, "allocate") == 0) {
         return cli_allocate(argc - 1, argv + 1);
+    }
+    if (strcmp(cmd, "sweep") == 0) {
+        return cli_sweep(argc - 1, argv + 1);
     }
     fprintf(stderr, "%s: unknown %s '%s' (see '%s --help')\n", CLI_PROGRAM,
             cmd[0] == '-' ? "option" : "command", cli_quote(q, cmd, strlen(cmd)), CLI_PROGRAM);

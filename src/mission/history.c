@@ -488,3 +488,14 @@ int arw_history_is_constant(const arw_attitude_history *h, double c_bn[3][3])
     memcpy(c_bn, h->dcm[0], sizeof h->dcm[0]);
     return 1;
 }
+
+/* ---- for the sweep (history_internal.h) ---- */
+
+int arw__history_rotation(const arw_attitude_history *h, arw_rotation *out)
+{
+    if (!h || h->kind != HIST_ROTATION)
+        return 0;
+    *out = h->rot;
+    out->positions_rad = (const double (*)[2])h->positions; /* NULL for continuous */
+    return 1;
+}

@@ -18,4 +18,8 @@ typedef struct arw__piece {
 void arw__history_piece_at(const arw_attitude_history *h, double t, size_t *hint,
                            arw__piece *out);
 
+/* 1 and the rotation a rotation history was made from (positions_rad points
+ * into h, valid while h lives); 0 for a held history (out untouched). */
+int arw__history_rotation(const arw_attitude_history *h, arw_rotation *out);
+
 #endif

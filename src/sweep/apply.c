@@ -1,0 +1,343 @@
+/*
+ * sweep/apply.c - a grid point applied to a base mission: the case's
+ * attitude history and its requirements (rules in arwalloc/sweep.h and
+ * docs/sweeps.md).
+ */
+#include <math.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "arwalloc/attitude.h"
+#include "arwalloc/sweep.h"
+#include "json/profile_internal.h"
+#include "mission/history_internal.h"
+
+/* ---- attitude ---- */
+
+/* heading, pitch, roll of C_b^n = Rz(-h) Rx(p) Ry(r):
+ *   row U = [-cos p sin r, sin p, cos p cos r],
+ *   column y = [sin h cos p, cos h cos p, sin p].
+ * At pitch +-90 deg only h - r (or h + r) is defined: r = 0 then, and h from
+ * column x = Rz(-h) e_x = [cos h, -sin h, 0]. */
+static void euler_from_dcm(double c[3][3], double *h, double *p, double *r)
+{
+    double cp = hypot(c[2][0], c[2][2]);
+    *p = atan2(c[2][1], cp);
+    if (cp > 1e-12) {
+        *r = atan2(-c[2][0], c[2][2]);
+        *h = atan2(c[0][1], c[1][1]);
+    } else {
+        *r = 0.0;
+        *h = atan2(-c[1][0], c[0][0]);
+    }
+}
+
+/* The held pieces of base that start before end_s, as segments. */
+static arw_status held_segments(const arw_attitude_history *base, double end_s,
+                                arw_attitude_sample **out, size_t *n, int *constant)
+{
+    size_t cap = 16, m = 0, hint = 0;
+    arw_attitude_sample *seg = malloc(cap * sizeof *seg);
+    double first[3][3];
+    double dur = arw_history_duration_s(base);
+    *constant = 1;
+    if (!seg)
+        return ARW_ERR_NO_MEMORY;
+    double t = 0.0;
+    for (;;) {
+        arw__piece pc;
+        arw__history_piece_at(base, t, &hint, &pc);
+        if (m == cap) {
+            arw_attitude_sample *g = realloc(seg, 2 * cap * sizeof *seg);
+            if (!g) {
+                free(seg);
+                return ARW_ERR_NO_MEMORY;
+            }
+            seg = g;
+            cap *= 2;
+        }
+        seg[m].time_s = pc.t0;
+        euler_from_dcm(pc.c_bn, &seg[m].heading_rad, &seg[m].pitch_rad, &seg[m].roll_rad);
+        if (m == 0)
+            memcpy(first, pc.c_bn, sizeof first);
+        else if (memcmp(first, pc.c_bn, sizeof first) != 0)
+            *constant = 0;
+        m++;
+        if (!(pc.t1 < end_s && pc.t1 < dur && pc.t1 > t))
+            break;
+        t = pc.t1;
+    }
+    *out = seg;
+    *n = m;
+    return ARW_OK;
+}
+
+static void set_err(char *err, size_t size, const char *fmt, ...) ARW__PRINTF(3, 4);
+static void set_err(char *err, size_t size, const char *fmt, ...)
+{
+    if (!err || size == 0)
+        return;
+    va_list ap;
+    va_start(ap, fmt);
+    vsnprintf(err, size, fmt, ap);
+    va_end(ap);
+}
+
+arw_status arw_sweep_apply_history(const arw_attitude_history *base, const arw_sweep_point *p,
+                                   double rotation_rate_rad_per_s, arw_attitude_history **out,
+                                   char *err, size_t err_size)
+{
+    if (!out)
+        return ARW_ERR_INVALID_ARGUMENT;
+    *out = NULL;
+    if (!base || !p) {
+        set_err(err, err_size, "no base history or point given");
+        return ARW_ERR_INVALID_ARGUMENT;
+    }
+    double dur = (p->set & ARW_SWEEP_DURATION) ? p->duration_s : arw_history_duration_s(base);
+    if (!isfinite(dur) || !(dur > 0.0)) {
+        set_err(err, err_size, "duration %s h (allowed: finite, > 0 h)", arw__num(dur / ARW_HOUR_S).s);
+        return ARW_ERR_OUT_OF_RANGE;
+    }
+    if ((p->set & ARW_SWEEP_HEADING) && !isfinite(p->heading_rad)) {
+        set_err(err, err_size, "heading is not finite (allowed: any finite angle)");
+        return ARW_ERR_NOT_FINITE;
+    }
+    arw_rotation rot;
+    int rotating = arw__history_rotation(base, &rot);
+    int want = (p->set & ARW_SWEEP_ROTATION) ? p->rotation != 0 : rotating;
+    if (rotating) {
+        if (p->set & ARW_SWEEP_HEADING)
+            rot.base_heading_rad = p->heading_rad;
+        if (!want) /* stationary at the base (vehicle) attitude */
+            return arw_history_constant(rot.base_heading_rad, rot.base_pitch_rad,
+                                        rot.base_roll_rad, dur, out);
+        return arw_history_from_rotation(&rot, dur, out, err, err_size);
+    }
+    arw_attitude_sample *seg = NULL;
+    size_t n = 0;
+    int constant = 1;
+    arw_status st = held_segments(base, dur, &seg, &n, &constant);
+    if (st != ARW_OK) {
+        set_err(err, err_size, "out of memory (copying the attitude history)");
+        return st;
+    }
+    if (p->set & ARW_SWEEP_HEADING) {
+        double turn = p->heading_rad - seg[0].heading_rad;
+        seg[0].heading_rad = p->heading_rad;
+        for (size_t k = 1; k < n; k++)
+            seg[k].heading_rad += turn;
+    }
+    if (want) {
+        if (!constant) {
+            set_err(err, err_size, "rotation on: the base attitude varies (%zu held attitudes "
+                    "within the %s h; allowed: a base with a constant attitude or its own "
+                    "rotation)", n, arw__num(dur / ARW_HOUR_S).s);
+            st = ARW_ERR_INVALID_ARGUMENT;
+        } else if (!isfinite(rotation_rate_rad_per_s) || rotation_rate_rad_per_s == 0.0) {
+            set_err(err, err_size, "rotation rate %s deg/s (allowed: nonzero, up to %g deg/s)",
+                    arw__num(rotation_rate_rad_per_s / ARW_DEG_TO_RAD).s,
+                    ARW_ROTATION_MAX_RATE_DEG_PER_S);
+            st = ARW_ERR_OUT_OF_RANGE;
+        } else {
+            arw_rotation r = {.kind = ARW_ROTATION_CONTINUOUS,
+                              .base_heading_rad = seg[0].heading_rad,
+                              .base_pitch_rad = seg[0].pitch_rad,
+                              .base_roll_rad = seg[0].roll_rad,
+                              .axis_count = 1,
+                              .axes = {2, 0},
+                              .rate_rad_per_s = {rotation_rate_rad_per_s, 0.0}};
+            st = arw_history_from_rotation(&r, dur, out, err, err_size);
+        }
+    } else {
+        st = arw_history_from_segments(seg, n, dur, out, err, err_size);
+    }
+    free(seg);
+    return st;
+}
+
+/* ---- requirements ---- */
+
+/* A growing text buffer. */
+typedef struct text {
+    char *s;
+    size_t len, cap;
+    int failed;
+} text;
+
+static void put(text *t, const char *s, size_t n)
+{
+    if (t->failed)
+        return;
+    if (t->len + n + 1 > t->cap) {
+        size_t cap = t->cap ? t->cap : 256;
+        while (cap < t->len + n + 1)
+            cap *= 2;
+        char *g = realloc(t->s, cap);
+        if (!g) {
+            t->failed = 1;
+            return;
+        }
+        t->s = g;
+        t->cap = cap;
+    }
+    memcpy(t->s + t->len, s, n);
+    t->len += n;
+    t->s[t->len] = '\0';
+}
+
+static void puts_(text *t, const char *s)
+{
+    put(t, s, strlen(s));
+}
+
+/* A JSON string: quotes, backslashes and control bytes escaped. */
+static void put_string(text *t, const char *s)
+{
+    put(t, "\"", 1);
+    for (; *s; s++) {
+        unsigned char c = (unsigned char)*s;
+        char buf[8];
+        if (c == '"' || c == '\\') {
+            buf[0] = '\\';
+            buf[1] = (char)c;
+            put(t, buf, 2);
+        } else if (c < 0x20) {
+            snprintf(buf, sizeof buf, "\\u%04x", c);
+            put(t, buf, 6);
+        } else {
+            put(t, (const char *)&c, 1);
+        }
+    }
+    put(t, "\"", 1);
+}
+
+/* Hours that the parser turns back into exactly time_s (v * 3600). */
+static void put_hours(text *t, double time_s)
+{
+    double v = time_s / ARW_HOUR_S;
+    double cand[3] = {v, nextafter(v, HUGE_VAL), nextafter(v, -HUGE_VAL)};
+    int exact = 0;
+    for (int i = 0; i < 3 && !exact; i++)
+        if (cand[i] * ARW_HOUR_S == time_s) {
+            v = cand[i];
+            exact = 1;
+        }
+    while (!exact && v * ARW_HOUR_S > time_s) /* never beyond the time */
+        v = nextafter(v, -HUGE_VAL);
+    puts_(t, arw__num(v).s);
+}
+
+static int is_end(double t_s, double base_s)
+{
+    return fabs(t_s - base_s) <= ARW_SWEEP_END_TOL * base_s;
+}
+
+static void req_name(const arw_requirement *q, size_t i, char buf[80])
+{
+    if (q->id[0])
+        snprintf(buf, 80, "'%s'", q->id);
+    else
+        snprintf(buf, 80, "#%zu", i + 1);
+}
+
+arw_status arw_sweep_apply_requirements(const arw_requirement_set *base, double base_duration_s,
+                                        double duration_s, const char *label,
+                                        arw_requirement_set **out, char *err, size_t err_size)
+{
+    if (!out)
+        return ARW_ERR_INVALID_ARGUMENT;
+    *out = NULL;
+    if (!base) {
+        set_err(err, err_size, "no requirements given");
+        return ARW_ERR_INVALID_ARGUMENT;
+    }
+    if (!(base_duration_s > 0.0) || !isfinite(base_duration_s) || !(duration_s > 0.0) ||
+        !isfinite(duration_s)) {
+        set_err(err, err_size, "durations %s s and %s s (allowed: finite, > 0 s)",
+                arw__num(base_duration_s).s, arw__num(duration_s).s);
+        return ARW_ERR_OUT_OF_RANGE;
+    }
+    if (!label || !label[0])
+        label = "requirements";
+    text t = {0};
+    puts_(&t, "{\"requirements\": [");
+    size_t n = arw_requirements_count(base);
+    char name[80];
+    for (size_t i = 0; i < n; i++) {
+        const arw_requirement *q = arw_requirements_get(base, i);
+        req_name(q, i, name);
+        if (i)
+            puts_(&t, ", ");
+        puts_(&t, "{");
+        if (q->id[0]) {
+            puts_(&t, "\"id\": ");
+            put_string(&t, q->id);
+            puts_(&t, ", ");
+        }
+        puts_(&t, "\"quantity\": ");
+        put_string(&t, arw_quantity_name(q->quantity));
+        puts_(&t, ", \"statistic\": ");
+        if (q->statistic.kind == ARW_STATISTIC_PROBABILITY) {
+            puts_(&t, "{\"probability\": ");
+            puts_(&t, arw__num(q->statistic.value).s);
+            puts_(&t, "}");
+        } else {
+            put_string(&t, q->statistic.name);
+        }
+        puts_(&t, ", \"limit_");
+        puts_(&t, q->limit_unit);
+        puts_(&t, "\": ");
+        puts_(&t, arw__num(q->limit_value).s);
+        if (q->window) {
+            double w0 = q->window_s[0], w1 = q->window_s[1];
+            if (is_end(w1, base_duration_s) || w1 > duration_s)
+                w1 = duration_s;
+            if (!(w0 < w1)) {
+                set_err(err, err_size, "%s: requirement %s: its window starts at %s h, not before "
+                        "the case's end at %s h (allowed: windows that start before the end; "
+                        "a window's end is cut to the case's duration)", label, name,
+                        arw__num(w0 / ARW_HOUR_S).s, arw__num(duration_s / ARW_HOUR_S).s);
+                free(t.s);
+                return ARW_ERR_OUT_OF_RANGE;
+            }
+            puts_(&t, ", \"window_h\": [");
+            put_hours(&t, w0);
+            puts_(&t, ", ");
+            put_hours(&t, w1);
+            puts_(&t, "]");
+        } else {
+            puts_(&t, ", \"at_h\": [");
+            for (size_t j = 0; j < q->time_count; j++) {
+                double ts = q->times_s[j];
+                if (is_end(ts, base_duration_s))
+                    ts = duration_s;
+                else if (ts > duration_s) {
+                    set_err(err, err_size, "%s: requirement %s: at_h %s h is beyond the case's "
+                            "%s h (allowed: times up to the duration; a time equal to the base "
+                            "duration %s h moves to the case's end)", label, name,
+                            arw__num(ts / ARW_HOUR_S).s, arw__num(duration_s / ARW_HOUR_S).s,
+                            arw__num(base_duration_s / ARW_HOUR_S).s);
+                    free(t.s);
+                    return ARW_ERR_OUT_OF_RANGE;
+                }
+                if (j)
+                    puts_(&t, ", ");
+                put_hours(&t, ts);
+            }
+            puts_(&t, "]");
+        }
+        puts_(&t, "}");
+    }
+    puts_(&t, "]}");
+    if (t.failed) {
+        free(t.s);
+        set_err(err, err_size, "out of memory (rewriting the requirements)");
+        return ARW_ERR_NO_MEMORY;
+    }
+    arw_status st = arw_requirements_parse(t.s, t.len, label, duration_s, out, err, err_size);
+    free(t.s);
+    return st;
+}
