@@ -199,6 +199,9 @@ if(ARW_BUILD_TESTS)
     target_link_options(test_requirements PRIVATE
                         -Wl,--wrap=malloc,--wrap=calloc,--wrap=realloc,--wrap=free)
   endif()
+  arw_add_test(test_sweep)
+  add_test(NAME test_sweep_cli COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/tests/test_sweep_cli.sh
+           $<TARGET_FILE:arwalloc_cli> ${CMAKE_CURRENT_SOURCE_DIR})
   arw_add_test(test_threads)
   arw_add_test(test_svg)
   target_link_libraries(test_svg PRIVATE arwalloc_plot)
