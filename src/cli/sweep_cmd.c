@@ -64,6 +64,7 @@ static const unsigned grid_bit[G_COUNT] = {ARW_SWEEP_LATITUDE, ARW_SWEEP_DURATIO
                                            ARW_SWEEP_HEADING, ARW_SWEEP_ROTATION};
 static const char *const grid_key[G_COUNT] = {"latitude_deg", "duration_h", "heading_deg",
                                               "rotation"};
+static const char *const grid_name[G_COUNT] = {"latitude", "duration", "heading", "rotation"};
 static const char *const grid_label[G_COUNT] = {"latitude (deg)", "duration (h)",
                                                 "heading (deg)", "rotation"};
 
@@ -740,7 +741,7 @@ static cli_exit make_charts(const sweep_options *o, const results *r, chart *cha
                 }
         char title[128];
         snprintf(title, sizeof title, "%s against %s",
-                 o->predict ? "requirement margin" : "required gyro ARW", grid_key[p]);
+                 o->predict ? "requirement margin" : "required gyro ARW", grid_name[p]);
         arw__svg_hline zero = {0.0, "limit"};
         arw__svg_plot plot = {.title = title, .x_label = grid_label[p],
                               .y_label = o->predict ? "margin (%)" : "ARW (deg/sqrt(h))",

@@ -1,0 +1,354 @@
+#!/bin/sh
+# tests/test_sweep_cli.sh - 'arwalloc sweep' from the command line.
+#
+# Usage: sh tests/test_sweep_cli.sh /path/to/arwalloc /path/to/source
+#
+# - a latitude sweep gives the numbers of separate 'arwalloc allocate' runs
+#   on profiles written with those latitudes;
+# - --threads 1 and --threads 2 give the same bytes (stdout and --out files);
+# - a failing case and an infeasible case do not stop the sweep, are reported
+#   in their rows and set the exit status (1, 3);
+# - bad options: the exact one-line message, exit 2, nothing on stdout and no
+#   file written;
+# - the SVG charts parse as XML and show the table's numbers.
+# Needs python3 (JSON, CSV and XML parsing).
+
+set -u
+
+if [ $# -ne 2 ]; then
+    echo "usage: sh tests/test_sweep_cli.sh /path/to/arwalloc /path/to/source" >&2
+    exit 2
+fi
+BIN=$1
+SRC=$2
+case $BIN in /*) ;; *) BIN=$(pwd)/$BIN ;; esac
+case $SRC in /*) ;; *) SRC=$(pwd)/$SRC ;; esac
+command -v python3 >/dev/null 2>&1 || { echo "test_sweep_cli.sh: python3 not found" >&2; exit 2; }
+
+T=$(mktemp -d "${TMPDIR:-/tmp}/arwalloc_sweep.XXXXXX") || exit 2
+trap 'rm -rf "$T"' EXIT
+trap 'exit 2' HUP INT TERM
+
+passed=0
+failed=0
+pass() { passed=$((passed + 1)); }
+fail() {
+    failed=$((failed + 1))
+    printf 'FAIL: %s\n' "$1"
+    shift
+    for line in "$@"; do printf '      %s\n' "$line"; done
+}
+
+# run ARGS...: arwalloc in the empty directory $W; $T/out, $T/err, $status.
+fresh_dir() { W=$T/work; rm -rf "$W"; mkdir "$W"; }
+run() {
+    (cd "$W" && exec "$BIN" "$@") >"$T/out" 2>"$T/err"
+    status=$?
+}
+
+# check NAME STATUS: the last run's status, with its stderr on failure.
+check_status() {
+    if [ "$status" -eq "$2" ]; then pass; return 0; fi
+    fail "$1" "status $status (want $2)" "stderr: $(cat "$T/err")"
+    return 1
+}
+
+# py NAME SCRIPT ARGS...: a python check; prints why on failure.
+py() {
+    py_name=$1; shift
+    if python3 -c "$@" >"$T/py" 2>&1; then pass; else fail "$py_name" "$(cat "$T/py")"; fi
+}
+
+mkdir -p "$T/in"
+DEFAULT=$SRC/mission_profiles/default.json
+
+# ---- a latitude sweep = separate allocations ----
+fresh_dir
+for lat in 10 45.5 -70; do
+    python3 -c '
+import json, sys
+p = json.load(open(sys.argv[1]))
+p["latitude_deg"] = float(sys.argv[2])
+json.dump(p, open(sys.argv[3], "w"))' "$DEFAULT" "$lat" "$T/in/lat_$lat.json"
+    (cd "$W" && "$BIN" allocate "$T/in/lat_$lat.json" --format json) >"$T/in/alloc_$lat.json" 2>"$T/err" ||
+        fail "allocate at $lat deg" "$(cat "$T/err")"
+done
+run sweep --latitude-deg 10,45.5,-70 --format json
+if check_status "sweep over 3 latitudes" 0; then
+    cp "$T/out" "$T/in/sweep_lat.json"
+    py "sweep over 3 latitudes == 3 allocate runs" '
+import json, sys
+s = json.load(open(sys.argv[1]))
+assert s["parameters"] == ["latitude_deg"], s["parameters"]
+cases = s["cases"]
+assert [c["latitude_deg"] for c in cases] == [10, 45.5, -70], cases
+for c, lat in zip(cases, ["10", "45.5", "-70"]):
+    a = json.load(open(sys.argv[2] + "/alloc_" + lat + ".json"))
+    assert c["status"] == "ok" and c["feasible"] is True and c["error"] is None, c
+    assert set(c) >= {"latitude_deg", "feasible", "arw_deg_per_sqrt_h", "cost"}, c.keys()
+    assert "duration_h" not in c and "profile" not in c, c.keys()
+    for ax in "xyz":
+        assert c["arw_deg_per_sqrt_h"][ax] == a["arw_deg_per_sqrt_h"][ax], (lat, ax)
+    assert c["cost"] == a["cost"], (lat, c["cost"], a["cost"])
+    assert len(c["requirements"]) == len(a["requirements"])
+    for q, r in zip(c["requirements"], a["requirements"]):
+        for k in ("id", "limit", "unit", "predicted", "margin_percent", "binding", "worst_time_h"):
+            assert q[k] == r[k], (lat, k, q[k], r[k])
+' "$T/in/sweep_lat.json" "$T/in"
+fi
+
+# the table and the CSV carry the same numbers
+run sweep --latitude-deg 10,45.5,-70 --format csv
+if check_status "sweep csv" 0; then
+    py "sweep csv == json" '
+import csv, json, sys
+rows = list(csv.DictReader(open(sys.argv[1])))
+cases = json.load(open(sys.argv[2]))["cases"]
+assert len(rows) == 3
+for r, c in zip(rows, cases):
+    assert float(r["latitude_deg"]) == c["latitude_deg"]
+    assert r["status"] == "ok" and r["feasible"] == "true" and r["error"] == ""
+    for ax in "xyz":
+        assert float(r["arw_" + ax + "_deg_per_sqrt_h"]) == c["arw_deg_per_sqrt_h"][ax]
+    assert float(r["cost"]) == c["cost"]
+    m = min(q["margin_percent"] for q in c["requirements"])
+    assert float(r["min_margin_percent"]) == m
+' "$T/out" "$T/in/sweep_lat.json"
+fi
+
+# ---- threads: the same bytes ----
+fresh_dir
+for n in 1 2; do
+    run sweep --latitude-deg 0,30,60,80 --duration-h 5,10 --heading-deg 0,30 --threads $n \
+        --format json --out "o$n"
+    check_status "sweep --threads $n" 0 && cp "$T/out" "$T/threads_$n.json"
+done
+if cmp -s "$T/threads_1.json" "$T/threads_2.json" && [ -s "$T/threads_1.json" ]; then pass; else
+    fail "--threads 1 and 2 give the same JSON"; fi
+if diff -r "$W/o1" "$W/o2" >/dev/null && [ -s "$W/o1/sweep.csv" ]; then pass; else
+    fail "--threads 1 and 2 give the same --out files" "$(ls "$W/o1" "$W/o2" 2>&1)"; fi
+py "grid order and keys" '
+import json, sys
+c = json.load(open(sys.argv[1]))["cases"]
+assert len(c) == 16
+want = [(l, d, h) for l in (0, 30, 60, 80) for d in (5, 10) for h in (0, 30)]
+assert [(x["latitude_deg"], x["duration_h"], x["heading_deg"]) for x in c] == want
+' "$T/threads_1.json"
+
+# ---- failing and infeasible cases ----
+cat >"$T/in/at8.json" <<'JSON'
+[{"id": "pos", "quantity": "position_horizontal", "statistic": "cep", "limit_nmi": 0.5, "window_h": [0, 10]},
+ {"id": "hdg8", "quantity": "heading", "limit_deg": 0.01, "at_h": [8]}]
+JSON
+fresh_dir
+run sweep --requirements "$T/in/at8.json" --duration-h 6,12 --format json
+if check_status "a case that fails: exit 1" 1; then
+    want="arwalloc sweep: 1 of 2 cases failed (the first, case 1: requirements: requirement 'hdg8': at_h 8 h is beyond the case's 6 h (allowed: times up to the duration; a time equal to the base duration 10 h moves to the case's end))"
+    if [ "$(cat "$T/err")" = "$want" ]; then pass; else fail "failing case message" "got:  $(cat "$T/err")" "want: $want"; fi
+    py "the failing case is in its row, the other one ran" '
+import json, sys
+c = json.load(open(sys.argv[1]))["cases"]
+assert [x["duration_h"] for x in c] == [6, 12]
+assert c[0]["status"] == "error" and c[0]["feasible"] is False, c[0]
+assert "at_h 8 h is beyond the case" in c[0]["error"], c[0]["error"]
+assert c[0]["arw_deg_per_sqrt_h"] is None and c[0]["cost"] is None
+assert c[1]["status"] == "ok" and c[1]["error"] is None
+# the window to the base end (10 h) moved to 12 h, heading stays at 8 h
+r = {q["id"]: q for q in c[1]["requirements"]}
+assert r["pos"]["worst_time_h"] <= 12 and r["hdg8"]["worst_time_h"] == 8, r
+' "$T/out"
+fi
+run sweep --requirements "$T/in/at8.json" --duration-h 6,12 --format csv
+check_status "a case that fails: csv" 1 && py "csv error field" '
+import csv, sys
+rows = list(csv.DictReader(open(sys.argv[1])))
+assert rows[0]["status"] == "error" and "at_h 8 h is beyond" in rows[0]["error"], rows[0]
+assert rows[0]["arw_x_deg_per_sqrt_h"] == "" and rows[1]["status"] == "ok"
+' "$T/out"
+
+cat >"$T/in/bounded.json" <<'JSON'
+{"model": "power", "reference_arw_deg_per_sqrt_h": 0.01, "reference_cost": 1, "exponent": 1,
+ "arw_bounds_deg_per_sqrt_h": [0.0009, 1]}
+JSON
+run sweep --cost "$T/in/bounded.json" --latitude-deg 20,80 --format json
+if check_status "an infeasible case: exit 3" 3; then
+    want="arwalloc sweep: 1 of 2 cases infeasible (no allowed gyros meet every requirement)"
+    if [ "$(cat "$T/err")" = "$want" ]; then pass; else fail "infeasible message" "got:  $(cat "$T/err")" "want: $want"; fi
+    py "infeasible row" '
+import json, sys
+c = json.load(open(sys.argv[1]))["cases"]
+assert c[0]["status"] == "ok" and c[1]["status"] == "infeasible" and c[1]["feasible"] is False
+assert c[1]["error"] is None
+assert any(q["margin_percent"] < 0 for q in c[1]["requirements"])
+' "$T/out"
+fi
+
+# predict with given gyros: the heading at 10 h is predict's
+run sweep --arw 0.002,0.003,0.004 --latitude-deg 20,60 --format json
+if check_status "sweep --arw" 3; then
+    cp "$T/out" "$T/in/pred.json"
+    ok=1
+    for lat in 20 60; do
+        (cd "$W" && "$BIN" predict --latitude-deg $lat --arw 0.002,0.003,0.004 --times-h 10 --format json) \
+            >"$T/in/pred_$lat.json" || ok=0
+    done
+    [ $ok = 1 ] && py "sweep --arw heading == predict" '
+import json, sys
+c = json.load(open(sys.argv[1]))["cases"]
+for x, lat in zip(c, ("20", "60")):
+    p = json.load(open(sys.argv[2] + "/pred_" + lat + ".json"))
+    h = {q["id"]: q for q in x["requirements"]}["heading"]
+    want = p["sigma"]["heading_deg"][-1]
+    assert abs(h["predicted"] - want) <= 1e-12 * want, (h["predicted"], want)
+    assert abs(h["margin_percent"] - 100 * (0.01 - want) / 0.01) <= 1e-9
+    assert x["cost"] is None and x["arw_deg_per_sqrt_h"] == {"x": 0.002, "y": 0.003, "z": 0.004}
+    assert x["feasible"] == all(q["margin_percent"] >= 0 for q in x["requirements"])
+' "$T/in/pred.json" "$T/in"
+fi
+
+# rotation on a varying profile: an error row, the other one ran
+run sweep "$SRC/mission_profiles/patrol_72h.json" --requirements "$T/in/at8.json" \
+    --cost "$T/in/bounded.json" --rotation off,on --duration-h 10 --format json
+check_status "rotation on a varying attitude: exit 1" 1 && py "rotation error row" '
+import json, sys
+c = json.load(open(sys.argv[1]))["cases"]
+assert [x["rotation"] for x in c] == [False, True]
+assert c[0]["status"] != "error" and c[1]["status"] == "error"
+assert c[1]["error"].startswith("rotation on: the base attitude varies"), c[1]["error"]
+' "$T/out"
+
+# ---- bad options ----
+HINT="(see 'arwalloc sweep --help')"
+mkdir -p "$T/existing"
+bad() { # NAME MESSAGE ARGS...: as given, and with -o and --out in front
+    bad_extras="-o out.txt --out dir"
+    bad_run "$@"
+}
+bad_plain() { # NAME MESSAGE ARGS...: as given only
+    bad_extras=
+    bad_run "$@"
+}
+bad_run() {
+    bad_name=$1; bad_msg=$2; shift 2
+    for round in 1 2; do
+        extra=
+        if [ $round = 2 ]; then
+            [ -n "$bad_extras" ] || break
+            extra=$bad_extras
+        fi
+        fresh_dir
+        # shellcheck disable=SC2086
+        run sweep $extra "$@"
+        if [ "$status" -eq 2 ] && [ "$(cat "$T/err")" = "arwalloc sweep: $bad_msg" ] &&
+            [ ! -s "$T/out" ] && [ -z "$(ls -A "$W")" ]; then
+            pass
+        else
+            fail "bad: $bad_name ($extra)" "status $status (want 2)" "stderr: $(cat "$T/err")" \
+                "want:   arwalloc sweep: $bad_msg" "files: $(ls -A "$W")"
+        fi
+    done
+}
+bad "latitude out of range" "--latitude-deg: 95 is out of range (allowed: distinct latitudes, -89 to 89 deg)" \
+    --latitude-deg 10,95
+bad "empty list" "--latitude-deg: expected one or more comma-separated values L1,L2,... in deg, got none" \
+    --latitude-deg ""
+bad "empty value" "--duration-h: empty value in '1,,2' (allowed: distinct durations, 0 < duration <= 100000 h)" \
+    --duration-h 1,,2
+bad "duplicate latitude" "--latitude-deg: 10 is given twice (allowed: distinct latitudes, -89 to 89 deg)" \
+    --latitude-deg 10,20,10
+bad "duplicate rotation" "--rotation: on is given twice (allowed: on, off or on,off)" --rotation on,on
+bad "unknown rotation" "--rotation: 'yes' is not on or off (allowed: on, off or on,off)" --rotation on,yes
+bad "zero duration" "--duration-h: 0 is out of range (allowed: distinct durations, 0 < duration <= 100000 h)" \
+    --duration-h 0
+bad "unknown parameter" "unknown option '--altitude-m' $HINT" --altitude-m 100
+bad "threads" "--threads: 0 is out of range (allowed: 1 to 64)" --threads 0
+bad "fractional threads" "--threads: 1.5 is not a whole number (allowed: 1 to 64)" --threads 1.5
+bad "arw with cost" "--arw conflicts with --cost (--arw predicts with the given gyros, --cost allocates)" \
+    --arw 0.001,0.001,0.001 --cost "$T/in/bounded.json"
+bad "rate without rotation" "--rotation-rate-deg-per-s needs --rotation (it sets the rotation that 'on' gives a base with a constant attitude)" \
+    --rotation-rate-deg-per-s 3
+bad "zero rate" "--rotation-rate-deg-per-s: 0 is out of range (allowed: nonzero, -1000 to 1000 deg/s)" \
+    --rotation on --rotation-rate-deg-per-s 0
+bad "given twice" "--latitude-deg: given more than once" --latitude-deg 1 --latitude-deg 2
+bad "format" "--format: unknown format 'xml' (allowed: table, csv, json)" --format xml
+bad "too many cases" "--rotation: the sweep would have more than 100000 cases (allowed: at most 100000)" \
+    --latitude-deg "$(seq -s, 1 80)" --duration-h "$(seq -s, 1 1000)" --rotation on,off
+bad_plain "out dir exists" "--out: '$T/existing' already exists (use --force to replace the sweep files in it)" \
+    --out "$T/existing" --latitude-deg 10
+bad "missing requirements file" "--requirements: cannot open 'nope.json': No such file or directory" \
+    --requirements nope.json
+
+# --force into an existing directory: our files replaced, others kept
+fresh_dir
+mkdir "$W/res" && echo keep >"$W/res/notes.txt" && echo old >"$W/res/sweep.csv"
+run sweep --latitude-deg 10,20 --out res --force
+if check_status "--out --force" 0 && [ "$(cat "$W/res/notes.txt")" = keep ] &&
+    head -1 "$W/res/sweep.csv" | grep -q '^latitude_deg,status' && [ -s "$W/res/sweep.json" ]; then
+    pass
+else
+    fail "--out --force replaces the sweep files only" "$(ls -A "$W/res")"
+fi
+
+# ---- charts ----
+fresh_dir
+run sweep --latitude-deg 60,0,30,80 --out line
+check_status "line chart sweep" 0 && py "line chart: XML, and its points are the table's numbers" '
+import json, re, sys, xml.etree.ElementTree as ET
+d = sys.argv[1]
+cases = json.load(open(d + "/sweep.json"))["cases"]
+root = ET.parse(d + "/arw_vs_latitude_deg.svg").getroot()
+ns = "{http://www.w3.org/2000/svg}"
+texts = list(root.iter(ns + "text"))
+def ticks(anchor, coord):
+    out = []
+    for t in texts:
+        if t.get("text-anchor") == anchor and t.get("transform") is None:
+            try:
+                out.append((float(t.get(coord)), float(t.text)))
+            except (TypeError, ValueError):
+                pass
+    return out
+def fit(pts):  # value = a + b * pixel
+    (p0, v0), (p1, v1) = pts[0], pts[-1]
+    b = (v1 - v0) / (p1 - p0)
+    return lambda p: v0 + b * (p - p0), abs(b)
+xt = [p for p in ticks("middle", "x") if p[0] >= 60]
+xt = [p for p in xt if any(abs(q[0] - p[0]) > 1e-9 for q in xt)]
+fx, bx = fit(sorted(xt))
+yt = sorted(ticks("end", "y"))
+fy, by = fit([(p + 0.0 - 4.0, v) for p, v in yt])  # the label baseline is 4 px below its tick
+paths = [p for p in root.iter(ns + "path") if p.get("stroke-width") == "1.8"]
+assert len(paths) == 3, len(paths)
+lats = sorted(c["latitude_deg"] for c in cases)
+for ax, p in zip("xyz", paths):
+    pts = [tuple(map(float, m)) for m in re.findall(r"[ML]([-0-9.]+) ([-0-9.]+)", p.get("d"))]
+    assert len(pts) == 4, pts
+    for (px, py_), lat in zip(pts, lats):
+        c = [c for c in cases if c["latitude_deg"] == lat][0]
+        assert abs(fx(px) - lat) <= bx, (px, fx(px), lat)
+        v = c["arw_deg_per_sqrt_h"][ax]
+        assert abs(fy(py_) - v) <= by, (ax, lat, fy(py_), v)
+' "$W/line"
+
+run sweep --latitude-deg 50,10,30 --duration-h 10,5 --requirements "$T/in/at8.json" --out heat
+check_status "heatmap sweep (one case fails)" 1 && py "heatmaps: XML, cells are the table (failed case grey)" '
+import json, sys, xml.etree.ElementTree as ET
+d = sys.argv[1]
+cases = json.load(open(d + "/sweep.json"))["cases"]
+ns = "{http://www.w3.org/2000/svg}"
+lats, durs = [10, 30, 50], [5, 10]
+for ax in "xyz":
+    root = ET.parse(d + "/arw_" + ax + "_latitude_deg_duration_h.svg").getroot()
+    titles = [r.find(ns + "title").text for r in root.iter(ns + "rect") if r.find(ns + "title") is not None]
+    want = []
+    for dur in durs:          # rows from the bottom, values increasing
+        for lat in lats:
+            c = [c for c in cases if c["latitude_deg"] == lat and c["duration_h"] == dur][0]
+            if c["status"] != "error":
+                want.append("%.3g" % c["arw_deg_per_sqrt_h"][ax])
+    assert len([c for c in cases if c["status"] == "error"]) == 3
+    assert titles[:len(want)] == want, (ax, titles, want)
+' "$W/heat"
+
+printf '%d passed, %d failed\n' "$passed" "$failed"
+[ "$failed" -eq 0 ]
