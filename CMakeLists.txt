@@ -158,8 +158,14 @@ target_compile_options(bench_allocate PRIVATE ${ARW_WARNINGS})
 target_compile_definitions(bench_allocate PRIVATE
                            ARW_PROFILE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/mission_profiles")
 target_link_libraries(bench_allocate PRIVATE arwalloc_static)
+add_executable(bench_sweep bench/bench_sweep.c)
+target_compile_options(bench_sweep PRIVATE ${ARW_WARNINGS})
+target_compile_definitions(bench_sweep PRIVATE
+                           ARW_PROFILE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/mission_profiles")
+target_link_libraries(bench_sweep PRIVATE arwalloc_static)
 add_custom_target(bench COMMAND bench_model COMMAND bench_history COMMAND bench_allocate
-                  DEPENDS bench_model bench_history bench_allocate USES_TERMINAL)
+                  COMMAND bench_sweep
+                  DEPENDS bench_model bench_history bench_allocate bench_sweep USES_TERMINAL)
 
 # ---- tests ----
 if(ARW_BUILD_TESTS)

@@ -1,0 +1,88 @@
+/*
+ * bench_sweep.c - a 20 x 20 latitude x duration sweep of the default mission
+ * (mission_profiles/default.json), each of the 400 cases allocated: median
+ * of 3 runs on 1 thread and on 2 threads, and their ratio.  Target: <= 5 s
+ * on 2 threads.
+ */
+#define _POSIX_C_SOURCE 199309L
+#include <stdio.h>
+#include <string.h>
+
+#include "arwalloc/arwalloc.h"
+#include "bench_util.h"
+
+#ifndef ARW_PROFILE_DIR
+#error "ARW_PROFILE_DIR must name mission_profiles/"
+#endif
+
+#define N 20
+#define REPS 3
+
+static double time_sweep(const arw_mission *m, const arw_requirement_set *rs,
+                         const arw_cost_model *c, int threads, size_t *ok)
+{
+    double lat[N], dur[N], t[REPS];
+    for (int i = 0; i < N; i++) {
+        lat[i] = (-85.0 + 170.0 * i / (N - 1)) * ARW_DEG_TO_RAD; /* -85 to 85 deg */
+        dur[i] = (1.0 + 1.5 * i) * ARW_HOUR_S;                   /* 1 to 29.5 h */
+    }
+    for (int r = 0; r < REPS; r++) {
+        arw_sweep *sw = arw_sweep_create();
+        arw_earth e = arw_mission_earth(m);
+        double t0 = bench_now_s();
+        if (!sw || arw_sweep_add_base(sw, &e, arw_mission_latitude_rad(m), arw_mission_history(m), rs) ||
+            arw_sweep_set_values(sw, ARW_SWEEP_LATITUDE, lat, N) ||
+            arw_sweep_set_values(sw, ARW_SWEEP_DURATION, dur, N) || arw_sweep_set_cost(sw, c) ||
+            arw_sweep_set_threads(sw, threads) || arw_sweep_run(sw)) {
+            fprintf(stderr, "bench_sweep: the sweep failed\n");
+            arw_sweep_destroy(sw);
+            return -1.0;
+        }
+        t[r] = bench_now_s() - t0;
+        *ok = 0;
+        for (size_t k = 0; k < arw_sweep_case_count(sw); k++) {
+            arw_sweep_case cs;
+            arw_sweep_get_case(sw, k, &cs);
+            *ok += cs.outcome != ARW_SWEEP_ERROR;
+        }
+        arw_sweep_destroy(sw);
+    }
+    return bench_median(t, REPS);
+}
+
+int main(void)
+{
+    char err[512];
+    arw_mission *m = NULL;
+    arw_requirement_set *rs = NULL;
+    arw_cost_model *cost = NULL;
+    if (arw_mission_load(ARW_PROFILE_DIR "/default.json", &m, err, sizeof err)) {
+        fprintf(stderr, "bench_sweep: %s\n", err);
+        return 1;
+    }
+    char wrapped[4096];
+    snprintf(wrapped, sizeof wrapped, "{\"requirements\": %s}", arw_mission_requirements_json(m));
+    const char *cj = arw_mission_cost_json(m);
+    if (arw_requirements_parse(wrapped, strlen(wrapped), "default", arw_mission_duration_s(m), &rs,
+                               err, sizeof err) ||
+        arw_cost_parse(cj, strlen(cj), "cost", &cost, err, sizeof err)) {
+        fprintf(stderr, "bench_sweep: %s\n", err);
+        return 1;
+    }
+    size_t ok1 = 0, ok2 = 0;
+    double t1 = time_sweep(m, rs, cost, 1, &ok1);
+    double t2 = time_sweep(m, rs, cost, 2, &ok2);
+    int status = t1 < 0 || t2 < 0;
+    if (!status) {
+        printf("sweep %dx%d latitude x duration, default mission, allocation (%zu of %d cases ran):\n",
+               N, N, ok2, N * N);
+        printf("  1 thread:  median %.3f s (%.2f ms per case)\n", t1, 1e3 * t1 / (N * N));
+        printf("  2 threads: median %.3f s (%.2f ms per case)   target <= 5 s\n", t2,
+               1e3 * t2 / (N * N));
+        printf("  1-thread / 2-thread time ratio: %.2f\n", t1 / t2);
+    }
+    arw_cost_destroy(cost);
+    arw_requirements_destroy(rs);
+    arw_mission_destroy(m);
+    return status;
+}
