@@ -80,6 +80,8 @@ if check_status "sweep over 3 latitudes" 0; then
 import json, sys
 s = json.load(open(sys.argv[1]))
 assert s["parameters"] == ["latitude_deg"], s["parameters"]
+assert s["mode"] == "allocate"
+assert s["bases"] == [{"profile": None, "name": "default", "latitude_deg": 39.9121, "duration_h": 10}], s["bases"]
 cases = s["cases"]
 assert [c["latitude_deg"] for c in cases] == [10, 45.5, -70], cases
 for c, lat in zip(cases, ["10", "45.5", "-70"]):
@@ -216,6 +218,12 @@ assert [x["rotation"] for x in c] == [False, True]
 assert c[0]["status"] != "error" and c[1]["status"] == "error"
 assert c[1]["error"].startswith("rotation on: the base attitude varies"), c[1]["error"]
 ' "$T/out"
+
+# help: stdout, exit 0
+fresh_dir
+run sweep --help
+if [ "$status" -eq 0 ] && head -1 "$T/out" | grep -q '^Usage: arwalloc sweep' && [ ! -s "$T/err" ]; then pass; else
+    fail "sweep --help" "status $status"; fi
 
 # ---- bad options ----
 HINT="(see 'arwalloc sweep --help')"

@@ -573,7 +573,7 @@ static void write_csv(FILE *f, const results *r)
     }
 }
 
-static void write_table(FILE *f, const sweep_options *o, const results *r, int threads)
+static void write_table(FILE *f, const sweep_options *o, const results *r)
 {
     fprintf(f, "# arwalloc %s sweep: %s, %zu case%s\n", arw_version(),
             o->predict ? "requirements predicted with the given gyros (closed model)"
@@ -589,8 +589,8 @@ static void write_table(FILE *f, const sweep_options *o, const results *r, int t
     if (o->predict)
         fprintf(f, "# gyros:     x %.10g, y %.10g, z %.10g deg/sqrt(h)\n", o->arw_deg_per_sqrt_h[0],
                 o->arw_deg_per_sqrt_h[1], o->arw_deg_per_sqrt_h[2]);
-    fprintf(f, "# result:    %zu ok, %zu infeasible, %zu failed (%d thread%s)\n#\n", r->n_ok,
-            r->n_infeasible, r->n_error, threads, threads == 1 ? "" : "s");
+    fprintf(f, "# result:    %zu ok, %zu infeasible, %zu failed\n#\n", r->n_ok, r->n_infeasible,
+            r->n_error);
     if (o->n_profiles > 1)
         fprintf(f, "%-24s ", "profile");
     static const char *const head[G_COUNT] = {"lat[deg]", "dur[h]", "hdg[deg]", "rotation"};
@@ -1006,17 +1006,6 @@ static cli_exit run_sweep(sweep_options *o, arw_sweep **out, cli_error *err)
     return CLI_EXIT_OK;
 }
 
-static int threads_used(const sweep_options *o)
-{
-    if (o->threads > 0)
-        return o->threads;
-    const char *e = getenv("OMP_NUM_THREADS");
-    long n = e ? strtol(e, NULL, 10) : 0;
-    if (n <= 0)
-        n = sysconf(_SC_NPROCESSORS_ONLN);
-    return n > 0 ? (int)n : 1;
-}
-
 cli_exit cli_sweep(int argc, char **argv)
 {
     sweep_options opt;
@@ -1046,8 +1035,15 @@ cli_exit cli_sweep(int argc, char **argv)
         status = run_sweep(&opt, &sw, &err);
     if (status == CLI_EXIT_OK)
         status = collect(&opt, sw, &res, &err);
-    arw_json_sweep js = {opt.predict ? "predict" : "allocate", res.n_parameters, res.parameters,
-                         res.n, res.cases};
+    arw_json_sweep_base bases[MAX_PROFILES];
+    for (size_t b = 0; b < opt.n_missions; b++)
+        bases[b] = (arw_json_sweep_base){
+            .profile = opt.n_profiles ? opt.profiles[b] : NULL,
+            .name = arw_mission_name(opt.missions[b]),
+            .latitude_deg = arw_mission_latitude_rad(opt.missions[b]) / ARW_DEG_TO_RAD,
+            .duration_h = arw_mission_duration_s(opt.missions[b]) / ARW_HOUR_S};
+    arw_json_sweep js = {opt.predict ? "predict" : "allocate", opt.n_missions, bases,
+                         res.n_parameters, res.parameters, res.n, res.cases};
     if (status == CLI_EXIT_OK && (opt.format == FORMAT_JSON || opt.out_dir)) {
         arw_status st = arw_json_sweep_render(&js, &json);
         if (st != ARW_OK) {
@@ -1078,7 +1074,7 @@ cli_exit cli_sweep(int argc, char **argv)
         } else if (opt.format == FORMAT_CSV) {
             write_csv(out.stream, &res);
         } else {
-            write_table(out.stream, &opt, &res, threads_used(&opt));
+            write_table(out.stream, &opt, &res);
         }
         status = cli_output_commit(&out, &err);
     }

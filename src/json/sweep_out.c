@@ -129,7 +129,8 @@ arw_status arw_json_sweep_render(const arw_json_sweep *s, char **text)
     if (!text)
         return ARW_ERR_INVALID_ARGUMENT;
     *text = NULL;
-    if (!s || !s->mode || (s->case_count && !s->cases) || (s->parameter_count && !s->parameters))
+    if (!s || !s->mode || (s->case_count && !s->cases) || (s->parameter_count && !s->parameters) ||
+        (s->base_count && !s->bases))
         return ARW_ERR_INVALID_ARGUMENT;
     cJSON *root = cJSON_CreateObject();
     if (!root)
@@ -137,6 +138,25 @@ arw_status arw_json_sweep_render(const arw_json_sweep *s, char **text)
     arw_status st = add_string(root, "arwalloc_version", arw_version());
     if (st == ARW_OK)
         st = add_string(root, "mode", s->mode);
+    cJSON *bases = st == ARW_OK ? cJSON_AddArrayToObject(root, "bases") : NULL;
+    if (st == ARW_OK && !bases)
+        st = ARW_ERR_NO_MEMORY;
+    for (size_t i = 0; st == ARW_OK && i < s->base_count; i++) {
+        const arw_json_sweep_base *b = &s->bases[i];
+        cJSON *o = cJSON_CreateObject();
+        if (!o || !cJSON_AddItemToArray(bases, o)) {
+            cJSON_Delete(o);
+            st = ARW_ERR_NO_MEMORY;
+            break;
+        }
+        st = add_string(o, "profile", b->profile);
+        if (st == ARW_OK)
+            st = add_string(o, "name", b->name ? b->name : "");
+        if (st == ARW_OK)
+            st = add_number(o, "latitude_deg", b->latitude_deg);
+        if (st == ARW_OK)
+            st = add_number(o, "duration_h", b->duration_h);
+    }
     cJSON *params = st == ARW_OK ? cJSON_AddArrayToObject(root, "parameters") : NULL;
     if (st == ARW_OK && !params)
         st = ARW_ERR_NO_MEMORY;

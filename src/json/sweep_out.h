@@ -7,6 +7,8 @@
  * depend on them):
  *
  *   {"arwalloc_version": "0.1.0", "mode": "allocate" | "predict",
+ *    "bases": [{"profile": "a.json" | null, "name": "...", "latitude_deg": 40,
+ *               "duration_h": 72}, ...],
  *    "parameters": ["profile", "latitude_deg", ...],   (the swept ones)
  *    "cases": [{"profile": "a.json", "latitude_deg": 40, "duration_h": 24,
  *               "heading_deg": 90, "rotation": true,   (the swept ones only)
@@ -45,8 +47,17 @@ typedef struct arw_json_sweep_case {
     const arw_json_sweep_req *requirements;
 } arw_json_sweep_case;
 
+/* A base mission, as loaded. */
+typedef struct arw_json_sweep_base {
+    const char *profile; /* the path; NULL (null) for the built-in default mission */
+    const char *name;
+    double latitude_deg, duration_h;
+} arw_json_sweep_base;
+
 typedef struct arw_json_sweep {
     const char *mode; /* "allocate" or "predict" */
+    size_t base_count;
+    const arw_json_sweep_base *bases;
     size_t parameter_count;
     const char *const *parameters;
     size_t case_count;

@@ -7,8 +7,9 @@
  * model), so the results do not depend on the threads.  Shared during the
  * run, read only: the bases' histories, the requirement sets (made before
  * the parallel loop, one per base and duration) and the cost model.  The
- * allocator keeps no global state (tests/test_sweep.c runs it on two
- * threads).
+ * allocator keeps no global state, and NLopt keeps its state in each
+ * nlopt_opt (Debian's build has thread-local storage for the rest);
+ * tests/test_sweep.c compares two threads with one and with separate runs.
  */
 #include <math.h>
 #include <stdarg.h>
