@@ -73,6 +73,8 @@ json.dump(p, open(sys.argv[3], "w"))' "$DEFAULT" "$lat" "$T/in/lat_$lat.json"
     (cd "$W" && "$BIN" allocate "$T/in/lat_$lat.json" --format json) >"$T/in/alloc_$lat.json" 2>"$T/err" ||
         fail "allocate at $lat deg" "$(cat "$T/err")"
 done
+(cd "$W" && "$BIN" allocate --format json) >"$T/in/alloc_default.json" 2>"$T/err" ||
+    fail "allocate (default)" "$(cat "$T/err")"
 run sweep --latitude-deg 10,45.5,-70 --format json
 if check_status "sweep over 3 latitudes" 0; then
     cp "$T/out" "$T/in/sweep_lat.json"
@@ -98,6 +100,16 @@ for c, lat in zip(cases, ["10", "45.5", "-70"]):
             assert q[k] == r[k], (lat, k, q[k], r[k])
 ' "$T/in/sweep_lat.json" "$T/in"
 fi
+
+# the base's own duration (and heading 0 of a level, north-pointing base) is
+# the base itself: the plain allocation, exactly
+run sweep --duration-h 10 --heading-deg 0 --format json
+check_status "sweep at the base duration" 0 && py "the base duration == allocate" '
+import json, sys
+c = json.load(open(sys.argv[1]))["cases"][0]
+a = json.load(open(sys.argv[2]))
+assert c["arw_deg_per_sqrt_h"] == a["arw_deg_per_sqrt_h"] and c["cost"] == a["cost"], (c, a["cost"])
+' "$T/out" "$T/in/alloc_default.json"
 
 # the table and the CSV carry the same numbers
 run sweep --latitude-deg 10,45.5,-70 --format csv

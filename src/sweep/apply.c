@@ -108,6 +108,15 @@ arw_status arw_sweep_apply_history(const arw_attitude_history *base, const arw_s
     arw_rotation rot;
     int rotating = arw__history_rotation(base, &rot);
     int want = (p->set & ARW_SWEEP_ROTATION) ? p->rotation != 0 : rotating;
+    if (dur == arw_history_duration_s(base) && !(p->set & ARW_SWEEP_HEADING) && want == rotating) {
+        /* nothing changes: the base itself, exactly */
+        *out = arw_history_copy(base);
+        if (!*out) {
+            set_err(err, err_size, "out of memory (copying the attitude history)");
+            return ARW_ERR_NO_MEMORY;
+        }
+        return ARW_OK;
+    }
     if (rotating) {
         if (p->set & ARW_SWEEP_HEADING)
             rot.base_heading_rad = p->heading_rad;

@@ -379,6 +379,8 @@ arw_status arw_sweep_run(arw_sweep *sw)
         for (size_t d = 0; sw->values[P_DURATION] && d < nd; d++) {
             req_slot *s = &sw->slots[b * nd + d];
             double base_s = arw_history_duration_s(sw->bases[b].history);
+            if (sw->values[P_DURATION][d] == base_s)
+                continue; /* the base's own set */
             s->status = arw_sweep_apply_requirements(sw->bases[b].reqs, base_s,
                                                      sw->values[P_DURATION][d], NULL, &s->owned,
                                                      s->message, sizeof s->message);
