@@ -206,6 +206,11 @@ if(ARW_BUILD_TESTS)
                         -Wl,--wrap=malloc,--wrap=calloc,--wrap=realloc,--wrap=free)
   endif()
   arw_add_test(test_sweep)
+  if(CMAKE_C_COMPILER_ID MATCHES "GNU|Clang" AND NOT APPLE)
+    target_compile_definitions(test_sweep PRIVATE ARW_TEST_WRAP_MALLOC)
+    target_link_options(test_sweep PRIVATE
+                        -Wl,--wrap=malloc,--wrap=calloc,--wrap=realloc,--wrap=free)
+  endif()
   add_test(NAME test_sweep_cli COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/tests/test_sweep_cli.sh
            $<TARGET_FILE:arwalloc_cli> ${CMAKE_CURRENT_SOURCE_DIR})
   arw_add_test(test_threads)

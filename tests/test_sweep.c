@@ -446,6 +446,108 @@ static void bad_calls_are_refused(void **state)
     arw_sweep_destroy(sw);
 }
 
+/* ---- out of memory ---- */
+
+#ifdef ARW_TEST_WRAP_MALLOC
+#include <cjson/cJSON.h>
+
+#include "oom_wrap.h"
+
+/* Fails allocation k = 0, 1, ... of each call until it succeeds: a status
+ * ARW_ERR_NO_MEMORY (or, for a case of a run, that case's status), nothing
+ * leaked. */
+static void out_of_memory_is_reported_without_leaks(void **state)
+{
+    (void)state;
+    cJSON_Hooks hooks = {__wrap_malloc, __wrap_free};
+    cJSON_InitHooks(&hooks);
+    arw_attitude_history *b = segments3(10);
+    arw_requirement_set *r = reqs_10h();
+    const double k3[3] = {1e-4, 2e-4, 3e-4};
+    const double dur[2] = {4 * H, 12 * H};
+    for (int what = 0; what < 4; what++) {
+        long k;
+        for (k = 0; k < 100000; k++) {
+            long before = live;
+            char err[320] = "";
+            arw_attitude_history *h = NULL;
+            arw_requirement_set *s = NULL;
+            arw_sweep *sw = NULL;
+            arw_sweep_point p = {.set = ARW_SWEEP_HEADING | ARW_SWEEP_DURATION,
+                                 .heading_rad = 1.0, .duration_s = 5 * H};
+            arw_status st;
+            int case_failed = 0;
+            countdown = k;
+            if (what == 0) {
+                st = arw_sweep_apply_history(b, &p, 0.1, &h, err, sizeof err);
+            } else if (what == 1) {
+                p.set = ARW_SWEEP_DURATION;
+                p.duration_s = 1.5 * H; /* constant then: rotation on */
+                p.set |= ARW_SWEEP_ROTATION;
+                p.rotation = 1;
+                st = arw_sweep_apply_history(b, &p, 0.1, &h, err, sizeof err);
+            } else if (what == 2) {
+                st = arw_sweep_apply_requirements(r, 10 * H, 24 * H, "r.json", &s, err, sizeof err);
+            } else {
+                sw = arw_sweep_create();
+                st = sw ? ARW_OK : ARW_ERR_NO_MEMORY;
+                if (st == ARW_OK)
+                    st = arw_sweep_add_base(sw, NULL, 0.5, b, r);
+                if (st == ARW_OK)
+                    st = arw_sweep_set_values(sw, ARW_SWEEP_DURATION, dur, 2);
+                if (st == ARW_OK)
+                    st = arw_sweep_set_gyros(sw, k3);
+                if (st == ARW_OK)
+                    st = arw_sweep_set_threads(sw, 1);
+                if (st == ARW_OK)
+                    st = arw_sweep_run(sw);
+                for (size_t i = 0; st == ARW_OK && i < arw_sweep_case_count(sw); i++) {
+                    arw_sweep_case c;
+                    assert_int_equal(arw_sweep_get_case(sw, i, &c), ARW_OK);
+                    if (c.outcome == ARW_SWEEP_ERROR) {
+                        if (c.status != ARW_ERR_NO_MEMORY) {
+                            print_error("allocation %ld fails: case %zu: %s\n", k, i, c.message);
+                            fail();
+                        }
+                        case_failed = 1;
+                    }
+                }
+                arw_sweep_destroy(sw);
+            }
+            countdown = -1;
+            arw_history_destroy(h);
+            arw_requirements_destroy(s);
+            if (st == ARW_OK && !case_failed) {
+                assert_int_equal(live, before);
+                break;
+            }
+            if (st != ARW_OK && st != ARW_ERR_NO_MEMORY) {
+                print_error("call %d, allocation %ld fails: status %d: %s\n", what, k, (int)st, err);
+                fail();
+            }
+            if (st != ARW_OK && what < 3 && strstr(err, "out of memory") == NULL) {
+                print_error("call %d, allocation %ld fails: message '%s'\n", what, k, err);
+                fail();
+            }
+            if (live != before) {
+                print_error("call %d, allocation %ld fails: %ld blocks leaked\n", what, k, live - before);
+                fail();
+            }
+        }
+        assert_true(k > 0);
+    }
+    arw_requirements_destroy(r);
+    arw_history_destroy(b);
+    cJSON_InitHooks(NULL);
+}
+#else
+static void out_of_memory_is_reported_without_leaks(void **state)
+{
+    (void)state;
+    skip(); /* needs ARW_TEST_WRAP_MALLOC and the --wrap link options */
+}
+#endif
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -458,6 +560,7 @@ int main(void)
         cmocka_unit_test(a_latitude_sweep_equals_separate_allocations_on_any_thread_count),
         cmocka_unit_test(a_failing_case_does_not_stop_the_others),
         cmocka_unit_test(bad_calls_are_refused),
+        cmocka_unit_test(out_of_memory_is_reported_without_leaks),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -367,12 +367,12 @@ arw_status arw_sweep_run(arw_sweep *sw)
         n *= count_of(sw, p);
     }
     size_t nd = count_of(sw, P_DURATION);
-    sw->n_slots = sw->n_bases * nd;
-    sw->slots = calloc(sw->n_slots, sizeof *sw->slots);
+    sw->slots = calloc(sw->n_bases * nd, sizeof *sw->slots);
     sw->cases = calloc(n, sizeof *sw->cases);
     sw->req_offset = calloc(n + 1, sizeof *sw->req_offset);
     if (!sw->slots || !sw->cases || !sw->req_offset)
         goto nomem;
+    sw->n_slots = sw->n_bases * nd;
     /* the requirements of every base and duration, here: parsing them is not
      * the parallel part */
     for (size_t b = 0; b < sw->n_bases; b++)
