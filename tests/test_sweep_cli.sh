@@ -130,6 +130,26 @@ for r, c in zip(rows, cases):
 ' "$T/out" "$T/in/sweep_lat.json"
 fi
 
+# the table: the same numbers, to its 6 digits
+run sweep --latitude-deg 10,45.5,-70
+if check_status "sweep table" 0; then
+    py "sweep table == json" '
+import json, sys
+rows = [l.split() for l in open(sys.argv[1]) if l.strip() and not l.startswith("#")]
+head, rows = rows[0], rows[1:]
+cases = json.load(open(sys.argv[2]))["cases"]
+assert head[:2] == ["lat[deg]", "status"], head
+assert len(rows) == 3
+for r, c in zip(rows, cases):
+    assert float(r[0]) == c["latitude_deg"] and r[1] == "ok"
+    for i, ax in enumerate("xyz"):
+        assert float(r[2 + i]) == float("%.6g" % c["arw_deg_per_sqrt_h"][ax]), (r, c)
+    assert float(r[5]) == float("%.6g" % c["cost"])
+    worst = min(c["requirements"], key=lambda q: q["margin_percent"])
+    assert float(r[6]) == float("%.4g" % worst["margin_percent"]) and r[7] == worst["id"], r
+' "$T/out" "$T/in/sweep_lat.json"
+fi
+
 # ---- threads: the same bytes ----
 fresh_dir
 for n in 1 2; do

@@ -137,7 +137,7 @@ typedef struct arw_sweep_case {
     double duration_s;
     arw_sweep_outcome outcome;
     arw_status status;      /* ARW_OK unless outcome is ARW_SWEEP_ERROR */
-    char message[320];      /* why, for an error; "" otherwise */
+    char message[320];      /* why, for an error; else an optimiser warning or "" */
     double arw_rad_per_sqrt_s[3]; /* allocated (best allowed when infeasible) or given */
     double cost;            /* allocation: total cost; prediction: NaN */
     size_t requirement_count;
