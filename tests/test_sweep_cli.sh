@@ -331,12 +331,11 @@ fi
 
 # ---- charts ----
 fresh_dir
-run sweep --latitude-deg 60,0,30,80 --out line
-check_status "line chart sweep" 0 && py "line chart: XML, and its points are the table's numbers" '
+LINE_CHECK='
 import json, re, sys, xml.etree.ElementTree as ET
-d = sys.argv[1]
+d, chart, mode = sys.argv[1], sys.argv[2], sys.argv[3]
 cases = json.load(open(d + "/sweep.json"))["cases"]
-root = ET.parse(d + "/arw_vs_latitude_deg.svg").getroot()
+root = ET.parse(d + "/" + chart).getroot()
 ns = "{http://www.w3.org/2000/svg}"
 texts = list(root.iter(ns + "text"))
 def ticks(anchor, coord):
@@ -352,23 +351,31 @@ def fit(pts):  # value = a + b * pixel
     (p0, v0), (p1, v1) = pts[0], pts[-1]
     b = (v1 - v0) / (p1 - p0)
     return lambda p: v0 + b * (p - p0), abs(b)
-xt = [p for p in ticks("middle", "x") if p[0] >= 60]
-xt = [p for p in xt if any(abs(q[0] - p[0]) > 1e-9 for q in xt)]
-fx, bx = fit(sorted(xt))
-yt = sorted(ticks("end", "y"))
-fy, by = fit([(p + 0.0 - 4.0, v) for p, v in yt])  # the label baseline is 4 px below its tick
+fx, bx = fit(sorted(p for p in ticks("middle", "x") if p[0] >= 60))
+fy, by = fit(sorted((p - 4.0, v) for p, v in ticks("end", "y")))  # labels sit 4 px below their tick
 paths = [p for p in root.iter(ns + "path") if p.get("stroke-width") == "1.8"]
-assert len(paths) == 3, len(paths)
 lats = sorted(c["latitude_deg"] for c in cases)
-for ax, p in zip("xyz", paths):
+if mode == "allocate":
+    names = ["x", "y", "z"]
+    value = lambda c, i: c["arw_deg_per_sqrt_h"][names[i]]
+else:
+    names = [q["id"] for q in cases[0]["requirements"]]
+    value = lambda c, i: c["requirements"][i]["margin_percent"]
+assert len(paths) == len(names), (len(paths), names)
+for i, p in enumerate(paths):
     pts = [tuple(map(float, m)) for m in re.findall(r"[ML]([-0-9.]+) ([-0-9.]+)", p.get("d"))]
-    assert len(pts) == 4, pts
+    assert len(pts) == len(lats), pts
     for (px, py_), lat in zip(pts, lats):
         c = [c for c in cases if c["latitude_deg"] == lat][0]
         assert abs(fx(px) - lat) <= bx, (px, fx(px), lat)
-        v = c["arw_deg_per_sqrt_h"][ax]
-        assert abs(fy(py_) - v) <= by, (ax, lat, fy(py_), v)
-' "$W/line"
+        assert abs(fy(py_) - value(c, i)) <= by, (names[i], lat, fy(py_), value(c, i))
+'
+run sweep --latitude-deg 60,0,30,80 --out line
+check_status "line chart sweep" 0 &&
+    py "line chart: XML, and its points are the table's numbers" "$LINE_CHECK" "$W/line" arw_vs_latitude_deg.svg allocate
+run sweep --arw 0.002,0.002,0.003 --latitude-deg 60,0,30,80 --out margins
+check_status "margin chart sweep" 3 &&
+    py "margin chart: XML, and its points are the table's margins" "$LINE_CHECK" "$W/margins" margin_vs_latitude_deg.svg predict
 
 run sweep --latitude-deg 50,10,30 --duration-h 10,5 --requirements "$T/in/at8.json" --out heat
 check_status "heatmap sweep (one case fails)" 1 && py "heatmaps: XML, cells are the table (failed case grey)" '
