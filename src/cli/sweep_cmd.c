@@ -33,6 +33,9 @@
 #define MAX_PROFILES 64
 #define MAX_TIME_H 1e5
 #define MAX_THREADS 64
+/* The allowed texts below state these limits. */
+_Static_assert((int)ARW_MAX_LATITUDE_DEG == 89, "update the --latitude-deg text");
+_Static_assert((int)ARW_ROTATION_MAX_RATE_DEG_PER_S == 1000, "update the rate text");
 
 enum {
     OPT_LATITUDE, OPT_DURATION, OPT_HEADING, OPT_ROTATION, OPT_RATE, OPT_REQUIREMENTS,
@@ -206,9 +209,6 @@ static cli_exit take_option(sweep_options *o, int opt, const char *value, cli_er
 {
     char q[CLI_QUOTE_SIZE];
     const cli_option_spec *spec = &specs[opt];
-    static const cli_range lat = {-ARW_MAX_LATITUDE_DEG, ARW_MAX_LATITUDE_DEG, false};
-    static const cli_range dur = {0.0, MAX_TIME_H, true};
-    static const cli_range any = {-HUGE_VAL, HUGE_VAL, false};
     static const cli_range rate = {-ARW_ROTATION_MAX_RATE_DEG_PER_S,
                                    ARW_ROTATION_MAX_RATE_DEG_PER_S, false};
     static const cli_range arw = {0.0, HUGE_VAL, false};
@@ -220,10 +220,14 @@ static cli_exit take_option(sweep_options *o, int opt, const char *value, cli_er
     case OPT_LATITUDE:
     case OPT_DURATION:
     case OPT_HEADING: {
+        static const cli_range ranges[3] = {
+            {-ARW_MAX_LATITUDE_DEG, ARW_MAX_LATITUDE_DEG, false}, {0.0, MAX_TIME_H, true},
+            {-HUGE_VAL, HUGE_VAL, false}};
+        static const char *const what[3] = {"L1,L2,... in deg", "D1,D2,... in h",
+                                            "H1,H2,... in deg"};
         int g = opt == OPT_LATITUDE ? G_LATITUDE : opt == OPT_DURATION ? G_DURATION : G_HEADING;
-        st = cli_parse_number_list(spec, value, opt == OPT_LATITUDE ? lat : opt == OPT_DURATION ? dur : any,
-                                   0, opt == OPT_LATITUDE ? "L1,L2,... in deg" : opt == OPT_DURATION ? "D1,D2,... in h" : "H1,H2,... in deg",
-                                   NULL, &o->grid[g], &o->n_grid[g], err);
+        st = cli_parse_number_list(spec, value, ranges[g], 0, what[g], NULL, &o->grid[g],
+                                   &o->n_grid[g], err);
         if (st == CLI_EXIT_OK)
             st = check_distinct(spec, o->grid[g], o->n_grid[g], err);
         return st;
