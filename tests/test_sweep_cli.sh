@@ -146,7 +146,8 @@ for r, c in zip(rows, cases):
         assert float(r[2 + i]) == float("%.6g" % c["arw_deg_per_sqrt_h"][ax]), (r, c)
     assert float(r[5]) == float("%.6g" % c["cost"])
     worst = min(c["requirements"], key=lambda q: q["margin_percent"])
-    assert float(r[6]) == float("%.4g" % worst["margin_percent"]) and r[7] == worst["id"], r
+    m = worst["margin_percent"]
+    assert r[6] == "%.3f" % (0.0 if abs(m) < 5e-4 else m) and r[7] == worst["id"], (r, m)
 ' "$T/out" "$T/in/sweep_lat.json"
 fi
 

@@ -626,7 +626,10 @@ static void write_table(FILE *f, const sweep_options *o, const results *r)
             fprintf(f, " %12.6g", c->cost);
         else
             fprintf(f, " %12s", "-");
-        fprintf(f, " %10.4g  %s\n", r->min_margin[k], r->worst_id[k] ? r->worst_id[k] : "");
+        /* three decimals of a percent, as allocate prints them: a binding
+         * limit's round-off (1e-14 %) prints as 0.000, not as -0.000 */
+        double margin = fabs(r->min_margin[k]) < 5e-4 ? 0.0 : r->min_margin[k];
+        fprintf(f, " %10.3f  %s\n", margin, r->worst_id[k] ? r->worst_id[k] : "");
     }
     fputs("# ARW in deg/sqrt(h); margin: the smallest of 100 (limit - value) / limit\n", f);
 }
