@@ -64,6 +64,8 @@ set(ARW_LIB_SOURCES
   src/alloc/evaluate.c
   src/json/requirements.c
   src/alloc/allocate.c
+  src/report/sha256.c
+  src/report/report.c
   src/sweep/apply.c
   src/sweep/sweep.c
 )
@@ -102,7 +104,7 @@ target_include_directories(arwalloc_static PUBLIC
   ${CMAKE_CURRENT_SOURCE_DIR}/include ${CMAKE_CURRENT_SOURCE_DIR}/src)
 
 # JSON layer: the only code that includes cJSON.
-add_library(arwalloc_json STATIC src/json/json_out.c src/json/sweep_out.c)
+add_library(arwalloc_json STATIC src/json/json_out.c src/json/report_json.c src/json/sweep_out.c)
 target_compile_options(arwalloc_json PRIVATE ${ARW_WARNINGS})
 target_link_libraries(arwalloc_json PUBLIC arwalloc_static PkgConfig::CJSON)
 
@@ -128,13 +130,14 @@ add_executable(arwalloc_cli
   src/cli/args.c
   src/cli/predict_cmd.c
   src/cli/allocate_cmd.c
+  src/cli/report_cmd.c
   src/cli/alloc_inputs.c
   src/cli/sweep_cmd.c
 )
 target_include_directories(arwalloc_cli PRIVATE ${CMAKE_BINARY_DIR}/generated)
 set_target_properties(arwalloc_cli PROPERTIES OUTPUT_NAME arwalloc)
 target_compile_options(arwalloc_cli PRIVATE ${ARW_WARNINGS})
-target_link_libraries(arwalloc_cli PRIVATE arwalloc_json arwalloc_static arwalloc_plot)
+target_link_libraries(arwalloc_cli PRIVATE arwalloc_report arwalloc_json arwalloc_static arwalloc_plot)
 
 # ---- example: public API only, against the shared library ----
 add_executable(example_predict examples/predict_example.c)
@@ -252,3 +255,23 @@ write_basic_package_version_file(${CMAKE_BINARY_DIR}/arwallocConfigVersion.cmake
   COMPATIBILITY SameMajorVersion)
 install(FILES ${CMAKE_BINARY_DIR}/arwallocConfig.cmake ${CMAKE_BINARY_DIR}/arwallocConfigVersion.cmake
         DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/arwalloc)
+
+# ---- reports: SHA-256 and report content (library), writers and tests ----
+if(ARW_BUILD_TESTS)
+  arw_add_test(test_sha256)
+  arw_add_test(test_report)
+  if(CMAKE_C_COMPILER_ID MATCHES "GNU|Clang" AND NOT APPLE)
+    target_compile_definitions(test_report PRIVATE ARW_TEST_WRAP_MALLOC)
+    target_link_options(test_report PRIVATE -Wl,--wrap=malloc,--wrap=calloc,--wrap=realloc,--wrap=free)
+  endif()
+  add_test(NAME test_report_cli COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/tests/test_report_cli.sh
+           $<TARGET_FILE:arwalloc_cli> ${CMAKE_CURRENT_SOURCE_DIR})
+  # skipped (77) only where chromium is not installed; CI installs it
+  add_test(NAME test_report_render COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/tests/test_report_render.sh
+           $<TARGET_FILE:arwalloc_cli> ${CMAKE_CURRENT_SOURCE_DIR})
+  set_tests_properties(test_report_render PROPERTIES SKIP_RETURN_CODE 77)
+endif()
+# report writers (HTML, Markdown, CSV), linked by the CLI
+add_library(arwalloc_report STATIC src/report/report_write.c)
+target_compile_options(arwalloc_report PRIVATE ${ARW_WARNINGS})
+target_link_libraries(arwalloc_report PUBLIC arwalloc_json arwalloc_plot arwalloc_static)

@@ -10,4 +10,5 @@
 #include "arwalloc/requirements.h"
 #include "arwalloc/allocate.h"
 #include "arwalloc/sweep.h"
+#include "arwalloc/report.h"
 #endif

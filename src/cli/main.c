@@ -21,6 +21,7 @@ static void print_usage(FILE *f)
           "  allocate    the least-cost gyro ARW that meets the requirements\n"
           "  predict     predict position, velocity, heading and tilt errors\n"
           "  sweep       allocate or predict over many missions (a grid, profiles)\n"
+          "  report      rebuild a requirement report from its result.json\n"
           "\n"
           "Options:\n"
           "  -h, --help  show this help\n"
@@ -53,6 +54,9 @@ static cli_exit dispatch(int argc, char **argv)
     }
     if (strcmp(cmd, "allocate") == 0) {
         return cli_allocate(argc - 1, argv + 1);
+    }
+    if (strcmp(cmd, "report") == 0) {
+        return cli_report(argc - 1, argv + 1);
     }
     if (strcmp(cmd, "sweep") == 0) {
         return cli_sweep(argc - 1, argv + 1);
