@@ -66,6 +66,8 @@ set(ARW_LIB_SOURCES
   src/alloc/allocate.c
   src/report/sha256.c
   src/report/report.c
+  src/sweep/apply.c
+  src/sweep/sweep.c
 )
 add_library(arwalloc_objects OBJECT ${ARW_LIB_SOURCES})
 # the inner loops of the closed model and the history pass
@@ -81,9 +83,13 @@ target_include_directories(arwalloc_objects PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 
+# sweeps run their cases in parallel (OpenMP; Debian's gcc has libgomp)
+find_package(OpenMP REQUIRED COMPONENTS C)
+set_source_files_properties(src/sweep/sweep.c PROPERTIES COMPILE_OPTIONS "${OpenMP_C_FLAGS}")
+
 # The installed shared library (public symbols only) ...
 add_library(arwalloc SHARED $<TARGET_OBJECTS:arwalloc_objects>)
-target_link_libraries(arwalloc PRIVATE PkgConfig::CJSON PkgConfig::NLOPT m)
+target_link_libraries(arwalloc PRIVATE PkgConfig::CJSON PkgConfig::NLOPT OpenMP::OpenMP_C m)
 target_include_directories(arwalloc PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
@@ -93,12 +99,12 @@ add_library(arwalloc::arwalloc ALIAS arwalloc)
 
 # ... and a static one with every symbol, for the CLI and the tests.
 add_library(arwalloc_static STATIC $<TARGET_OBJECTS:arwalloc_objects>)
-target_link_libraries(arwalloc_static PUBLIC PkgConfig::CJSON PkgConfig::NLOPT m)
+target_link_libraries(arwalloc_static PUBLIC PkgConfig::CJSON PkgConfig::NLOPT OpenMP::OpenMP_C m)
 target_include_directories(arwalloc_static PUBLIC
   ${CMAKE_CURRENT_SOURCE_DIR}/include ${CMAKE_CURRENT_SOURCE_DIR}/src)
 
 # JSON layer: the only code that includes cJSON.
-add_library(arwalloc_json STATIC src/json/json_out.c src/json/report_json.c)
+add_library(arwalloc_json STATIC src/json/json_out.c src/json/report_json.c src/json/sweep_out.c)
 target_compile_options(arwalloc_json PRIVATE ${ARW_WARNINGS})
 target_link_libraries(arwalloc_json PUBLIC arwalloc_static PkgConfig::CJSON)
 
@@ -125,11 +131,13 @@ add_executable(arwalloc_cli
   src/cli/predict_cmd.c
   src/cli/allocate_cmd.c
   src/cli/report_cmd.c
+  src/cli/alloc_inputs.c
+  src/cli/sweep_cmd.c
 )
 target_include_directories(arwalloc_cli PRIVATE ${CMAKE_BINARY_DIR}/generated)
 set_target_properties(arwalloc_cli PROPERTIES OUTPUT_NAME arwalloc)
 target_compile_options(arwalloc_cli PRIVATE ${ARW_WARNINGS})
-target_link_libraries(arwalloc_cli PRIVATE arwalloc_report arwalloc_json arwalloc_static)
+target_link_libraries(arwalloc_cli PRIVATE arwalloc_report arwalloc_json arwalloc_static arwalloc_plot)
 
 # ---- example: public API only, against the shared library ----
 add_executable(example_predict examples/predict_example.c)
@@ -153,8 +161,14 @@ target_compile_options(bench_allocate PRIVATE ${ARW_WARNINGS})
 target_compile_definitions(bench_allocate PRIVATE
                            ARW_PROFILE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/mission_profiles")
 target_link_libraries(bench_allocate PRIVATE arwalloc_static)
+add_executable(bench_sweep bench/bench_sweep.c)
+target_compile_options(bench_sweep PRIVATE ${ARW_WARNINGS})
+target_compile_definitions(bench_sweep PRIVATE
+                           ARW_PROFILE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/mission_profiles")
+target_link_libraries(bench_sweep PRIVATE arwalloc_static)
 add_custom_target(bench COMMAND bench_model COMMAND bench_history COMMAND bench_allocate
-                  DEPENDS bench_model bench_history bench_allocate USES_TERMINAL)
+                  COMMAND bench_sweep
+                  DEPENDS bench_model bench_history bench_allocate bench_sweep USES_TERMINAL)
 
 # ---- tests ----
 if(ARW_BUILD_TESTS)
@@ -194,6 +208,14 @@ if(ARW_BUILD_TESTS)
     target_link_options(test_requirements PRIVATE
                         -Wl,--wrap=malloc,--wrap=calloc,--wrap=realloc,--wrap=free)
   endif()
+  arw_add_test(test_sweep)
+  if(CMAKE_C_COMPILER_ID MATCHES "GNU|Clang" AND NOT APPLE)
+    target_compile_definitions(test_sweep PRIVATE ARW_TEST_WRAP_MALLOC)
+    target_link_options(test_sweep PRIVATE
+                        -Wl,--wrap=malloc,--wrap=calloc,--wrap=realloc,--wrap=free)
+  endif()
+  add_test(NAME test_sweep_cli COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/tests/test_sweep_cli.sh
+           $<TARGET_FILE:arwalloc_cli> ${CMAKE_CURRENT_SOURCE_DIR})
   arw_add_test(test_threads)
   arw_add_test(test_svg)
   target_link_libraries(test_svg PRIVATE arwalloc_plot)
