@@ -64,6 +64,10 @@ set(ARW_LIB_SOURCES
   src/alloc/evaluate.c
   src/json/requirements.c
   src/alloc/allocate.c
+  src/report/sha256.c
+  src/report/report.c
+  src/sweep/apply.c
+  src/sweep/sweep.c
 )
 # Monte Carlo validation on a strapdown mechanisation (arwalloc/validate.h)
 list(APPEND ARW_LIB_SOURCES src/sim/rng.c src/sim/chi2.c src/sim/strapdown.c src/sim/montecarlo.c)
@@ -81,35 +85,31 @@ target_include_directories(arwalloc_objects PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 
+# sweeps run their cases in parallel (OpenMP; Debian's gcc has libgomp)
+find_package(OpenMP REQUIRED COMPONENTS C)
+set_source_files_properties(src/sweep/sweep.c PROPERTIES COMPILE_OPTIONS "${OpenMP_C_FLAGS}")
+
 # The installed shared library (public symbols only) ...
 add_library(arwalloc SHARED $<TARGET_OBJECTS:arwalloc_objects>)
-target_link_libraries(arwalloc PRIVATE PkgConfig::CJSON PkgConfig::NLOPT m)
+target_link_libraries(arwalloc PRIVATE PkgConfig::CJSON PkgConfig::NLOPT OpenMP::OpenMP_C m)
 target_include_directories(arwalloc PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 set_target_properties(arwalloc PROPERTIES VERSION ${PROJECT_VERSION}
                       SOVERSION ${PROJECT_VERSION_MAJOR} C_VISIBILITY_PRESET hidden)
 add_library(arwalloc::arwalloc ALIAS arwalloc)
-# OpenMP across Monte Carlo runs (Debian gcc: libgomp); without it the runs are serial
-find_package(OpenMP COMPONENTS C)
-if(OpenMP_C_FOUND)
-  target_link_libraries(arwalloc_objects PRIVATE OpenMP::OpenMP_C)
-  target_link_libraries(arwalloc PRIVATE OpenMP::OpenMP_C)
-endif()
-set_source_files_properties(src/sim/strapdown.c src/sim/montecarlo.c src/sim/rng.c
-                            PROPERTIES COMPILE_OPTIONS -O3)
+# Monte Carlo runs in parallel (OpenMP, found above); the strapdown step is the inner loop
+set_source_files_properties(src/sim/montecarlo.c PROPERTIES COMPILE_OPTIONS "${OpenMP_C_FLAGS};-O3")
+set_source_files_properties(src/sim/strapdown.c src/sim/rng.c PROPERTIES COMPILE_OPTIONS -O3)
 
 # ... and a static one with every symbol, for the CLI and the tests.
 add_library(arwalloc_static STATIC $<TARGET_OBJECTS:arwalloc_objects>)
-target_link_libraries(arwalloc_static PUBLIC PkgConfig::CJSON PkgConfig::NLOPT m)
+target_link_libraries(arwalloc_static PUBLIC PkgConfig::CJSON PkgConfig::NLOPT OpenMP::OpenMP_C m)
 target_include_directories(arwalloc_static PUBLIC
   ${CMAKE_CURRENT_SOURCE_DIR}/include ${CMAKE_CURRENT_SOURCE_DIR}/src)
-if(OpenMP_C_FOUND)
-  target_link_libraries(arwalloc_static PUBLIC OpenMP::OpenMP_C)
-endif()
 
 # JSON layer: the only code that includes cJSON.
-add_library(arwalloc_json STATIC src/json/json_out.c)
+add_library(arwalloc_json STATIC src/json/json_out.c src/json/report_json.c src/json/sweep_out.c)
 target_compile_options(arwalloc_json PRIVATE ${ARW_WARNINGS})
 target_link_libraries(arwalloc_json PUBLIC arwalloc_static PkgConfig::CJSON)
 
@@ -135,15 +135,17 @@ add_executable(arwalloc_cli
   src/cli/args.c
   src/cli/predict_cmd.c
   src/cli/allocate_cmd.c
+  src/cli/report_cmd.c
+  src/cli/alloc_inputs.c
+  src/cli/sweep_cmd.c
 )
 target_include_directories(arwalloc_cli PRIVATE ${CMAKE_BINARY_DIR}/generated)
 set_target_properties(arwalloc_cli PROPERTIES OUTPUT_NAME arwalloc)
 target_compile_options(arwalloc_cli PRIVATE ${ARW_WARNINGS})
-target_link_libraries(arwalloc_cli PRIVATE arwalloc_json arwalloc_static)
+target_link_libraries(arwalloc_cli PRIVATE arwalloc_report arwalloc_json arwalloc_static arwalloc_plot)
 # 'arwalloc validate': the command, its JSON writer and its plots
 target_sources(arwalloc_cli PRIVATE src/cli/validate_cmd.c)
 target_sources(arwalloc_json PRIVATE src/json/validate_out.c)
-target_link_libraries(arwalloc_cli PRIVATE arwalloc_plot)
 
 # ---- example: public API only, against the shared library ----
 add_executable(example_predict examples/predict_example.c)
@@ -167,8 +169,14 @@ target_compile_options(bench_allocate PRIVATE ${ARW_WARNINGS})
 target_compile_definitions(bench_allocate PRIVATE
                            ARW_PROFILE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/mission_profiles")
 target_link_libraries(bench_allocate PRIVATE arwalloc_static)
+add_executable(bench_sweep bench/bench_sweep.c)
+target_compile_options(bench_sweep PRIVATE ${ARW_WARNINGS})
+target_compile_definitions(bench_sweep PRIVATE
+                           ARW_PROFILE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/mission_profiles")
+target_link_libraries(bench_sweep PRIVATE arwalloc_static)
 add_custom_target(bench COMMAND bench_model COMMAND bench_history COMMAND bench_allocate
-                  DEPENDS bench_model bench_history bench_allocate USES_TERMINAL)
+                  COMMAND bench_sweep
+                  DEPENDS bench_model bench_history bench_allocate bench_sweep USES_TERMINAL)
 # the strapdown Monte Carlo: steps per second per core, speed-up with 2 threads
 add_executable(bench_validate bench/bench_validate.c)
 target_compile_options(bench_validate PRIVATE ${ARW_WARNINGS})
@@ -214,6 +222,14 @@ if(ARW_BUILD_TESTS)
     target_link_options(test_requirements PRIVATE
                         -Wl,--wrap=malloc,--wrap=calloc,--wrap=realloc,--wrap=free)
   endif()
+  arw_add_test(test_sweep)
+  if(CMAKE_C_COMPILER_ID MATCHES "GNU|Clang" AND NOT APPLE)
+    target_compile_definitions(test_sweep PRIVATE ARW_TEST_WRAP_MALLOC)
+    target_link_options(test_sweep PRIVATE
+                        -Wl,--wrap=malloc,--wrap=calloc,--wrap=realloc,--wrap=free)
+  endif()
+  add_test(NAME test_sweep_cli COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/tests/test_sweep_cli.sh
+           $<TARGET_FILE:arwalloc_cli> ${CMAKE_CURRENT_SOURCE_DIR})
   arw_add_test(test_threads)
   arw_add_test(test_svg)
   target_link_libraries(test_svg PRIVATE arwalloc_plot)
@@ -269,3 +285,23 @@ write_basic_package_version_file(${CMAKE_BINARY_DIR}/arwallocConfigVersion.cmake
   COMPATIBILITY SameMajorVersion)
 install(FILES ${CMAKE_BINARY_DIR}/arwallocConfig.cmake ${CMAKE_BINARY_DIR}/arwallocConfigVersion.cmake
         DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/arwalloc)
+
+# ---- reports: SHA-256 and report content (library), writers and tests ----
+if(ARW_BUILD_TESTS)
+  arw_add_test(test_sha256)
+  arw_add_test(test_report)
+  if(CMAKE_C_COMPILER_ID MATCHES "GNU|Clang" AND NOT APPLE)
+    target_compile_definitions(test_report PRIVATE ARW_TEST_WRAP_MALLOC)
+    target_link_options(test_report PRIVATE -Wl,--wrap=malloc,--wrap=calloc,--wrap=realloc,--wrap=free)
+  endif()
+  add_test(NAME test_report_cli COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/tests/test_report_cli.sh
+           $<TARGET_FILE:arwalloc_cli> ${CMAKE_CURRENT_SOURCE_DIR})
+  # skipped (77) only where chromium is not installed; CI installs it
+  add_test(NAME test_report_render COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/tests/test_report_render.sh
+           $<TARGET_FILE:arwalloc_cli> ${CMAKE_CURRENT_SOURCE_DIR})
+  set_tests_properties(test_report_render PROPERTIES SKIP_RETURN_CODE 77)
+endif()
+# report writers (HTML, Markdown, CSV), linked by the CLI
+add_library(arwalloc_report STATIC src/report/report_write.c)
+target_compile_options(arwalloc_report PRIVATE ${ARW_WARNINGS})
+target_link_libraries(arwalloc_report PUBLIC arwalloc_json arwalloc_plot arwalloc_static)

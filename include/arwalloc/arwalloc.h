@@ -8,5 +8,8 @@
 #include "arwalloc/mission.h"
 #include "arwalloc/statistics.h"
 #include "arwalloc/requirements.h"
+#include "arwalloc/allocate.h"
+#include "arwalloc/sweep.h"
+#include "arwalloc/report.h"
 #include "arwalloc/validate.h"
 #endif

@@ -15,15 +15,17 @@
 #include <arwalloc/allocate.h>
 #include <arwalloc/arwalloc.h>
 
+#include "cli/alloc_inputs.h"
 #include "cli/args.h"
 #include "cli/cli.h"
+#include "cli/report_out.h"
 #include "default_mission.h"
 #include "json/json_out.h"
 
 #define PREFIX CLI_PROGRAM " allocate"
 #define MAX_PROFILES 64
 
-enum { OPT_REQUIREMENTS, OPT_COST, OPT_FORMAT, OPT_OUTPUT, OPT_FORCE, OPT_HELP, OPT_COUNT };
+enum { OPT_REQUIREMENTS, OPT_COST, OPT_FORMAT, OPT_OUTPUT, OPT_FORCE, OPT_HELP, OPT_REPORT, OPT_COUNT };
 
 static const cli_option_spec specs[OPT_COUNT] = {
     [OPT_REQUIREMENTS] = {"--requirements", NULL, true, "a requirements JSON file"},
@@ -32,6 +34,7 @@ static const cli_option_spec specs[OPT_COUNT] = {
     [OPT_OUTPUT] = {"-o", "--output", true, "a file name"},
     [OPT_FORCE] = {"--force", NULL, false, NULL},
     [OPT_HELP] = {"--help", "-h", false, NULL},
+    [OPT_REPORT] = {"--report", NULL, true, "a directory to create"},
 };
 
 typedef struct {
@@ -39,6 +42,7 @@ typedef struct {
     const char *profiles[MAX_PROFILES];
     size_t n_profiles;
     const char *requirements_path, *cost_path, *output_path;
+    const char *report_dir; /* --report DIR */
     /* loaded */
     arw_mission *missions[MAX_PROFILES];
     arw_requirement_set *reqs[MAX_PROFILES];
@@ -62,61 +66,16 @@ static void print_usage(FILE *f)
           "  --cost FILE           the cost model (instead of the first profile's)\n"
           "  --format F            table (default) or json\n"
           "  -o, --output FILE     write to FILE (atomically) instead of stdout\n"
-          "  --force               allow -o to replace an existing FILE\n"
+          "  --force               allow -o to replace an existing FILE (and --report an\n"
+          "                        existing report directory)\n"
+          "  --report DIR          also write a requirement report into DIR: report.html,\n"
+          "                        report.md, result.json (rebuild with 'arwalloc report'),\n"
+          "                        sigma.csv\n"
           "  -h, --help            show this help\n"
           "\n"
           "Exit status: 0 success, 1 runtime failure, 2 bad command line or input,\n"
           "3 infeasible (no allowed gyros meet the requirements).\n",
           f);
-}
-
-/* The whole file, NUL-terminated; NULL with a message on error. */
-static char *read_file(const char *path, size_t *len, const char *opt, cli_error *err)
-{
-    char q[CLI_QUOTE_SIZE];
-    FILE *f = fopen(path, "rb");
-    if (!f) {
-        cli_error_set(err, "%s: cannot open '%s': %s", opt, cli_quote(q, path, strlen(path)),
-                      strerror(errno));
-        return NULL;
-    }
-    size_t cap = 4096, n = 0;
-    char *buf = malloc(cap);
-    while (buf) {
-        if (n + 1 >= cap) {
-            if (cap >= ARW_PROFILE_MAX_BYTES) {
-                cli_error_set(err, "%s: '%s' is larger than 16 MiB", opt, cli_quote(q, path, strlen(path)));
-                free(buf);
-                buf = NULL;
-                break;
-            }
-            char *g = realloc(buf, cap * 2);
-            if (!g) {
-                free(buf);
-                buf = NULL;
-                break;
-            }
-            buf = g;
-            cap *= 2;
-        }
-        size_t got = fread(buf + n, 1, cap - n - 1, f);
-        n += got;
-        if (got == 0)
-            break;
-    }
-    if (buf && ferror(f)) {
-        cli_error_set(err, "%s: cannot read '%s'", opt, cli_quote(q, path, strlen(path)));
-        free(buf);
-        buf = NULL;
-    } else if (!buf && err->msg[0] == '\0') {
-        cli_error_set(err, "out of memory reading '%s'", cli_quote(q, path, strlen(path)));
-    }
-    fclose(f);
-    if (buf) {
-        buf[n] = '\0';
-        *len = n;
-    }
-    return buf;
 }
 
 static cli_exit parse_options(int argc, char **argv, alloc_options *o, cli_error *err)
@@ -155,6 +114,7 @@ static cli_exit parse_options(int argc, char **argv, alloc_options *o, cli_error
         case OPT_REQUIREMENTS: o->requirements_path = value; break;
         case OPT_COST: o->cost_path = value; break;
         case OPT_OUTPUT: o->output_path = value; break;
+        case OPT_REPORT: o->report_dir = value; break;
         case OPT_FORCE: o->force = true; break;
         case OPT_FORMAT:
             if (strcmp(value, "json") == 0)
@@ -173,93 +133,8 @@ static cli_exit parse_options(int argc, char **argv, alloc_options *o, cli_error
 
 static cli_exit load_inputs(alloc_options *o, cli_error *err)
 {
-    char msg[512];
-    arw_status st;
-    if (o->n_profiles == 0) {
-        st = arw_mission_parse((const char *)arw_default_mission, sizeof arw_default_mission,
-                               "default mission", NULL, &o->missions[0], msg, sizeof msg);
-        if (st != ARW_OK) {
-            cli_error_set(err, "%s", msg);
-            return CLI_EXIT_FAILURE;
-        }
-        o->n_missions = 1;
-    }
-    for (size_t i = 0; i < o->n_profiles; i++) {
-        st = arw_mission_load(o->profiles[i], &o->missions[i], msg, sizeof msg);
-        if (st != ARW_OK) {
-            cli_error_set(err, "%s", msg);
-            return st == ARW_ERR_NO_MEMORY ? CLI_EXIT_FAILURE : CLI_EXIT_USAGE;
-        }
-        o->n_missions = i + 1;
-    }
-    size_t len = 0;
-    if (o->requirements_path) {
-        char *text = read_file(o->requirements_path, &len, "--requirements", err);
-        if (!text)
-            return CLI_EXIT_USAGE;
-        st = arw_requirements_parse(text, len, o->requirements_path, 0.0, &o->shared_reqs, msg, sizeof msg);
-        free(text);
-        if (st != ARW_OK) {
-            cli_error_set(err, "%s", msg);
-            return CLI_EXIT_USAGE;
-        }
-    }
-    for (size_t i = 0; i < o->n_missions; i++) {
-        const char *label = o->n_profiles ? o->profiles[i] : "default mission";
-        if (o->shared_reqs) {
-            st = arw_requirements_check_duration(o->shared_reqs, arw_mission_duration_s(o->missions[i]),
-                                                 o->requirements_path, msg, sizeof msg);
-            if (st != ARW_OK) {
-                cli_error_set(err, "%s (mission %s)", msg, label);
-                return CLI_EXIT_USAGE;
-            }
-            continue;
-        }
-        const char *rj = arw_mission_requirements_json(o->missions[i]);
-        if (!rj) {
-            cli_error_set(err, "%s: no requirements (give them in the profile's \"requirements\" "
-                          "or with --requirements FILE)", label);
-            return CLI_EXIT_USAGE;
-        }
-        /* wrapped so that messages say $.requirements[i] */
-        size_t n = strlen(rj) + 32;
-        char *wrapped = malloc(n);
-        if (!wrapped) {
-            cli_error_set(err, "out of memory");
-            return CLI_EXIT_FAILURE;
-        }
-        snprintf(wrapped, n, "{\"requirements\": %s}", rj);
-        st = arw_requirements_parse(wrapped, strlen(wrapped), label,
-                                    arw_mission_duration_s(o->missions[i]), &o->reqs[i], msg, sizeof msg);
-        free(wrapped);
-        if (st != ARW_OK) {
-            cli_error_set(err, "%s", msg);
-            return CLI_EXIT_USAGE;
-        }
-    }
-    if (o->cost_path) {
-        char *text = read_file(o->cost_path, &len, "--cost", err);
-        if (!text)
-            return CLI_EXIT_USAGE;
-        st = arw_cost_parse(text, len, o->cost_path, &o->cost, msg, sizeof msg);
-        free(text);
-    } else {
-        const char *cj = NULL, *label = NULL;
-        for (size_t i = 0; i < o->n_missions && !cj; i++) {
-            cj = arw_mission_cost_json(o->missions[i]);
-            label = o->n_profiles ? o->profiles[i] : "default mission";
-        }
-        if (!cj) {
-            cli_error_set(err, "no cost model (give one in a profile's \"cost\" or with --cost FILE)");
-            return CLI_EXIT_USAGE;
-        }
-        st = arw_cost_parse(cj, strlen(cj), label, &o->cost, msg, sizeof msg);
-    }
-    if (st != ARW_OK) {
-        cli_error_set(err, "%s", msg);
-        return CLI_EXIT_USAGE;
-    }
-    return CLI_EXIT_OK;
+    return alloc_inputs_load(o->profiles, o->n_profiles, o->requirements_path, o->cost_path,
+                             o->missions, &o->n_missions, o->reqs, &o->shared_reqs, &o->cost, err);
 }
 
 static const char *mission_label(const alloc_options *o, size_t i)
@@ -313,13 +188,20 @@ static cli_exit write_result(FILE *f, const alloc_options *o, const arw_allocato
         for (int i = 0; i < 3; i++)
             alt_grade[q][i] = arw_cost_axis(o->cost, i)->grades[gi[i]].name;
     }
-    if (o->json) {
-        arw_json_allocation al = {feasible, "closed",
-                                  {k[0] / ARW_DEG_PER_SQRT_H_TO_RAD_PER_SQRT_S,
-                                   k[1] / ARW_DEG_PER_SQRT_H_TO_RAD_PER_SQRT_S,
-                                   k[2] / ARW_DEG_PER_SQRT_H_TO_RAD_PER_SQRT_S},
-                                  arw_allocator_cost(a), n, rows,
-                                  {grade[0], grade[1], grade[2]}, n_alt, alt_grade, alt_cost};
+    arw_json_allocation al = {feasible, "closed",
+                              {k[0] / ARW_DEG_PER_SQRT_H_TO_RAD_PER_SQRT_S,
+                               k[1] / ARW_DEG_PER_SQRT_H_TO_RAD_PER_SQRT_S,
+                               k[2] / ARW_DEG_PER_SQRT_H_TO_RAD_PER_SQRT_S},
+                              arw_allocator_cost(a), n, rows,
+                              {grade[0], grade[1], grade[2]}, n_alt, alt_grade, alt_cost};
+    /* the report first: if it fails, nothing is written */
+    if (o->report_dir)
+        status = cli_report_from_files(&al, o->profiles, o->n_profiles, arw_default_mission,
+                                       sizeof arw_default_mission, o->requirements_path,
+                                       o->cost_path, o->report_dir, o->force, err);
+    if (status != CLI_EXIT_OK) {
+        /* nothing more */
+    } else if (o->json) {
         char *text = NULL;
         arw_status st = arw_json_allocation_render(&al, &text);
         if (st != ARW_OK) {
@@ -390,6 +272,8 @@ cli_exit cli_allocate(int argc, char **argv)
     }
     if (status == CLI_EXIT_OK)
         status = load_inputs(&opt, &err);
+    if (status == CLI_EXIT_OK && opt.report_dir)
+        status = cli_report_check_dir(opt.report_dir, opt.force, "--report", &err);
     if (status == CLI_EXIT_OK)
         status = cli_output_open(&out, opt.output_path, opt.force, &err);
     if (status == CLI_EXIT_OK) {

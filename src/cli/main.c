@@ -20,6 +20,8 @@ static void print_usage(FILE *f)
           "Commands:\n"
           "  allocate    the least-cost gyro ARW that meets the requirements\n"
           "  predict     predict position, velocity, heading and tilt errors\n"
+          "  sweep       allocate or predict over many missions (a grid, profiles)\n"
+          "  report      rebuild a requirement report from its result.json\n"
           "  validate    check the model by Monte Carlo on a strapdown mechanisation\n"
           "\n"
           "Options:\n"
@@ -28,7 +30,7 @@ static void print_usage(FILE *f)
           "\n"
           "'arwalloc <command> --help' describes a command.\n"
           "Exit status: 0 success, 1 runtime failure, 2 bad command line,\n"
-          "3 infeasible allocation.\n",
+          "3 infeasible allocation (sweep: some case infeasible).\n",
           f);
 }
 
@@ -53,6 +55,12 @@ static cli_exit dispatch(int argc, char **argv)
     }
     if (strcmp(cmd, "allocate") == 0) {
         return cli_allocate(argc - 1, argv + 1);
+    }
+    if (strcmp(cmd, "report") == 0) {
+        return cli_report(argc - 1, argv + 1);
+    }
+    if (strcmp(cmd, "sweep") == 0) {
+        return cli_sweep(argc - 1, argv + 1);
     }
     if (strcmp(cmd, "validate") == 0) {
         return cli_validate(argc - 1, argv + 1);
