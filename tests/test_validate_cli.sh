@@ -381,8 +381,13 @@ fresh_dir
 (cd "$W" && exec "$BIN" validate --runs 400 --duration-h 10 --imu-rate-hz 100 --format json \
     -o stopped.json) >"$T/out" 2>"$T/err" &
 pid=$!
-sleep 1
-kill -INT $pid 2>/dev/null
+# SIGINT once a second until it stops (the first may come before the handler)
+tries=0
+while kill -0 $pid 2>/dev/null && [ $tries -lt 60 ]; do
+    sleep 1
+    kill -INT $pid 2>/dev/null
+    tries=$((tries + 1))
+done
 wait $pid
 status=$?
 if [ "$status" -eq 1 ] && grep -q "^arwalloc validate: interrupted at .* h of 10 h: the report covers the [0-9]* report times reached$" "$T/err"; then
