@@ -69,6 +69,8 @@ set(ARW_LIB_SOURCES
   src/sweep/apply.c
   src/sweep/sweep.c
 )
+# Monte Carlo validation on a strapdown mechanisation (arwalloc/validate.h)
+list(APPEND ARW_LIB_SOURCES src/sim/rng.c src/sim/chi2.c src/sim/strapdown.c src/sim/montecarlo.c)
 add_library(arwalloc_objects OBJECT ${ARW_LIB_SOURCES})
 # the inner loops of the closed model and the history pass
 set_source_files_properties(src/model/varying.c src/model/gram.c src/model/closed.c
@@ -96,6 +98,9 @@ target_include_directories(arwalloc PUBLIC
 set_target_properties(arwalloc PROPERTIES VERSION ${PROJECT_VERSION}
                       SOVERSION ${PROJECT_VERSION_MAJOR} C_VISIBILITY_PRESET hidden)
 add_library(arwalloc::arwalloc ALIAS arwalloc)
+# Monte Carlo runs in parallel (OpenMP, found above); the strapdown step is the inner loop
+set_source_files_properties(src/sim/montecarlo.c PROPERTIES COMPILE_OPTIONS "${OpenMP_C_FLAGS};-O3")
+set_source_files_properties(src/sim/strapdown.c src/sim/rng.c PROPERTIES COMPILE_OPTIONS -O3)
 
 # ... and a static one with every symbol, for the CLI and the tests.
 add_library(arwalloc_static STATIC $<TARGET_OBJECTS:arwalloc_objects>)
@@ -138,6 +143,9 @@ target_include_directories(arwalloc_cli PRIVATE ${CMAKE_BINARY_DIR}/generated)
 set_target_properties(arwalloc_cli PROPERTIES OUTPUT_NAME arwalloc)
 target_compile_options(arwalloc_cli PRIVATE ${ARW_WARNINGS})
 target_link_libraries(arwalloc_cli PRIVATE arwalloc_report arwalloc_json arwalloc_static arwalloc_plot)
+# 'arwalloc validate': the command, its JSON writer and its plots
+target_sources(arwalloc_cli PRIVATE src/cli/validate_cmd.c)
+target_sources(arwalloc_json PRIVATE src/json/validate_out.c)
 
 # ---- example: public API only, against the shared library ----
 add_executable(example_predict examples/predict_example.c)
@@ -169,6 +177,12 @@ target_link_libraries(bench_sweep PRIVATE arwalloc_static)
 add_custom_target(bench COMMAND bench_model COMMAND bench_history COMMAND bench_allocate
                   COMMAND bench_sweep
                   DEPENDS bench_model bench_history bench_allocate bench_sweep USES_TERMINAL)
+# the strapdown Monte Carlo: steps per second per core, speed-up with 2 threads
+add_executable(bench_validate bench/bench_validate.c)
+target_compile_options(bench_validate PRIVATE ${ARW_WARNINGS})
+target_link_libraries(bench_validate PRIVATE arwalloc_static)
+add_custom_target(bench_validate_run COMMAND bench_validate DEPENDS bench_validate USES_TERMINAL)
+add_dependencies(bench bench_validate_run)
 
 # ---- tests ----
 if(ARW_BUILD_TESTS)
@@ -235,6 +249,22 @@ if(ARW_BUILD_TESTS)
     add_test(NAME test_install COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/tests/test_install.sh
              ${CMAKE_BINARY_DIR} ${CMAKE_CURRENT_SOURCE_DIR})
   endif()
+  # Monte Carlo validation; the sanitizer build runs reduced cases
+  arw_add_test(test_strapdown)
+  arw_add_test(test_montecarlo)
+  target_compile_definitions(test_montecarlo PRIVATE
+                             ARW_PROFILE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/mission_profiles")
+  if(CMAKE_C_COMPILER_ID MATCHES "GNU|Clang" AND NOT APPLE)
+    target_compile_definitions(test_montecarlo PRIVATE ARW_TEST_WRAP_MALLOC)
+    target_link_options(test_montecarlo PRIVATE
+                        -Wl,--wrap=malloc,--wrap=calloc,--wrap=realloc,--wrap=free)
+  endif()
+  if(ARW_SANITIZE)
+    target_compile_definitions(test_strapdown PRIVATE ARW_TEST_REDUCED)
+    target_compile_definitions(test_montecarlo PRIVATE ARW_TEST_REDUCED)
+  endif()
+  add_test(NAME test_validate_cli COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/tests/test_validate_cli.sh
+           $<TARGET_FILE:arwalloc_cli>)
 endif()
 
 # ---- install: library, headers, CLI, pkg-config, CMake package ----

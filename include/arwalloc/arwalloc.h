@@ -11,4 +11,5 @@
 #include "arwalloc/allocate.h"
 #include "arwalloc/sweep.h"
 #include "arwalloc/report.h"
+#include "arwalloc/validate.h"
 #endif

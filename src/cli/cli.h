@@ -29,5 +29,7 @@ cli_exit cli_allocate(int argc, char **argv);
 cli_exit cli_report(int argc, char **argv);
 /* 'arwalloc sweep ...': what-if studies over profiles and a grid. */
 cli_exit cli_sweep(int argc, char **argv);
+/* 'arwalloc validate ...': Monte Carlo on a strapdown mechanisation. */
+cli_exit cli_validate(int argc, char **argv);
 
 #endif

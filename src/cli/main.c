@@ -22,6 +22,7 @@ static void print_usage(FILE *f)
           "  predict     predict position, velocity, heading and tilt errors\n"
           "  sweep       allocate or predict over many missions (a grid, profiles)\n"
           "  report      rebuild a requirement report from its result.json\n"
+          "  validate    check the model by Monte Carlo on a strapdown mechanisation\n"
           "\n"
           "Options:\n"
           "  -h, --help  show this help\n"
@@ -60,6 +61,9 @@ static cli_exit dispatch(int argc, char **argv)
     }
     if (strcmp(cmd, "sweep") == 0) {
         return cli_sweep(argc - 1, argv + 1);
+    }
+    if (strcmp(cmd, "validate") == 0) {
+        return cli_validate(argc - 1, argv + 1);
     }
     fprintf(stderr, "%s: unknown %s '%s' (see '%s --help')\n", CLI_PROGRAM,
             cmd[0] == '-' ? "option" : "command", cli_quote(q, cmd, strlen(cmd)), CLI_PROGRAM);
