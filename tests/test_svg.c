@@ -317,6 +317,61 @@ static void plot_rejects_invalid_descriptions(void **state)
     free(svg);
 }
 
+/* The legend avoids the data: inside, in the emptiest corner; below the
+ * plot, in a taller image, when it has more than four entries. */
+static void legend_avoids_the_data(void **state)
+{
+    (void)state;
+    /* a curve that fills the top left (high values early, then low) */
+    double x[11], y[11];
+    for (int i = 0; i < 11; i++) {
+        x[i] = i;
+        y[i] = i < 5 ? 9.5 : 0.0; /* 31 px from the top: inside a top box */
+    }
+    arw__svg_series s = {"falling", x, y, 11, NULL, NULL, ARW__SVG_POINTS, 0};
+    arw__svg_plot p = {0};
+    p.series = &s;
+    p.n_series = 1;
+    char *svg = arw__svg_render_plot(&p);
+    assert_well_formed(svg);
+    /* plot area 72..700 x 14..354 (y axis 0..10); the box, 44 + 6.2 * 7 =
+     * 87.4 by 24 px, would hide points at the top left (y = 9.5) and the
+     * bottom (y = 0): it goes top right, 10 px in and 8 px down */
+    assert_non_null(strstr(svg, "<rect x=\"602.60\" y=\"22.00\" width=\"87.40\" height=\"24\""));
+    assert_non_null(strstr(svg, "height=\"400\""));
+    free(svg);
+
+    arw__svg_series many[6];
+    static const char *const names[6] = {"a", "b", "c", "d", "e", "f"};
+    for (int k = 0; k < 6; k++)
+        many[k] = (arw__svg_series){names[k], xs, ys, 11, NULL, NULL, ARW__SVG_SOLID, k};
+    p.series = many;
+    p.n_series = 6;
+    svg = arw__svg_render_plot(&p);
+    assert_well_formed(svg);
+    /* two rows of three below the 400-px plot: 400 + 14 + 32 */
+    assert_non_null(strstr(svg, "height=\"446\" viewBox=\"0 0 720 446\""));
+    /* no legend box inside; the entries below the plot, in three columns of
+     * (720 - 2 * 12) / 3 = 232 px from x = 12, the text 34 px after */
+    assert_null(strstr(svg, "stroke=\"#bbbbbb\""));
+    assert_non_null(strstr(svg, "<text x=\"46.00\" y=\"416.00\">a</text>"));
+    assert_non_null(strstr(svg, "<text x=\"278.00\" y=\"416.00\">b</text>"));
+    assert_non_null(strstr(svg, "<text x=\"46.00\" y=\"432.00\">d</text>"));
+    free(svg);
+
+    /* long entries: as many columns as fit (44 + 6.2 * 64 = 441 px: one) */
+    static const char *const longer[5] = {
+        "a very long legend entry that names its curve at great length, 1",
+        "a very long legend entry that names its curve at great length, 2", "c", "d", "e"};
+    for (int k = 0; k < 5; k++)
+        many[k].label = longer[k];
+    p.n_series = 5;
+    svg = arw__svg_render_plot(&p);
+    assert_well_formed(svg);
+    assert_non_null(strstr(svg, "height=\"494\" viewBox=\"0 0 720 494\""));
+    free(svg);
+}
+
 static void heatmap_marks_failed_cells_and_labels_values(void **state)
 {
     (void)state;
@@ -402,6 +457,7 @@ int main(void)
         cmocka_unit_test(plot_places_points_linearly),
         cmocka_unit_test(plot_breaks_lines_at_nan_and_draws_bands),
         cmocka_unit_test(plot_rejects_invalid_descriptions),
+        cmocka_unit_test(legend_avoids_the_data),
         cmocka_unit_test(heatmap_marks_failed_cells_and_labels_values),
         cmocka_unit_test(bars_normalise_to_shares),
         cmocka_unit_test(output_is_locale_independent),

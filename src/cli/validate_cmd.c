@@ -969,9 +969,9 @@ static cli_exit write_paper_plots(const validate_options *o, const result res[3]
             cols[c][2] = column((const arw_json_sigma_row *)r->hi, r->n, q);
             cols[c][3] = column((const arw_json_sigma_row *)r->model, r->n, q);
             ok = ok && cols[c][0] && cols[c][1] && cols[c][2] && cols[c][3];
-            snprintf(labels[c][0], 64, "%s ARW: Monte Carlo (99 %% band)", names[c]);
-            snprintf(labels[c][1], 64, "%s ARW: complete model", names[c]);
-            snprintf(labels[c][2], 64, "%s ARW: paper's Eq. 15", names[c]);
+            snprintf(labels[c][0], 64, "%s: Monte Carlo, 99 %% band", names[c]);
+            snprintf(labels[c][1], 64, "%s: complete model", names[c]);
+            snprintf(labels[c][2], 64, "%s: paper's Eq. 15", names[c]);
         }
         double *pcols[3] = {NULL, NULL, NULL};
         for (int c = 0; c < 3; c++) {

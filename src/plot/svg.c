@@ -422,6 +422,64 @@ static void draw_series(sbuf *b, const frame *f, const arw__svg_series *s, int s
     sb_str(b, "\"/>\n");
 }
 
+/* at most this many legend entries sit inside the plot */
+#define LEGEND_INSIDE_MAX 4
+/* the margin left and right of a legend below the plot */
+#define LEGEND_SIDE_PX 12.0
+
+/* the legend box's width: the marker and the longest label (about 6.2 px a
+ * character at 12 px) */
+static double legend_width(const arw__svg_plot *p)
+{
+    size_t longest = 0;
+    for (size_t k = 0; k < p->n_series; k++)
+        if (p->series[k].label != NULL && strlen(p->series[k].label) > longest)
+            longest = strlen(p->series[k].label);
+    return 44.0 + 6.2 * (double)longest;
+}
+
+/* How many drawn points (curve, band edges) a box covers. */
+static size_t covered(const arw__svg_plot *p, const frame *f, double bx, double by, double bw,
+                      double bh)
+{
+    size_t n = 0;
+    for (size_t k = 0; k < p->n_series; k++) {
+        const arw__svg_series *s = &p->series[k];
+        for (size_t i = 0; i < s->n; i++) {
+            if (!isfinite(s->x[i]))
+                continue;
+            double x = px_x(f, s->x[i]);
+            if (x < bx || x > bx + bw)
+                continue;
+            double ys[3] = {s->y[i], s->y_lo ? s->y_lo[i] : NAN, s->y_hi ? s->y_hi[i] : NAN};
+            for (int j = 0; j < 3; j++) {
+                double y = isfinite(ys[j]) ? px_y(f, ys[j]) : NAN;
+                n += y >= by && y <= by + bh;
+            }
+        }
+    }
+    return n;
+}
+
+/* The corner of the plot where the legend box hides the fewest points
+ * (top left, top right, bottom left, bottom right, in that order on ties). */
+static void legend_corner(const arw__svg_plot *p, const frame *f, double bw, double bh, double *bx,
+                          double *by)
+{
+    const double xs[2] = {f->x0 + 10, f->x0 + f->w - 10 - bw};
+    const double ys[2] = {f->y0 + 8, f->y0 + f->h - 8 - bh};
+    size_t best = (size_t)-1;
+    for (int c = 0; c < 4; c++) {
+        double x = xs[c % 2], y = ys[c / 2];
+        size_t n = covered(p, f, x, y, bw, bh);
+        if (n < best) {
+            best = n;
+            *bx = x;
+            *by = y;
+        }
+    }
+}
+
 char *arw__svg_render_plot(const arw__svg_plot *p)
 {
     if (p == NULL || (p->n_series > 0 && p->series == NULL) ||
@@ -482,9 +540,18 @@ char *arw__svg_render_plot(const arw__svg_plot *p)
     }
     f.ax = make_axis(xmin, xmax);
     f.ay = make_axis(ymin, ymax);
+    /* a long legend goes below the plot, in columns, and the image grows */
+    int below = n_legend > LEGEND_INSIDE_MAX;
+    /* below: columns as wide as the longest entry, across the whole image */
+    double legend_avail = width - 2.0 * LEGEND_SIDE_PX;
+    int cols = below ? (int)fmax(1.0, fmin(3.0, floor(legend_avail / legend_width(p)))) : 1;
+    if (cols > n_legend)
+        cols = n_legend;
+    int rows = below ? (n_legend + cols - 1) / cols : n_legend;
+    int total_h = below ? height + 14 + 16 * rows : height;
 
     sbuf b = {0};
-    svg_open(&b, width, height);
+    svg_open(&b, width, total_h);
     svg_title(&b, p->title, f.x0 + f.w / 2);
     draw_axes(&b, &f, p->x_label, p->y_label, width, height);
     for (size_t k = 0; k < p->n_series; k++) {
@@ -510,27 +577,35 @@ char *arw__svg_render_plot(const arw__svg_plot *p)
         }
     }
     if (n_legend > 0) {
-        double lx = f.x0 + 10, ly = f.y0 + 8;
-        sb_fmt(&b, "<rect x=\"%p\" y=\"%p\" width=\"210\" height=\"%d\" fill=\"#ffffff\" "
-                   "fill-opacity=\"0.85\" stroke=\"#bbbbbb\"/>\n",
-               lx, ly, 8 + 16 * n_legend);
-        int row = 0;
+        double lw = legend_width(p), lx = f.x0 + 10, ly = f.y0 + 8;
+        if (below) {
+            lx = LEGEND_SIDE_PX;
+            ly = height + 2.0;
+        } else {
+            legend_corner(p, &f, lw, 8.0 + 16.0 * n_legend, &lx, &ly);
+            sb_fmt(&b, "<rect x=\"%p\" y=\"%p\" width=\"%p\" height=\"%d\" fill=\"#ffffff\" "
+                       "fill-opacity=\"0.85\" stroke=\"#bbbbbb\"/>\n",
+                   lx, ly, lw, 8 + 16 * n_legend);
+        }
+        double col_w = below ? legend_avail / cols : lw;
+        int item = 0;
         for (size_t k = 0; k < p->n_series; k++) {
             const arw__svg_series *s = &p->series[k];
             if (s->label == NULL) {
                 continue;
             }
-            double y = ly + 14 + 16 * row++;
+            double x = lx + col_w * (item % cols), y = ly + 14 + 16 * (item / cols);
+            item++;
             if (s->style == ARW__SVG_POINTS) {
-                sb_fmt(&b, "<circle cx=\"%p\" cy=\"%p\" r=\"3\" fill=\"%r\"/>\n", lx + 17, y - 4,
+                sb_fmt(&b, "<circle cx=\"%p\" cy=\"%p\" r=\"3\" fill=\"%r\"/>\n", x + 17, y - 4,
                        colour(s->color));
             } else {
                 sb_fmt(&b, "<line x1=\"%p\" y1=\"%p\" x2=\"%p\" y2=\"%p\" stroke=\"%r\" "
                            "stroke-width=\"2\"%r/>\n",
-                       lx + 6, y - 4, lx + 28, y - 4, colour(s->color),
+                       x + 6, y - 4, x + 28, y - 4, colour(s->color),
                        s->style == ARW__SVG_DASHED ? " stroke-dasharray=\"6 4\"" : "");
             }
-            sb_fmt(&b, "<text x=\"%p\" y=\"%p\">%s</text>\n", lx + 34, y, s->label);
+            sb_fmt(&b, "<text x=\"%p\" y=\"%p\">%s</text>\n", x + 34, y, s->label);
         }
     }
     sb_str(&b, "</svg>\n");

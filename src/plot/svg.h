@@ -13,6 +13,10 @@
  * Values: NaN or infinite points are left out (a line series has a gap
  * there).  Axis ranges come from the data (and the limit lines), padded to
  * round tick values.
+ *
+ * Legends: up to four entries sit inside the plot, in the corner where they
+ * hide the fewest points; more go below the plot in up to three columns,
+ * and the image is that much taller than height_px.
  */
 #ifndef ARW_PLOT_SVG_H
 #define ARW_PLOT_SVG_H
