@@ -248,6 +248,38 @@ static void plot_ticks_cover_the_data(void **state)
 /* The pixel position of a point follows from the axes: with the plot area
  * 72..700 px (width 720, no limit labels) and x from 0 to 10, x = 5 sits at
  * 72 + 628/2 = 386. */
+/* A time axis ends at the mission's end when a round step divides it. */
+static void x_axis_ends_at_the_data(void **state)
+{
+    (void)state;
+    double x[2] = {0, 72}, y[2] = {0, 1};
+    arw__svg_series s = {NULL, x, y, 2, NULL, NULL, ARW__SVG_POINTS, 0};
+    arw__svg_plot p = {0};
+    p.series = &s;
+    p.n_series = 1;
+    char *svg = arw__svg_render_plot(&p);
+    assert_well_formed(svg);
+    /* 0, 12, ..., 72 (not 0, 20, ..., 80): the last point on the right edge */
+    assert_non_null(strstr(svg, ">72<"));
+    assert_non_null(strstr(svg, ">60<"));
+    assert_null(strstr(svg, ">80<"));
+    assert_non_null(strstr(svg, "cx=\"700.00\""));
+    free(svg);
+    /* 0 to 3 h: half-hour ticks, written with one decimal */
+    x[1] = 3;
+    svg = arw__svg_render_plot(&p);
+    assert_well_formed(svg);
+    assert_non_null(strstr(svg, ">2.5<"));
+    assert_non_null(strstr(svg, ">3.0<"));
+    free(svg);
+    /* 0 to 7.3: no round step divides it, so the padded axis 0 to 8 */
+    x[1] = 7.3;
+    svg = arw__svg_render_plot(&p);
+    assert_well_formed(svg);
+    assert_non_null(strstr(svg, ">8<"));
+    free(svg);
+}
+
 static void plot_places_points_linearly(void **state)
 {
     (void)state;
@@ -454,6 +486,7 @@ int main(void)
         cmocka_unit_test(checker_rejects_broken_markup),
         cmocka_unit_test(plot_is_well_formed_and_escapes_labels),
         cmocka_unit_test(plot_ticks_cover_the_data),
+        cmocka_unit_test(x_axis_ends_at_the_data),
         cmocka_unit_test(plot_places_points_linearly),
         cmocka_unit_test(plot_breaks_lines_at_nan_and_draws_bands),
         cmocka_unit_test(plot_rejects_invalid_descriptions),

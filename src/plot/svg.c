@@ -255,6 +255,35 @@ static axis make_axis(double lo, double hi)
     return a;
 }
 
+static int is_multiple(double v, double step)
+{
+    double q = v / step;
+    return fabs(q - nearbyint(q)) <= 1e-9 * fmax(1.0, fabs(q));
+}
+
+/* An axis that ends exactly at the data's ends (a mission's 72 h, a sweep's
+ * 10 to 70 deg), when a step of the form m 10^k (m in 1, 2, 5, 2.5, 3, 6,
+ * 1.2, 1.5, 4, 8) divides both ends into 4 to 8 intervals; otherwise the
+ * padded round axis. */
+static axis make_axis_exact(double lo, double hi)
+{
+    static const double m[] = {1, 2, 5, 2.5, 3, 6, 1.2, 1.5, 4, 8};
+    if (lo < hi && isfinite(lo) && isfinite(hi)) {
+        double span = hi - lo;
+        int k0 = (int)floor(log10(span / 8.0)) - 1, k1 = (int)ceil(log10(span / 4.0)) + 1;
+        for (size_t i = 0; i < sizeof m / sizeof m[0]; i++)
+            for (int k = k0; k <= k1; k++) {
+                double step = m[i] * pow(10.0, k), n = span / step;
+                if (n >= 4 - 1e-9 && n <= 8 + 1e-9 && is_multiple(span, step) &&
+                    is_multiple(lo, step)) {
+                    axis a = {lo, hi, step};
+                    return a;
+                }
+            }
+    }
+    return make_axis(lo, hi);
+}
+
 static void tick_label(char out[48], double v, double step)
 {
     if (fabs(v) < 1e-9 * step) {
@@ -264,13 +293,12 @@ static void tick_label(char out[48], double v, double step)
     if (m >= 1e6 || m < 1e-3) {
         fmt_sig(out, v, 3);
     } else {
-        int d = (int)ceil(-log10(step) - 1e-9);
-        /* 2.5-type steps need one more decimal */
-        double frac = step / pow(10.0, floor(log10(step)));
-        if (fabs(frac - 2.5) < 1e-9) {
-            d += 1;
+        /* the fewest decimals that write every multiple of the step */
+        int d = 0;
+        while (d < 9 && !is_multiple(step * pow(10.0, d), 1.0)) {
+            d++;
         }
-        fmt_fixed(out, v, d < 0 ? 0 : d);
+        fmt_fixed(out, v, d);
     }
 }
 
@@ -538,7 +566,7 @@ char *arw__svg_render_plot(const arw__svg_plot *p)
     if (f.w < 40 || f.h < 40) {
         return NULL;
     }
-    f.ax = make_axis(xmin, xmax);
+    f.ax = make_axis_exact(xmin, xmax);
     f.ay = make_axis(ymin, ymax);
     /* a long legend goes below the plot, in columns, and the image grows */
     int below = n_legend > LEGEND_INSIDE_MAX;

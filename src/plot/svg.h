@@ -12,7 +12,8 @@
  *
  * Values: NaN or infinite points are left out (a line series has a gap
  * there).  Axis ranges come from the data (and the limit lines), padded to
- * round tick values.
+ * round tick values; the x axis ends exactly at the data's ends when a
+ * round step (12 h for 72 h) divides them.
  *
  * Legends: up to four entries sit inside the plot, in the corner where they
  * hide the fewest points; more go below the plot in up to three columns,
