@@ -107,6 +107,16 @@ int cli_args_next(cli_args *it, const cli_option_spec *specs, size_t count,
     return (int)i;
 }
 
+cli_exit cli_set_once(bool *given, const cli_option_spec *specs, int opt, cli_error *err)
+{
+    if (given[opt]) {
+        cli_error_set(err, "%s: given more than once", specs[opt].name);
+        return CLI_EXIT_USAGE;
+    }
+    given[opt] = true;
+    return CLI_EXIT_OK;
+}
+
 /* ---- numbers ---- */
 
 typedef enum number_kind { NUMBER_OK, NUMBER_NOT_A_NUMBER, NUMBER_NOT_FINITE } number_kind;

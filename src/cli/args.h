@@ -70,6 +70,10 @@ enum { CLI_ARGS_DONE = -1, CLI_ARGS_ERROR = -2, CLI_ARGS_POSITIONAL = -3 };
 int cli_args_next(cli_args *it, const cli_option_spec *specs, size_t count,
                   const char **value, cli_error *err);
 
+/* Marks option opt as given; CLI_EXIT_USAGE ("<opt>: given more than once")
+ * when given[opt] already is. */
+cli_exit cli_set_once(bool *given, const cli_option_spec *specs, int opt, cli_error *err);
+
 /* ---- numbers ---- */
 
 /* Accepted values lo..hi (lo excluded when lo_open); HUGE_VAL for no bound. */

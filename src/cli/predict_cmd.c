@@ -16,6 +16,7 @@
 
 #include "cli/args.h"
 #include "cli/cli.h"
+#include "cli/mission_opts.h"
 #include "json/json_out.h"
 
 #define PREFIX CLI_PROGRAM " predict"
@@ -23,17 +24,7 @@
 /* ---- options ---- */
 
 enum predict_option {
-    OPT_LATITUDE,
-    OPT_TIMES,
-    OPT_DURATION,
-    OPT_STEP,
-    OPT_ARW,
-    OPT_ARW_ENU,
-    OPT_HEADING,
-    OPT_PITCH,
-    OPT_ROLL,
-    OPT_MODEL,
-    OPT_FORMAT,
+    OPT_FORMAT = CLI_MISSION_OPT_COUNT, /* after the mission options */
     OPT_OUTPUT,
     OPT_FORCE,
     OPT_HELP,
@@ -43,61 +34,35 @@ enum predict_option {
 /* Defaults: the paper's Section 3 case. */
 #define DEFAULT_LATITUDE_DEG ARW_PAPER_LATITUDE_DEG
 #define DEFAULT_ARW_DEG_PER_SQRT_H ARW_PAPER_ARW_DEG_PER_SQRT_H
-#define DEFAULT_DURATION_H 10
-#define DEFAULT_STEP_MIN 10
+#define DEFAULT_DURATION_H CLI_MISSION_DEFAULT_DURATION_H
+#define DEFAULT_STEP_MIN CLI_MISSION_DEFAULT_STEP_MIN
 #define STR_(x) #x
 #define STR(x) STR_(x)
 
-/* The allowed texts below state these limits. */
-_Static_assert((int)ARW_MAX_LATITUDE_DEG == 89, "update the --latitude-deg text");
-#define MAX_TIME_H 1e5         /* 11 years: beyond any INS mission */
-#define MAX_GRID_STEPS 1000000 /* --duration-h / --step-min */
-
 static const cli_option_spec predict_specs[OPT_COUNT] = {
-    [OPT_LATITUDE] = {"--latitude-deg", NULL, true, "-89 to 89 deg"},
-    [OPT_TIMES] = {"--times-h", NULL, true, "0 <= time <= 100000 h"},
-    [OPT_DURATION] = {"--duration-h", NULL, true, "0 < duration <= 100000 h"},
-    [OPT_STEP] = {"--step-min", NULL, true, "step > 0 min"},
-    [OPT_ARW] = {"--arw", NULL, true, "ARW >= 0 deg/sqrt(h)"},
-    [OPT_ARW_ENU] = {"--arw-enu", NULL, true, "ARW >= 0 deg/sqrt(h)"},
-    [OPT_HEADING] = {"--heading-deg", NULL, true, "any finite angle in deg"},
-    [OPT_PITCH] = {"--pitch-deg", NULL, true, "-90 to 90 deg"},
-    [OPT_ROLL] = {"--roll-deg", NULL, true, "any finite angle in deg"},
-    [OPT_MODEL] = {"--model", NULL, true, "closed, exact, paper"},
+    CLI_MISSION_SPECS("0 <= time <= 100000 h"),
     [OPT_FORMAT] = {"--format", NULL, true, "table, csv, json"},
     [OPT_OUTPUT] = {"-o", "--output", true, "a file name"},
     [OPT_FORCE] = {"--force", NULL, false, NULL},
     [OPT_HELP] = {"--help", "-h", false, NULL},
 };
 
-static const cli_range RANGE_ANY = {-HUGE_VAL, HUGE_VAL, false};
-static const cli_range RANGE_LATITUDE = {-ARW_MAX_LATITUDE_DEG, ARW_MAX_LATITUDE_DEG, false};
-static const cli_range RANGE_PITCH = {-90.0, 90.0, false};
-static const cli_range RANGE_ARW = {0.0, HUGE_VAL, false};
-static const cli_range RANGE_TIME = {0.0, MAX_TIME_H, false};
-static const cli_range RANGE_DURATION = {0.0, MAX_TIME_H, true};
-static const cli_range RANGE_STEP = {0.0, HUGE_VAL, true};
+static const cli_mission_rules predict_rules = {
+    .max_grid_steps = 1000000, /* --duration-h / --step-min */
+    .enu_excludes_attitude = true,
+    .times_non_decreasing = false,
+};
 
 typedef enum report_format { FORMAT_TABLE, FORMAT_CSV, FORMAT_JSON } report_format;
 
 typedef struct predict_options {
     bool help;
-    bool given[OPT_COUNT];
-    double latitude_deg;
-    double arw_deg_per_sqrt_h[3]; /* x, y, z; or east, north, up */
-    bool navigation_axes;         /* --arw-enu */
-    double attitude_deg[3];       /* heading, pitch, roll */
-    arw_model_kind model;
+    bool given[OPT_COUNT];        /* the command's own options (the mission's: m.given) */
+    cli_mission_opts m;           /* profile, latitude, times, gyros, attitude, model */
     report_format format;
     const char *output_path;      /* NULL: stdout */
     bool force;
-    double duration_h, step_min;  /* grid, unless --times-h */
-    size_t time_count;
-    double *times_h;              /* malloc'd, as reported */
     double *times_s;              /* malloc'd, as given to the library */
-    const char *profile_path;     /* PROFILE.json, or NULL */
-    arw_mission *mission;         /* loaded profile, or NULL */
-    bool attitude_from_profile;   /* the profile's attitude history is used */
 } predict_options;
 
 static void print_usage(FILE *f)
@@ -143,52 +108,19 @@ static void print_usage(FILE *f)
           f);
 }
 
-static cli_exit set_once(predict_options *o, int opt, cli_error *err)
-{
-    if (o->given[opt]) {
-        cli_error_set(err, "%s: given more than once", predict_specs[opt].name);
-        return CLI_EXIT_USAGE;
-    }
-    o->given[opt] = true;
-    return CLI_EXIT_OK;
-}
-
 /* Option value -> o, checked on its own. */
 static cli_exit take_option(predict_options *o, int opt, const char *value, cli_error *err)
 {
+    if (opt < CLI_MISSION_OPT_COUNT) {
+        return cli_mission_take(&o->m, opt, value, err);
+    }
+    cli_exit st = cli_set_once(o->given, predict_specs, opt, err);
+    if (st != CLI_EXIT_OK) {
+        return st;
+    }
     char q[CLI_QUOTE_SIZE];
     const cli_option_spec *spec = &predict_specs[opt];
-    size_t n = 0;
     switch (opt) {
-    case OPT_LATITUDE:
-        return cli_parse_number(spec, value, RANGE_LATITUDE, &o->latitude_deg, err);
-    case OPT_TIMES:
-        return cli_parse_number_list(spec, value, RANGE_TIME, 0, "T1,T2,... in h", NULL,
-                                     &o->times_h, &o->time_count, err);
-    case OPT_DURATION:
-        return cli_parse_number(spec, value, RANGE_DURATION, &o->duration_h, err);
-    case OPT_STEP:
-        return cli_parse_number(spec, value, RANGE_STEP, &o->step_min, err);
-    case OPT_ARW:
-        return cli_parse_number_list(spec, value, RANGE_ARW, 3, "KX,KY,KZ in deg/sqrt(h)",
-                                     o->arw_deg_per_sqrt_h, NULL, &n, err);
-    case OPT_ARW_ENU:
-        o->navigation_axes = true;
-        return cli_parse_number_list(spec, value, RANGE_ARW, 3, "KE,KN,KU in deg/sqrt(h)",
-                                     o->arw_deg_per_sqrt_h, NULL, &n, err);
-    case OPT_HEADING:
-        return cli_parse_number(spec, value, RANGE_ANY, &o->attitude_deg[0], err);
-    case OPT_PITCH:
-        return cli_parse_number(spec, value, RANGE_PITCH, &o->attitude_deg[1], err);
-    case OPT_ROLL:
-        return cli_parse_number(spec, value, RANGE_ANY, &o->attitude_deg[2], err);
-    case OPT_MODEL:
-        if (arw_model_kind_parse(value, &o->model) != ARW_OK) {
-            cli_error_set(err, "%s: unknown model '%s' (allowed: %s)", spec->name,
-                          cli_quote(q, value, strlen(value)), spec->allowed);
-            return CLI_EXIT_USAGE;
-        }
-        return CLI_EXIT_OK;
     case OPT_FORMAT:
         if (strcmp(value, "table") == 0) {
             o->format = FORMAT_TABLE;
@@ -213,133 +145,11 @@ static cli_exit take_option(predict_options *o, int opt, const char *value, cli_
     }
 }
 
-static cli_exit conflict(int a, int b, const char *why, cli_error *err)
-{
-    cli_error_set(err, "%s conflicts with %s (%s)", predict_specs[a].name,
-                  predict_specs[b].name, why);
-    return CLI_EXIT_USAGE;
-}
-
-/* Options that exclude each other. */
-static cli_exit check_conflicts(const predict_options *o, cli_error *err)
-{
-    const bool *g = o->given;
-    if (g[OPT_ARW_ENU] && g[OPT_ARW]) {
-        return conflict(OPT_ARW_ENU, OPT_ARW, "give body-axis or navigation-axis ARW, not both",
-                        err);
-    }
-    static const int attitude_opts[3] = {OPT_HEADING, OPT_PITCH, OPT_ROLL};
-    for (size_t i = 0; i < 3; i++) {
-        if (g[OPT_ARW_ENU] && g[attitude_opts[i]]) {
-            return conflict(OPT_ARW_ENU, attitude_opts[i],
-                            "navigation-axis ARW does not depend on attitude", err);
-        }
-    }
-    if (g[OPT_TIMES] && (g[OPT_DURATION] || g[OPT_STEP])) {
-        return conflict(OPT_TIMES, g[OPT_DURATION] ? OPT_DURATION : OPT_STEP,
-                        "give report times or a grid, not both", err);
-    }
-    return CLI_EXIT_OK;
-}
-
-/* times_h for the grid 0, S, 2S, ... up to T inclusive. */
-static cli_exit make_grid(predict_options *o, cli_error *err)
-{
-    /* A quotient within a few ulps of an integer reaches it: 10 h every
-     * 10 min is 61 times, and 10 h every 0.0006 min is 1e6 steps, whatever
-     * the rounding of T * 60 / S. */
-    double steps = o->duration_h * 60.0 / o->step_min;
-    double tol = 16.0 * DBL_EPSILON * fmax(1.0, steps);
-    if (!(steps <= MAX_GRID_STEPS + tol)) {
-        int blame = o->given[OPT_STEP] || !o->given[OPT_DURATION] ? OPT_STEP : OPT_DURATION;
-        cli_error_set(err,
-                      "%s: a step of %g min over %g h gives %.6g steps (allowed: at most %d "
-                      "steps)",
-                      predict_specs[blame].name, o->step_min, o->duration_h, steps,
-                      MAX_GRID_STEPS);
-        return CLI_EXIT_USAGE;
-    }
-    double last = floor(steps);
-    if (steps - last >= 1.0 - tol) {
-        last += 1.0;
-    }
-    size_t n = (size_t)last + 1;
-    o->times_h = malloc(n * sizeof *o->times_h);
-    if (o->times_h == NULL) {
-        cli_error_set(err, "out of memory (%zu report times)", n);
-        return CLI_EXIT_FAILURE;
-    }
-    for (size_t k = 0; k < n; k++) {
-        o->times_h[k] = (double)k * o->step_min / 60.0;
-    }
-    /* "up to T inclusive": the last time is T itself when it rounds near it */
-    double *t_last = &o->times_h[n - 1];
-    if (*t_last > o->duration_h ||
-        fabs(*t_last - o->duration_h) <= 16.0 * DBL_EPSILON * o->duration_h) {
-        *t_last = o->duration_h;
-    }
-    o->time_count = n;
-    return CLI_EXIT_OK;
-}
-
-/* Loads the profile and takes from it what the options did not give. */
-static cli_exit apply_profile(predict_options *o, cli_error *err)
-{
-    char msg[512];
-    arw_status st = arw_mission_load(o->profile_path, &o->mission, msg, sizeof msg);
-    if (st != ARW_OK) {
-        cli_error_set(err, "%s", msg);
-        return st == ARW_ERR_NO_MEMORY ? CLI_EXIT_FAILURE : CLI_EXIT_USAGE;
-    }
-    double duration_h = arw_mission_duration_s(o->mission) / ARW_HOUR_S;
-    if (!o->given[OPT_LATITUDE]) {
-        o->latitude_deg = arw_mission_latitude_rad(o->mission) / ARW_DEG_TO_RAD;
-    }
-    double k[3];
-    if (!o->given[OPT_ARW] && !o->given[OPT_ARW_ENU] && arw_mission_gyros(o->mission, k)) {
-        for (size_t i = 0; i < 3; i++) {
-            o->arw_deg_per_sqrt_h[i] = k[i] / ARW_DEG_PER_SQRT_H_TO_RAD_PER_SQRT_S;
-        }
-    }
-    if (o->given[OPT_DURATION] && o->duration_h > duration_h) {
-        cli_error_set(err, "--duration-h: %g is beyond the profile's duration (allowed: 0 < "
-                      "duration <= %g h)", o->duration_h, duration_h);
-        return CLI_EXIT_USAGE;
-    }
-    if (!o->given[OPT_DURATION]) {
-        o->duration_h = duration_h;
-    }
-    for (size_t i = 0; o->given[OPT_TIMES] && i < o->time_count; i++) {
-        if (o->times_h[i] > duration_h) {
-            cli_error_set(err, "--times-h: %g is beyond the profile's duration (allowed: 0 "
-                          "<= time <= %g h)", o->times_h[i], duration_h);
-            return CLI_EXIT_USAGE;
-        }
-    }
-    o->attitude_from_profile = !o->navigation_axes && !o->given[OPT_HEADING] &&
-                               !o->given[OPT_PITCH] && !o->given[OPT_ROLL];
-    double c[3][3];
-    if (o->attitude_from_profile && o->model == ARW_MODEL_PAPER &&
-        !arw_history_is_constant(arw_mission_history(o->mission), c)) {
-        cli_error_set(err, "--model: paper assumes a constant attitude, and the profile's "
-                      "attitude varies (allowed with this profile: closed, exact; or give "
-                      "--heading-deg for a constant attitude)");
-        return CLI_EXIT_USAGE;
-    }
-    return CLI_EXIT_OK;
-}
-
 static cli_exit parse_options(int argc, char **argv, predict_options *o, cli_error *err)
 {
     memset(o, 0, sizeof *o);
-    o->latitude_deg = DEFAULT_LATITUDE_DEG;
-    for (size_t i = 0; i < 3; i++) {
-        o->arw_deg_per_sqrt_h[i] = DEFAULT_ARW_DEG_PER_SQRT_H;
-    }
-    o->model = ARW_MODEL_CLOSED;
+    cli_mission_init(&o->m, predict_specs, &predict_rules);
     o->format = FORMAT_TABLE;
-    o->duration_h = DEFAULT_DURATION_H;
-    o->step_min = DEFAULT_STEP_MIN;
 
     cli_args it;
     cli_args_init(&it, argc, argv, PREFIX " --help");
@@ -353,44 +163,37 @@ static cli_exit parse_options(int argc, char **argv, predict_options *o, cli_err
             return CLI_EXIT_USAGE;
         }
         if (opt == CLI_ARGS_POSITIONAL) {
-            char q[CLI_QUOTE_SIZE];
-            if (o->profile_path != NULL) {
-                cli_error_set(err, "unexpected argument '%s' (one profile at most; see '%s')",
-                              cli_quote(q, value, strlen(value)), PREFIX " --help");
-                return CLI_EXIT_USAGE;
+            cli_exit st = cli_mission_take_profile(&o->m, value, PREFIX " --help", err);
+            if (st != CLI_EXIT_OK) {
+                return st;
             }
-            o->profile_path = value;
             continue;
         }
         if (opt == OPT_HELP) {
             o->help = true;
             return CLI_EXIT_OK;
         }
-        cli_exit st = set_once(o, opt, err);
-        if (st == CLI_EXIT_OK) {
-            st = take_option(o, opt, value, err);
-        }
+        cli_exit st = take_option(o, opt, value, err);
         if (st != CLI_EXIT_OK) {
             return st;
         }
     }
-    cli_exit st = check_conflicts(o, err);
-    if (st == CLI_EXIT_OK && o->profile_path != NULL) {
-        st = apply_profile(o, err);
-    }
-    if (st == CLI_EXIT_OK && !o->given[OPT_TIMES]) {
-        st = make_grid(o, err);
+    cli_exit st = cli_mission_check_conflicts(&o->m, err);
+    if (st == CLI_EXIT_OK) {
+        st = cli_mission_finish(&o->m, err);
     }
     if (st != CLI_EXIT_OK) {
         return st;
     }
-    o->times_s = malloc(o->time_count * sizeof *o->times_s);
+    /* navigation-axis ARW has no attitude: the profile's history is not used */
+    o->m.attitude_from_profile = o->m.attitude_from_profile && !o->m.navigation_axes;
+    o->times_s = malloc(o->m.time_count * sizeof *o->times_s);
     if (o->times_s == NULL) {
-        cli_error_set(err, "out of memory (%zu report times)", o->time_count);
+        cli_error_set(err, "out of memory (%zu report times)", o->m.time_count);
         return CLI_EXIT_FAILURE;
     }
-    for (size_t k = 0; k < o->time_count; k++) {
-        o->times_s[k] = o->times_h[k] * ARW_HOUR_S;
+    for (size_t k = 0; k < o->m.time_count; k++) {
+        o->times_s[k] = o->m.times_h[k] * ARW_HOUR_S;
     }
     return CLI_EXIT_OK;
 }
@@ -411,27 +214,27 @@ static cli_exit run_prediction(const predict_options *o, arw_predictor **out, cl
     if (p == NULL) {
         return library_error(NULL, ARW_ERR_NO_MEMORY, err);
     }
-    arw_status st = arw_predictor_set_latitude(p, o->latitude_deg * ARW_DEG_TO_RAD);
+    arw_status st = arw_predictor_set_latitude(p, o->m.latitude_deg * ARW_DEG_TO_RAD);
     if (st == ARW_OK) {
-        st = arw_predictor_set_model(p, o->model);
+        st = arw_predictor_set_model(p, o->m.model);
     }
-    if (st == ARW_OK && o->mission != NULL) {
-        arw_earth e = arw_mission_earth(o->mission);
+    if (st == ARW_OK && o->m.mission != NULL) {
+        arw_earth e = arw_mission_earth(o->m.mission);
         st = arw_predictor_set_earth(p, &e);
     }
     if (st == ARW_OK) {
-        if (o->navigation_axes) {
+        if (o->m.navigation_axes) {
             st = arw_predictor_set_navigation_axes(p);
-        } else if (o->attitude_from_profile) {
-            st = arw_predictor_set_attitude_history(p, arw_mission_history(o->mission));
+        } else if (o->m.attitude_from_profile) {
+            st = arw_predictor_set_attitude_history(p, arw_mission_history(o->m.mission));
         } else {
-            st = arw_predictor_set_attitude(p, o->attitude_deg[0] * ARW_DEG_TO_RAD,
-                                            o->attitude_deg[1] * ARW_DEG_TO_RAD,
-                                            o->attitude_deg[2] * ARW_DEG_TO_RAD);
+            st = arw_predictor_set_attitude(p, o->m.attitude_deg[0] * ARW_DEG_TO_RAD,
+                                            o->m.attitude_deg[1] * ARW_DEG_TO_RAD,
+                                            o->m.attitude_deg[2] * ARW_DEG_TO_RAD);
         }
     }
     if (st == ARW_OK) {
-        st = arw_predictor_set_times(p, o->times_s, o->time_count);
+        st = arw_predictor_set_times(p, o->times_s, o->m.time_count);
     }
     if (st == ARW_OK) {
         st = arw_predictor_run(p);
@@ -472,14 +275,14 @@ static cli_exit make_row(const arw_predictor *p, const predict_options *o, size_
 {
     double arw_rad_per_sqrt_s[3];
     for (size_t i = 0; i < 3; i++) {
-        arw_rad_per_sqrt_s[i] = o->arw_deg_per_sqrt_h[i] * ARW_DEG_PER_SQRT_H_TO_RAD_PER_SQRT_S;
+        arw_rad_per_sqrt_s[i] = o->m.arw_deg_per_sqrt_h[i] * ARW_DEG_PER_SQRT_H_TO_RAD_PER_SQRT_S;
     }
     arw_errors e;
     arw_status st = arw_predictor_errors(p, k, arw_rad_per_sqrt_s, &e);
     if (st != ARW_OK) {
         return library_error(p, st, err);
     }
-    row->time_h = o->times_h[k];
+    row->time_h = o->m.times_h[k];
     double *s = row->sigma;
     s[ARW_JSON_POSITION_EAST] = e.position_east_m;
     s[ARW_JSON_POSITION_NORTH] = e.position_north_m;
@@ -547,27 +350,27 @@ static cli_exit make_row(const arw_predictor *p, const predict_options *o, size_
 
 static void write_header_block(FILE *f, const predict_options *o)
 {
-    const double *k = o->arw_deg_per_sqrt_h;
+    const double *k = o->m.arw_deg_per_sqrt_h;
     fprintf(f, "# arwalloc %s predict: 1-sigma navigation errors from gyro ARW\n",
             arw_version());
-    if (o->mission != NULL) {
-        const char *name = arw_mission_name(o->mission);
-        fprintf(f, "# profile:   %s (%s)\n", name[0] != '\0' ? name : "unnamed", o->profile_path);
+    if (o->m.mission != NULL) {
+        const char *name = arw_mission_name(o->m.mission);
+        fprintf(f, "# profile:   %s (%s)\n", name[0] != '\0' ? name : "unnamed", o->m.profile_path);
     }
-    fprintf(f, "# model:     %s\n", arw_model_kind_name(o->model));
-    fprintf(f, "# latitude:  %.10g deg\n", o->latitude_deg);
-    if (o->navigation_axes) {
+    fprintf(f, "# model:     %s\n", arw_model_kind_name(o->m.model));
+    fprintf(f, "# latitude:  %.10g deg\n", o->m.latitude_deg);
+    if (o->m.navigation_axes) {
         fprintf(f, "# ARW:       east %.10g, north %.10g, up %.10g deg/sqrt(h)\n", k[0], k[1],
                 k[2]);
         fputs("# attitude:  none (navigation axes: independent east, north, up sources)\n", f);
     } else {
         fprintf(f, "# ARW:       x %.10g, y %.10g, z %.10g deg/sqrt(h) (body gyros)\n", k[0],
                 k[1], k[2]);
-        if (o->attitude_from_profile) {
+        if (o->m.attitude_from_profile) {
             fputs("# attitude:  the profile's attitude history\n", f);
         } else {
             fprintf(f, "# attitude:  heading %.10g, pitch %.10g, roll %.10g deg\n",
-                    o->attitude_deg[0], o->attitude_deg[1], o->attitude_deg[2]);
+                    o->m.attitude_deg[0], o->m.attitude_deg[1], o->m.attitude_deg[2]);
         }
     }
     fputs("# tilt E, tilt N: attitude error about the east and north axes\n", f);
@@ -627,7 +430,7 @@ static void write_csv_row(FILE *f, const arw_json_row *row)
 static cli_exit write_rows(FILE *f, const predict_options *o, const arw_predictor *p,
                            cli_error *err)
 {
-    for (size_t k = 0; k < o->time_count; k++) {
+    for (size_t k = 0; k < o->m.time_count; k++) {
         arw_json_row row;
         cli_exit st = make_row(p, o, k, &row, err);
         if (st != CLI_EXIT_OK) {
@@ -639,7 +442,7 @@ static cli_exit write_rows(FILE *f, const predict_options *o, const arw_predicto
     } else {
         write_csv_head(f);
     }
-    for (size_t k = 0; k < o->time_count; k++) {
+    for (size_t k = 0; k < o->m.time_count; k++) {
         arw_json_row row;
         cli_exit st = make_row(p, o, k, &row, err);
         if (st != CLI_EXIT_OK) {
@@ -659,26 +462,26 @@ static cli_exit write_json(FILE *f, const predict_options *o, const arw_predicto
 {
     cli_exit status = CLI_EXIT_OK;
     char *text = NULL;
-    arw_json_row *rows = calloc(o->time_count, sizeof *rows);
+    arw_json_row *rows = calloc(o->m.time_count, sizeof *rows);
     if (rows == NULL) {
-        cli_error_set(err, "out of memory (%zu report times)", o->time_count);
+        cli_error_set(err, "out of memory (%zu report times)", o->m.time_count);
         return CLI_EXIT_FAILURE;
     }
-    for (size_t k = 0; k < o->time_count && status == CLI_EXIT_OK; k++) {
+    for (size_t k = 0; k < o->m.time_count && status == CLI_EXIT_OK; k++) {
         status = make_row(p, o, k, &rows[k], err);
     }
     if (status == CLI_EXIT_OK) {
         arw_json_prediction pred = {
-            .model = arw_model_kind_name(o->model),
-            .latitude_deg = o->latitude_deg,
-            .navigation_axes = o->navigation_axes,
-            .arw_deg_per_sqrt_h = {o->arw_deg_per_sqrt_h[0], o->arw_deg_per_sqrt_h[1],
-                                   o->arw_deg_per_sqrt_h[2]},
-            .attitude_deg = {o->attitude_deg[0], o->attitude_deg[1], o->attitude_deg[2]},
-            .attitude_from_profile = o->attitude_from_profile,
-            .profile_name = o->mission != NULL ? arw_mission_name(o->mission) : NULL,
-            .duration_h = o->mission != NULL ? arw_mission_duration_s(o->mission) / ARW_HOUR_S : 0.0,
-            .row_count = o->time_count,
+            .model = arw_model_kind_name(o->m.model),
+            .latitude_deg = o->m.latitude_deg,
+            .navigation_axes = o->m.navigation_axes,
+            .arw_deg_per_sqrt_h = {o->m.arw_deg_per_sqrt_h[0], o->m.arw_deg_per_sqrt_h[1],
+                                   o->m.arw_deg_per_sqrt_h[2]},
+            .attitude_deg = {o->m.attitude_deg[0], o->m.attitude_deg[1], o->m.attitude_deg[2]},
+            .attitude_from_profile = o->m.attitude_from_profile,
+            .profile_name = o->m.mission != NULL ? arw_mission_name(o->m.mission) : NULL,
+            .duration_h = o->m.mission != NULL ? arw_mission_duration_s(o->m.mission) / ARW_HOUR_S : 0.0,
+            .row_count = o->m.time_count,
             .rows = rows,
         };
         arw_status st = arw_json_prediction_render(&pred, &text);
@@ -728,8 +531,7 @@ cli_exit cli_predict(int argc, char **argv)
 cleanup:
     cli_output_discard(&out);
     arw_predictor_destroy(p);
-    free(opt.times_h);
     free(opt.times_s);
-    arw_mission_destroy(opt.mission);
+    cli_mission_free(&opt.m);
     return status;
 }

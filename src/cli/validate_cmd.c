@@ -24,6 +24,7 @@
 
 #include "cli/args.h"
 #include "cli/cli.h"
+#include "cli/mission_opts.h"
 #include "json/json_out.h"
 #include "json/validate_out.h"
 #include "plot/svg.h"
@@ -31,17 +32,7 @@
 #define PREFIX CLI_PROGRAM " validate"
 
 enum validate_option {
-    OPT_LATITUDE,
-    OPT_TIMES,
-    OPT_DURATION,
-    OPT_STEP,
-    OPT_ARW,
-    OPT_ARW_ENU,
-    OPT_HEADING,
-    OPT_PITCH,
-    OPT_ROLL,
-    OPT_MODEL,
-    OPT_RUNS,
+    OPT_RUNS = CLI_MISSION_OPT_COUNT, /* after the mission options */
     OPT_SEED,
     OPT_THREADS,
     OPT_IMU_RATE,
@@ -59,26 +50,15 @@ enum validate_option {
 #define PAPER_HOURS 10
 #define DEFAULT_SEED 1
 #define DEFAULT_IMU_RATE_HZ 20
-#define DEFAULT_DURATION_H 10
-#define DEFAULT_STEP_MIN 10
+#define DEFAULT_DURATION_H CLI_MISSION_DEFAULT_DURATION_H
+#define DEFAULT_STEP_MIN CLI_MISSION_DEFAULT_STEP_MIN
 #define CONFIDENCE 0.99
 #define MAX_SEED 9007199254740991.0 /* 2^53 - 1: exact in JSON readers */
-#define MAX_TIME_H 1e5
-#define MAX_GRID_STEPS 100000
 #define STR_(x) #x
 #define STR(x) STR_(x)
 
 static const cli_option_spec specs[OPT_COUNT] = {
-    [OPT_LATITUDE] = {"--latitude-deg", NULL, true, "-89 to 89 deg"},
-    [OPT_TIMES] = {"--times-h", NULL, true, "0 <= time <= 100000 h, non-decreasing"},
-    [OPT_DURATION] = {"--duration-h", NULL, true, "0 < duration <= 100000 h"},
-    [OPT_STEP] = {"--step-min", NULL, true, "step > 0 min"},
-    [OPT_ARW] = {"--arw", NULL, true, "ARW >= 0 deg/sqrt(h)"},
-    [OPT_ARW_ENU] = {"--arw-enu", NULL, true, "ARW >= 0 deg/sqrt(h)"},
-    [OPT_HEADING] = {"--heading-deg", NULL, true, "any finite angle in deg"},
-    [OPT_PITCH] = {"--pitch-deg", NULL, true, "-90 to 90 deg"},
-    [OPT_ROLL] = {"--roll-deg", NULL, true, "any finite angle in deg"},
-    [OPT_MODEL] = {"--model", NULL, true, "closed, exact, paper"},
+    CLI_MISSION_SPECS("0 <= time <= 100000 h, non-decreasing"),
     [OPT_RUNS] = {"--runs", NULL, true, "a whole number of runs from 1 to 1000000"},
     [OPT_SEED] = {"--seed", NULL, true, "a whole number from 0 to 9007199254740991"},
     [OPT_THREADS] = {"--threads", NULL, true, "a whole number from 0 (automatic) to 1024"},
@@ -91,13 +71,12 @@ static const cli_option_spec specs[OPT_COUNT] = {
     [OPT_HELP] = {"--help", "-h", false, NULL},
 };
 
-static const cli_range RANGE_ANY = {-HUGE_VAL, HUGE_VAL, false};
-static const cli_range RANGE_LATITUDE = {-ARW_MAX_LATITUDE_DEG, ARW_MAX_LATITUDE_DEG, false};
-static const cli_range RANGE_PITCH = {-90.0, 90.0, false};
-static const cli_range RANGE_ARW = {0.0, HUGE_VAL, false};
-static const cli_range RANGE_TIME = {0.0, MAX_TIME_H, false};
-static const cli_range RANGE_DURATION = {0.0, MAX_TIME_H, true};
-static const cli_range RANGE_STEP = {0.0, HUGE_VAL, true};
+static const cli_mission_rules rules = {
+    .max_grid_steps = 100000,
+    .enu_excludes_attitude = false,
+    .times_non_decreasing = true,
+};
+
 static const cli_range RANGE_RUNS = {1.0, ARW_MC_MAX_RUNS, false};
 static const cli_range RANGE_SEED = {0.0, MAX_SEED, false};
 static const cli_range RANGE_THREADS = {0.0, 1024.0, false};
@@ -107,23 +86,13 @@ typedef enum report_format { FORMAT_TABLE, FORMAT_CSV, FORMAT_JSON } report_form
 
 typedef struct validate_options {
     bool help, paper;
-    bool given[OPT_COUNT];
-    double latitude_deg;
-    double arw_deg_per_sqrt_h[3];
-    bool navigation_axes;
-    double attitude_deg[3];
-    arw_model_kind model;
+    bool given[OPT_COUNT]; /* the command's own options (the mission's: m.given) */
+    cli_mission_opts m;    /* profile, latitude, times, gyros, attitude, model */
     double runs, seed, threads, imu_rate_hz;
     report_format format;
     const char *output_path;
     const char *plot_dir;
     bool force;
-    double duration_h, step_min;
-    size_t time_count;
-    double *times_h;
-    const char *profile_path;
-    arw_mission *mission;
-    bool attitude_from_profile;
 } validate_options;
 
 static void print_usage(FILE *f)
@@ -174,16 +143,6 @@ static void print_usage(FILE *f)
           f);
 }
 
-static cli_exit set_once(validate_options *o, int opt, cli_error *err)
-{
-    if (o->given[opt]) {
-        cli_error_set(err, "%s: given more than once", specs[opt].name);
-        return CLI_EXIT_USAGE;
-    }
-    o->given[opt] = true;
-    return CLI_EXIT_OK;
-}
-
 static cli_exit parse_whole(int opt, const char *value, cli_range range, double *out,
                             cli_error *err)
 {
@@ -199,39 +158,14 @@ static cli_exit parse_whole(int opt, const char *value, cli_range range, double 
 
 static cli_exit take_option(validate_options *o, int opt, const char *value, cli_error *err)
 {
+    if (opt < CLI_MISSION_OPT_COUNT)
+        return cli_mission_take(&o->m, opt, value, err);
+    cli_exit once = cli_set_once(o->given, specs, opt, err);
+    if (once != CLI_EXIT_OK)
+        return once;
     char q[CLI_QUOTE_SIZE];
     const cli_option_spec *spec = &specs[opt];
-    size_t n = 0;
     switch (opt) {
-    case OPT_LATITUDE:
-        return cli_parse_number(spec, value, RANGE_LATITUDE, &o->latitude_deg, err);
-    case OPT_TIMES:
-        return cli_parse_number_list(spec, value, RANGE_TIME, 0, "T1,T2,... in h", NULL,
-                                     &o->times_h, &o->time_count, err);
-    case OPT_DURATION:
-        return cli_parse_number(spec, value, RANGE_DURATION, &o->duration_h, err);
-    case OPT_STEP:
-        return cli_parse_number(spec, value, RANGE_STEP, &o->step_min, err);
-    case OPT_ARW:
-        return cli_parse_number_list(spec, value, RANGE_ARW, 3, "KX,KY,KZ in deg/sqrt(h)",
-                                     o->arw_deg_per_sqrt_h, NULL, &n, err);
-    case OPT_ARW_ENU:
-        o->navigation_axes = true;
-        return cli_parse_number_list(spec, value, RANGE_ARW, 3, "KE,KN,KU in deg/sqrt(h)",
-                                     o->arw_deg_per_sqrt_h, NULL, &n, err);
-    case OPT_HEADING:
-        return cli_parse_number(spec, value, RANGE_ANY, &o->attitude_deg[0], err);
-    case OPT_PITCH:
-        return cli_parse_number(spec, value, RANGE_PITCH, &o->attitude_deg[1], err);
-    case OPT_ROLL:
-        return cli_parse_number(spec, value, RANGE_ANY, &o->attitude_deg[2], err);
-    case OPT_MODEL:
-        if (arw_model_kind_parse(value, &o->model) != ARW_OK) {
-            cli_error_set(err, "%s: unknown model '%s' (allowed: %s)", spec->name,
-                          cli_quote(q, value, strlen(value)), spec->allowed);
-            return CLI_EXIT_USAGE;
-        }
-        return CLI_EXIT_OK;
     case OPT_RUNS:
         return parse_whole(opt, value, RANGE_RUNS, &o->runs, err);
     case OPT_SEED:
@@ -285,106 +219,17 @@ static cli_exit conflict(int a, int b, const char *why, cli_error *err)
 
 static cli_exit check_conflicts(const validate_options *o, cli_error *err)
 {
-    const bool *g = o->given;
-    if (g[OPT_PAPER]) {
-        static const int fixed[] = {OPT_LATITUDE, OPT_TIMES,   OPT_DURATION, OPT_STEP,
-                                    OPT_ARW,      OPT_ARW_ENU, OPT_HEADING,  OPT_PITCH,
-                                    OPT_ROLL,     OPT_MODEL};
-        for (size_t i = 0; i < sizeof fixed / sizeof fixed[0]; i++) {
-            if (g[fixed[i]])
-                return conflict(OPT_PAPER, fixed[i], "the paper's case is fixed", err);
+    if (o->given[OPT_PAPER]) {
+        for (int i = 0; i < CLI_MISSION_OPT_COUNT; i++) {
+            if (o->m.given[i])
+                return conflict(OPT_PAPER, i, "the paper's case is fixed", err);
         }
-        if (o->profile_path != NULL) {
+        if (o->m.profile_path != NULL) {
             cli_error_set(err, "--paper conflicts with a profile (the paper's case is fixed)");
             return CLI_EXIT_USAGE;
         }
     }
-    if (g[OPT_ARW_ENU] && g[OPT_ARW])
-        return conflict(OPT_ARW_ENU, OPT_ARW, "give body-axis or navigation-axis ARW, not both",
-                        err);
-    if (g[OPT_TIMES] && (g[OPT_DURATION] || g[OPT_STEP]))
-        return conflict(OPT_TIMES, g[OPT_DURATION] ? OPT_DURATION : OPT_STEP,
-                        "give report times or a grid, not both", err);
-    for (size_t k = 1; g[OPT_TIMES] && k < o->time_count; k++) {
-        if (o->times_h[k] < o->times_h[k - 1]) {
-            cli_error_set(err, "--times-h: %g after %g is out of order (allowed: %s)",
-                          o->times_h[k], o->times_h[k - 1], specs[OPT_TIMES].allowed);
-            return CLI_EXIT_USAGE;
-        }
-    }
-    return CLI_EXIT_OK;
-}
-
-static cli_exit make_grid(validate_options *o, cli_error *err)
-{
-    double steps = o->duration_h * 60.0 / o->step_min;
-    double tol = 16.0 * DBL_EPSILON * fmax(1.0, steps);
-    if (!(steps <= MAX_GRID_STEPS + tol)) {
-        int blame = o->given[OPT_STEP] || !o->given[OPT_DURATION] ? OPT_STEP : OPT_DURATION;
-        cli_error_set(err, "%s: a step of %g min over %g h gives %.6g steps (allowed: at most %d "
-                      "steps)", specs[blame].name, o->step_min, o->duration_h, steps,
-                      MAX_GRID_STEPS);
-        return CLI_EXIT_USAGE;
-    }
-    double last = floor(steps);
-    if (steps - last >= 1.0 - tol)
-        last += 1.0;
-    size_t n = (size_t)last + 1;
-    o->times_h = malloc(n * sizeof *o->times_h);
-    if (o->times_h == NULL) {
-        cli_error_set(err, "out of memory (%zu report times)", n);
-        return CLI_EXIT_FAILURE;
-    }
-    for (size_t k = 0; k < n; k++)
-        o->times_h[k] = (double)k * o->step_min / 60.0;
-    if (o->times_h[n - 1] > o->duration_h ||
-        fabs(o->times_h[n - 1] - o->duration_h) <= 16.0 * DBL_EPSILON * o->duration_h)
-        o->times_h[n - 1] = o->duration_h;
-    o->time_count = n;
-    return CLI_EXIT_OK;
-}
-
-static cli_exit apply_profile(validate_options *o, cli_error *err)
-{
-    char msg[512];
-    arw_status st = arw_mission_load(o->profile_path, &o->mission, msg, sizeof msg);
-    if (st != ARW_OK) {
-        cli_error_set(err, "%s", msg);
-        return st == ARW_ERR_NO_MEMORY ? CLI_EXIT_FAILURE : CLI_EXIT_USAGE;
-    }
-    double duration_h = arw_mission_duration_s(o->mission) / ARW_HOUR_S;
-    if (!o->given[OPT_LATITUDE])
-        o->latitude_deg = arw_mission_latitude_rad(o->mission) / ARW_DEG_TO_RAD;
-    double k[3];
-    if (!o->given[OPT_ARW] && !o->given[OPT_ARW_ENU] && arw_mission_gyros(o->mission, k)) {
-        for (size_t i = 0; i < 3; i++)
-            o->arw_deg_per_sqrt_h[i] = k[i] / ARW_DEG_PER_SQRT_H_TO_RAD_PER_SQRT_S;
-    }
-    if (o->given[OPT_DURATION] && o->duration_h > duration_h) {
-        cli_error_set(err, "--duration-h: %g is beyond the profile's duration (allowed: 0 < "
-                      "duration <= %g h)", o->duration_h, duration_h);
-        return CLI_EXIT_USAGE;
-    }
-    if (!o->given[OPT_DURATION])
-        o->duration_h = duration_h;
-    for (size_t i = 0; o->given[OPT_TIMES] && i < o->time_count; i++) {
-        if (o->times_h[i] > duration_h) {
-            cli_error_set(err, "--times-h: %g is beyond the profile's duration (allowed: 0 "
-                          "<= time <= %g h)", o->times_h[i], duration_h);
-            return CLI_EXIT_USAGE;
-        }
-    }
-    o->attitude_from_profile =
-        !o->given[OPT_HEADING] && !o->given[OPT_PITCH] && !o->given[OPT_ROLL];
-    double c[3][3];
-    if (o->attitude_from_profile && !o->navigation_axes && o->model == ARW_MODEL_PAPER &&
-        !arw_history_is_constant(arw_mission_history(o->mission), c)) {
-        cli_error_set(err, "--model: paper assumes a constant attitude, and the profile's "
-                      "attitude varies (allowed with this profile: closed, exact; or give "
-                      "--heading-deg for a constant attitude)");
-        return CLI_EXIT_USAGE;
-    }
-    return CLI_EXIT_OK;
+    return cli_mission_check_conflicts(&o->m, err);
 }
 
 /* The files --plot-dir will write, so that existing ones are refused before
@@ -439,16 +284,11 @@ static cli_exit check_plot_files(const validate_options *o, cli_error *err)
 static cli_exit parse_options(int argc, char **argv, validate_options *o, cli_error *err)
 {
     memset(o, 0, sizeof *o);
-    o->latitude_deg = ARW_PAPER_LATITUDE_DEG;
-    for (size_t i = 0; i < 3; i++)
-        o->arw_deg_per_sqrt_h[i] = ARW_PAPER_ARW_DEG_PER_SQRT_H;
-    o->model = ARW_MODEL_CLOSED;
+    cli_mission_init(&o->m, specs, &rules);
     o->runs = DEFAULT_RUNS;
     o->seed = DEFAULT_SEED;
     o->imu_rate_hz = DEFAULT_IMU_RATE_HZ;
     o->format = FORMAT_TABLE;
-    o->duration_h = DEFAULT_DURATION_H;
-    o->step_min = DEFAULT_STEP_MIN;
 
     cli_args it;
     cli_args_init(&it, argc, argv, PREFIX " --help");
@@ -460,22 +300,16 @@ static cli_exit parse_options(int argc, char **argv, validate_options *o, cli_er
         if (opt == CLI_ARGS_ERROR)
             return CLI_EXIT_USAGE;
         if (opt == CLI_ARGS_POSITIONAL) {
-            char q[CLI_QUOTE_SIZE];
-            if (o->profile_path != NULL) {
-                cli_error_set(err, "unexpected argument '%s' (one profile at most; see '%s')",
-                              cli_quote(q, value, strlen(value)), PREFIX " --help");
-                return CLI_EXIT_USAGE;
-            }
-            o->profile_path = value;
+            cli_exit st = cli_mission_take_profile(&o->m, value, PREFIX " --help", err);
+            if (st != CLI_EXIT_OK)
+                return st;
             continue;
         }
         if (opt == OPT_HELP) {
             o->help = true;
             return CLI_EXIT_OK;
         }
-        cli_exit st = set_once(o, opt, err);
-        if (st == CLI_EXIT_OK)
-            st = take_option(o, opt, value, err);
+        cli_exit st = take_option(o, opt, value, err);
         if (st != CLI_EXIT_OK)
             return st;
     }
@@ -483,16 +317,14 @@ static cli_exit parse_options(int argc, char **argv, validate_options *o, cli_er
     if (st == CLI_EXIT_OK && o->paper) {
         if (!o->given[OPT_RUNS])
             o->runs = PAPER_RUNS;
-        o->duration_h = PAPER_HOURS;
-        o->arw_deg_per_sqrt_h[0] = ARW_PAPER_ARW_DEG_PER_SQRT_H;
+        o->m.duration_h = PAPER_HOURS;
+        o->m.arw_deg_per_sqrt_h[0] = ARW_PAPER_ARW_DEG_PER_SQRT_H;
     }
-    if (st == CLI_EXIT_OK && o->profile_path != NULL)
-        st = apply_profile(o, err);
-    if (st == CLI_EXIT_OK && !o->given[OPT_TIMES])
-        st = make_grid(o, err);
-    if (st == CLI_EXIT_OK && o->runs * (double)o->time_count > ARW_MC_MAX_POINTS) {
+    if (st == CLI_EXIT_OK)
+        st = cli_mission_finish(&o->m, err);
+    if (st == CLI_EXIT_OK && o->runs * (double)o->m.time_count > ARW_MC_MAX_POINTS) {
         cli_error_set(err, "--runs: %.0f runs x %zu report times is too many (allowed: runs x "
-                      "report times <= %.0f)", o->runs, o->time_count, ARW_MC_MAX_POINTS);
+                      "report times <= %.0f)", o->runs, o->m.time_count, ARW_MC_MAX_POINTS);
         st = CLI_EXIT_USAGE;
     }
     if (st == CLI_EXIT_OK)
@@ -638,7 +470,7 @@ static cli_exit run_validation(const validate_options *o, const mission_setup *m
                                const char *label, result *res, cli_error *err)
 {
     cli_exit status = CLI_EXIT_OK;
-    size_t n = o->time_count;
+    size_t n = o->m.time_count;
     double *t_s = malloc(n * sizeof *t_s);
     arw_mc_point *pts = malloc(n * sizeof *pts);
     double(*mod)[ARW_MC_QUANTITY_COUNT] = malloc(n * sizeof *mod);
@@ -657,7 +489,7 @@ static cli_exit run_validation(const validate_options *o, const mission_setup *m
         goto done;
     }
     for (size_t k = 0; k < n; k++)
-        t_s[k] = o->times_h[k] * ARW_HOUR_S;
+        t_s[k] = o->m.times_h[k] * ARW_HOUR_S;
     progress pr = {isatty(fileno(stderr)) != 0, label, -1};
     arw_status st = arw_montecarlo_set_latitude(mc, ms->latitude_rad);
     if (st == ARW_OK)
@@ -736,19 +568,19 @@ static const char *const long_labels[ARW_JSON_QUANTITY_COUNT] = {
 
 static void write_head(FILE *f, const validate_options *o, const char *model)
 {
-    const double *k = o->arw_deg_per_sqrt_h;
+    const double *k = o->m.arw_deg_per_sqrt_h;
     fprintf(f, "# arwalloc %s validate: Monte Carlo on a strapdown mechanisation against the "
             "%s model\n", arw_version(), model);
-    if (o->mission) {
-        const char *name = arw_mission_name(o->mission);
-        fprintf(f, "# profile:   %s (%s)\n", name[0] ? name : "unnamed", o->profile_path);
+    if (o->m.mission) {
+        const char *name = arw_mission_name(o->m.mission);
+        fprintf(f, "# profile:   %s (%s)\n", name[0] ? name : "unnamed", o->m.profile_path);
     }
     fprintf(f, "# runs:      %.0f, seed %.0f, IMU %g Hz\n", o->runs, o->seed, o->imu_rate_hz);
-    fprintf(f, "# latitude:  %.10g deg\n", o->latitude_deg);
+    fprintf(f, "# latitude:  %.10g deg\n", o->m.latitude_deg);
     if (o->paper)
         fprintf(f, "# ARW:       %.10g deg/sqrt(h), east, north, up one at a time (Eq. 17)\n",
                 k[0]);
-    else if (o->navigation_axes)
+    else if (o->m.navigation_axes)
         fprintf(f, "# ARW:       east %.10g, north %.10g, up %.10g deg/sqrt(h) (Eq. 17)\n", k[0],
                 k[1], k[2]);
     else
@@ -788,7 +620,7 @@ static void write_fraction(FILE *f, const char *model, double frac)
 
 static void write_table(FILE *f, const validate_options *o, const result *r)
 {
-    const char *model = arw_model_kind_name(o->model);
+    const char *model = arw_model_kind_name(o->m.model);
     write_head(f, o, model);
     fputs("#\n", f);
     write_ratio_table(f, r, (const arw_json_sigma_row *)r->model);
@@ -858,10 +690,10 @@ static cli_exit write_json(FILE *f, const validate_options *o, const result *res
         .seed = (uint64_t)o->seed,
         .imu_rate_hz = o->imu_rate_hz,
         .confidence = CONFIDENCE,
-        .latitude_deg = o->latitude_deg,
-        .navigation_axes = o->navigation_axes,
-        .arw_deg_per_sqrt_h = {o->arw_deg_per_sqrt_h[0], o->arw_deg_per_sqrt_h[1],
-                               o->arw_deg_per_sqrt_h[2]},
+        .latitude_deg = o->m.latitude_deg,
+        .navigation_axes = o->m.navigation_axes,
+        .arw_deg_per_sqrt_h = {o->m.arw_deg_per_sqrt_h[0], o->m.arw_deg_per_sqrt_h[1],
+                               o->m.arw_deg_per_sqrt_h[2]},
     };
     char *text = NULL;
     arw_status st;
@@ -871,7 +703,7 @@ static cli_exit write_json(FILE *f, const validate_options *o, const result *res
             cases[c] = json_case(&res[c], "closed");
         st = arw_json_validation_paper_render(&head, cases, &text);
     } else {
-        arw_json_validation v = json_case(&res[0], arw_model_kind_name(o->model));
+        arw_json_validation v = json_case(&res[0], arw_model_kind_name(o->m.model));
         st = arw_json_validation_render(&head, &v, &text);
     }
     if (st != ARW_OK) {
@@ -918,7 +750,7 @@ static double *column(const arw_json_sigma_row *rows, size_t n, size_t q)
 static cli_exit write_plots(const validate_options *o, const result *r, cli_error *err)
 {
     cli_exit status = CLI_EXIT_OK;
-    const char *model = arw_model_kind_name(o->model);
+    const char *model = arw_model_kind_name(o->m.model);
     char mc_label[64], model_label[64], title[160];
     snprintf(mc_label, sizeof mc_label, "Monte Carlo, %.0f runs (99 %% band)", o->runs);
     snprintf(model_label, sizeof model_label, "%s model", model);
@@ -1011,19 +843,19 @@ static cli_exit setup_mission(const validate_options *o, mission_setup *ms,
 {
     memset(ms, 0, sizeof *ms);
     *own = NULL;
-    ms->latitude_rad = o->latitude_deg * ARW_DEG_TO_RAD;
-    ms->earth = o->mission ? arw_mission_earth(o->mission) : arw_earth_default();
-    ms->navigation_axes = o->navigation_axes;
+    ms->latitude_rad = o->m.latitude_deg * ARW_DEG_TO_RAD;
+    ms->earth = o->m.mission ? arw_mission_earth(o->m.mission) : arw_earth_default();
+    ms->navigation_axes = o->m.navigation_axes;
     for (int i = 0; i < 3; i++)
-        ms->arw_rad_per_sqrt_s[i] = o->arw_deg_per_sqrt_h[i] * ARW_DEG_PER_SQRT_H_TO_RAD_PER_SQRT_S;
-    if (o->mission && o->attitude_from_profile) {
-        ms->history = arw_mission_history(o->mission);
+        ms->arw_rad_per_sqrt_s[i] = o->m.arw_deg_per_sqrt_h[i] * ARW_DEG_PER_SQRT_H_TO_RAD_PER_SQRT_S;
+    if (o->m.mission && o->m.attitude_from_profile) {
+        ms->history = arw_mission_history(o->m.mission);
         return CLI_EXIT_OK;
     }
-    const double *a = o->attitude_deg;
+    const double *a = o->m.attitude_deg;
     if (a[0] == 0.0 && a[1] == 0.0 && a[2] == 0.0)
         return CLI_EXIT_OK; /* level, heading 0 */
-    double t_last = o->times_h[o->time_count - 1] * ARW_HOUR_S;
+    double t_last = o->m.times_h[o->m.time_count - 1] * ARW_HOUR_S;
     arw_status st = arw_history_constant(a[0] * ARW_DEG_TO_RAD, a[1] * ARW_DEG_TO_RAD,
                                          a[2] * ARW_DEG_TO_RAD, t_last > 1.0 ? t_last : 1.0, own);
     if (st != ARW_OK) {
@@ -1071,7 +903,7 @@ cli_exit cli_validate(int argc, char **argv)
                                         (uint64_t)opt.seed + (uint64_t)c, labels[c], &res[c], &err);
             }
         } else {
-            status = run_validation(&opt, &ms, opt.model, false, (uint64_t)opt.seed, "runs",
+            status = run_validation(&opt, &ms, opt.m.model, false, (uint64_t)opt.seed, "runs",
                                     &res[0], &err);
         }
         if (old_handler != SIG_ERR)
@@ -1104,7 +936,7 @@ cli_exit cli_validate(int argc, char **argv)
     if (status == CLI_EXIT_OK && stopped) {
         fprintf(stderr, PREFIX ": interrupted at %g h of %g h: the report covers the %zu report "
                 "times reached\n", res[0].n ? res[0].times_h[res[0].n - 1] : 0.0,
-                opt.times_h[opt.time_count - 1], res[0].n);
+                opt.m.times_h[opt.m.time_count - 1], res[0].n);
         status = CLI_EXIT_FAILURE;
     } else if (status != CLI_EXIT_OK) {
         fprintf(stderr, PREFIX ": %s\n", err.msg);
@@ -1114,7 +946,6 @@ cleanup:
     for (int c = 0; c < 3; c++)
         result_free(&res[c]);
     arw_history_destroy(own);
-    free(opt.times_h);
-    arw_mission_destroy(opt.mission);
+    cli_mission_free(&opt.m);
     return status;
 }

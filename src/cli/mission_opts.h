@@ -1,0 +1,111 @@
+/*
+ * cli/mission_opts.h - the mission options that 'arwalloc predict' and
+ * 'arwalloc validate' share: the profile argument, --latitude-deg, the
+ * report times (--times-h, or the grid --duration-h / --step-min), the gyros
+ * (--arw, --arw-enu), the attitude (--heading-deg, --pitch-deg, --roll-deg)
+ * and --model.
+ *
+ * A command numbers its own options after CLI_MISSION_OPT_COUNT and starts
+ * its option table with CLI_MISSION_SPECS, so that one cli_args_next loop
+ * sees them all; it hands each mission option (opt < CLI_MISSION_OPT_COUNT)
+ * to cli_mission_take and the positional argument to cli_mission_take_profile,
+ * then calls cli_mission_check_conflicts and, after any settings of its own,
+ * cli_mission_finish.
+ *
+ * Memory: cli_mission_opts owns times_h and mission; cli_mission_free
+ * releases them (safe on a zeroed or initialised struct).  profile_path and
+ * specs are borrowed (argv, the command's static table).  Nothing here prints.
+ */
+#ifndef ARW_CLI_MISSION_OPTS_H
+#define ARW_CLI_MISSION_OPTS_H
+
+#include <stdbool.h>
+#include <stddef.h>
+
+#include <arwalloc/arwalloc.h>
+
+#include "cli/args.h"
+#include "cli/cli.h"
+
+enum cli_mission_option {
+    CLI_MOPT_LATITUDE,
+    CLI_MOPT_TIMES,
+    CLI_MOPT_DURATION,
+    CLI_MOPT_STEP,
+    CLI_MOPT_ARW,
+    CLI_MOPT_ARW_ENU,
+    CLI_MOPT_HEADING,
+    CLI_MOPT_PITCH,
+    CLI_MOPT_ROLL,
+    CLI_MOPT_MODEL,
+    CLI_MISSION_OPT_COUNT
+};
+
+/* Defaults without a profile: the paper's Section 3 case, 0 to 10 h every
+ * 10 min, closed model (latitude and ARW: ARW_PAPER_LATITUDE_DEG,
+ * ARW_PAPER_ARW_DEG_PER_SQRT_H on each axis, level, heading 0). */
+#define CLI_MISSION_DEFAULT_DURATION_H 10
+#define CLI_MISSION_DEFAULT_STEP_MIN 10
+
+/* The first CLI_MISSION_OPT_COUNT entries of a command's option table;
+ * times_allowed is what --times-h allows, as its messages say it. */
+#define CLI_MISSION_SPECS(times_allowed)                                              \
+    [CLI_MOPT_LATITUDE] = {"--latitude-deg", NULL, true, "-89 to 89 deg"},            \
+    [CLI_MOPT_TIMES] = {"--times-h", NULL, true, times_allowed},                      \
+    [CLI_MOPT_DURATION] = {"--duration-h", NULL, true, "0 < duration <= 100000 h"},   \
+    [CLI_MOPT_STEP] = {"--step-min", NULL, true, "step > 0 min"},                     \
+    [CLI_MOPT_ARW] = {"--arw", NULL, true, "ARW >= 0 deg/sqrt(h)"},                   \
+    [CLI_MOPT_ARW_ENU] = {"--arw-enu", NULL, true, "ARW >= 0 deg/sqrt(h)"},           \
+    [CLI_MOPT_HEADING] = {"--heading-deg", NULL, true, "any finite angle in deg"},    \
+    [CLI_MOPT_PITCH] = {"--pitch-deg", NULL, true, "-90 to 90 deg"},                  \
+    [CLI_MOPT_ROLL] = {"--roll-deg", NULL, true, "any finite angle in deg"},          \
+    [CLI_MOPT_MODEL] = {"--model", NULL, true, "closed, exact, paper"}
+
+/* What differs between the commands. */
+typedef struct cli_mission_rules {
+    int max_grid_steps;          /* --duration-h / --step-min at most this */
+    bool enu_excludes_attitude;  /* --arw-enu conflicts with the attitude options */
+    bool times_non_decreasing;   /* --times-h must not go back */
+} cli_mission_rules;
+
+typedef struct cli_mission_opts {
+    const cli_option_spec *specs;   /* the command's table (CLI_MISSION_SPECS first) */
+    const cli_mission_rules *rules;
+    bool given[CLI_MISSION_OPT_COUNT];
+    double latitude_deg;
+    double arw_deg_per_sqrt_h[3];   /* x, y, z; or east, north, up */
+    bool navigation_axes;           /* --arw-enu */
+    double attitude_deg[3];         /* heading, pitch, roll */
+    arw_model_kind model;
+    double duration_h, step_min;    /* grid, unless --times-h */
+    size_t time_count;
+    double *times_h;                /* malloc'd */
+    const char *profile_path;       /* PROFILE.json, or NULL */
+    arw_mission *mission;           /* loaded profile, or NULL */
+    bool attitude_from_profile;     /* a profile is loaded and no attitude option given */
+} cli_mission_opts;
+
+/* Zeroes m and sets the defaults. */
+void cli_mission_init(cli_mission_opts *m, const cli_option_spec *specs,
+                      const cli_mission_rules *rules);
+
+/* Mission option opt (< CLI_MISSION_OPT_COUNT) with its value: refused when
+ * given before ("<opt>: given more than once"), else parsed and checked on its
+ * own. */
+cli_exit cli_mission_take(cli_mission_opts *m, int opt, const char *value, cli_error *err);
+
+/* The positional argument: the profile, one at most (help_hint, e.g.
+ * "arwalloc predict --help", is named in the message about a second one). */
+cli_exit cli_mission_take_profile(cli_mission_opts *m, const char *value, const char *help_hint,
+                                  cli_error *err);
+
+/* Mission options that exclude each other, and (rules) the order of --times-h. */
+cli_exit cli_mission_check_conflicts(const cli_mission_opts *m, cli_error *err);
+
+/* Loads the profile, if any, and takes from it what the options did not
+ * give; then, without --times-h, makes the grid 0, S, 2S, ... up to T. */
+cli_exit cli_mission_finish(cli_mission_opts *m, cli_error *err);
+
+void cli_mission_free(cli_mission_opts *m);
+
+#endif
