@@ -252,6 +252,26 @@ cli_exit cli_parse_number_list(const cli_option_spec *spec, const char *text, cl
     return CLI_EXIT_OK;
 }
 
+/* ---- report format ---- */
+
+cli_exit cli_parse_format(const cli_option_spec *spec, const char *text, cli_format *out,
+                          cli_error *err)
+{
+    if (strcmp(text, "table") == 0) {
+        *out = CLI_FORMAT_TABLE;
+    } else if (strcmp(text, "csv") == 0) {
+        *out = CLI_FORMAT_CSV;
+    } else if (strcmp(text, "json") == 0) {
+        *out = CLI_FORMAT_JSON;
+    } else {
+        char q[CLI_QUOTE_SIZE];
+        cli_error_set(err, "%s: unknown format '%s' (allowed: %s)", spec->name,
+                      cli_quote(q, text, strlen(text)), spec->allowed);
+        return CLI_EXIT_USAGE;
+    }
+    return CLI_EXIT_OK;
+}
+
 /* ---- output target ---- */
 
 static void output_release(cli_output *out)

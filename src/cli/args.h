@@ -102,6 +102,15 @@ cli_exit cli_parse_number_list(const cli_option_spec *spec, const char *text, cl
                                size_t expected, const char *what, double *fixed,
                                double **list, size_t *n, cli_error *err);
 
+/* ---- report format ---- */
+
+typedef enum cli_format { CLI_FORMAT_TABLE, CLI_FORMAT_CSV, CLI_FORMAT_JSON } cli_format;
+
+/* "table", "csv" or "json" -> *out; anything else is CLI_EXIT_USAGE with
+ * "<opt>: unknown format 'xml' (allowed: <spec->allowed>)". */
+cli_exit cli_parse_format(const cli_option_spec *spec, const char *text, cli_format *out,
+                          cli_error *err);
+
 /* ---- output target ---- */
 
 /* Where a report goes: stdout, or a file.  A new file, or a regular file

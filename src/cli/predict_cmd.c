@@ -53,13 +53,11 @@ static const cli_mission_rules predict_rules = {
     .times_non_decreasing = false,
 };
 
-typedef enum report_format { FORMAT_TABLE, FORMAT_CSV, FORMAT_JSON } report_format;
-
 typedef struct predict_options {
     bool help;
     bool given[OPT_COUNT];        /* the command's own options (the mission's: m.given) */
     cli_mission_opts m;           /* profile, latitude, times, gyros, attitude, model */
-    report_format format;
+    cli_format format;
     const char *output_path;      /* NULL: stdout */
     bool force;
     double *times_s;              /* malloc'd, as given to the library */
@@ -118,22 +116,10 @@ static cli_exit take_option(predict_options *o, int opt, const char *value, cli_
     if (st != CLI_EXIT_OK) {
         return st;
     }
-    char q[CLI_QUOTE_SIZE];
     const cli_option_spec *spec = &predict_specs[opt];
     switch (opt) {
     case OPT_FORMAT:
-        if (strcmp(value, "table") == 0) {
-            o->format = FORMAT_TABLE;
-        } else if (strcmp(value, "csv") == 0) {
-            o->format = FORMAT_CSV;
-        } else if (strcmp(value, "json") == 0) {
-            o->format = FORMAT_JSON;
-        } else {
-            cli_error_set(err, "%s: unknown format '%s' (allowed: %s)", spec->name,
-                          cli_quote(q, value, strlen(value)), spec->allowed);
-            return CLI_EXIT_USAGE;
-        }
-        return CLI_EXIT_OK;
+        return cli_parse_format(spec, value, &o->format, err);
     case OPT_OUTPUT:
         o->output_path = value;
         return CLI_EXIT_OK;
@@ -149,7 +135,7 @@ static cli_exit parse_options(int argc, char **argv, predict_options *o, cli_err
 {
     memset(o, 0, sizeof *o);
     cli_mission_init(&o->m, predict_specs, &predict_rules);
-    o->format = FORMAT_TABLE;
+    o->format = CLI_FORMAT_TABLE;
 
     cli_args it;
     cli_args_init(&it, argc, argv, PREFIX " --help");
@@ -437,7 +423,7 @@ static cli_exit write_rows(FILE *f, const predict_options *o, const arw_predicto
             return st;
         }
     }
-    if (o->format == FORMAT_TABLE) {
+    if (o->format == CLI_FORMAT_TABLE) {
         write_table_head(f, o);
     } else {
         write_csv_head(f);
@@ -448,7 +434,7 @@ static cli_exit write_rows(FILE *f, const predict_options *o, const arw_predicto
         if (st != CLI_EXIT_OK) {
             return st;
         }
-        if (o->format == FORMAT_TABLE) {
+        if (o->format == CLI_FORMAT_TABLE) {
             write_table_row(f, &row);
         } else {
             write_csv_row(f, &row);
@@ -519,7 +505,7 @@ cli_exit cli_predict(int argc, char **argv)
         status = run_prediction(&opt, &p, &err);
     }
     if (status == CLI_EXIT_OK) {
-        status = opt.format == FORMAT_JSON ? write_json(out.stream, &opt, p, &err)
+        status = opt.format == CLI_FORMAT_JSON ? write_json(out.stream, &opt, p, &err)
                                            : write_rows(out.stream, &opt, p, &err);
     }
     if (status == CLI_EXIT_OK) {

@@ -71,11 +71,9 @@ static const char *const grid_name[G_COUNT] = {"latitude", "duration", "heading"
 static const char *const grid_label[G_COUNT] = {"latitude (deg)", "duration (h)",
                                                 "heading (deg)", "rotation"};
 
-typedef enum { FORMAT_TABLE, FORMAT_CSV, FORMAT_JSON } out_format;
-
 typedef struct sweep_options {
     bool help, force, given[OPT_COUNT], predict;
-    out_format format;
+    cli_format format;
     const char *profiles[MAX_PROFILES];
     size_t n_profiles;
     const char *requirements_path, *cost_path, *output_path, *out_dir;
@@ -138,16 +136,6 @@ static void print_usage(FILE *f)
           "failure, 2 bad command line or input (nothing written), 3 some case infeasible\n"
           "(or, with --arw, missing a limit) and none failed.\n",
           f);
-}
-
-static cli_exit set_once(sweep_options *o, int opt, cli_error *err)
-{
-    if (o->given[opt]) {
-        cli_error_set(err, "%s: given more than once", specs[opt].name);
-        return CLI_EXIT_USAGE;
-    }
-    o->given[opt] = true;
-    return CLI_EXIT_OK;
 }
 
 static cli_exit check_distinct(const cli_option_spec *spec, const double *v, size_t n,
@@ -257,18 +245,7 @@ static cli_exit take_option(sweep_options *o, int opt, const char *value, cli_er
         o->threads = (int)x;
         return st;
     case OPT_FORMAT:
-        if (strcmp(value, "table") == 0)
-            o->format = FORMAT_TABLE;
-        else if (strcmp(value, "csv") == 0)
-            o->format = FORMAT_CSV;
-        else if (strcmp(value, "json") == 0)
-            o->format = FORMAT_JSON;
-        else {
-            cli_error_set(err, "%s: unknown format '%s' (allowed: %s)", spec->name,
-                          cli_quote(q, value, strlen(value)), spec->allowed);
-            return CLI_EXIT_USAGE;
-        }
-        return CLI_EXIT_OK;
+        return cli_parse_format(spec, value, &o->format, err);
     case OPT_OUTPUT: o->output_path = value; return CLI_EXIT_OK;
     case OPT_OUT_DIR: o->out_dir = value; return CLI_EXIT_OK;
     case OPT_FORCE: o->force = true; return CLI_EXIT_OK;
@@ -303,7 +280,7 @@ static cli_exit parse_options(int argc, char **argv, sweep_options *o, cli_error
             o->help = true;
             return CLI_EXIT_OK;
         }
-        cli_exit st = set_once(o, opt, err);
+        cli_exit st = cli_set_once(o->given, specs, opt, err);
         if (st == CLI_EXIT_OK)
             st = take_option(o, opt, value, err);
         if (st != CLI_EXIT_OK)
@@ -1051,7 +1028,7 @@ cli_exit cli_sweep(int argc, char **argv)
             .duration_h = arw_mission_duration_s(opt.missions[b]) / ARW_HOUR_S};
     arw_json_sweep js = {opt.predict ? "predict" : "allocate", opt.n_missions, bases,
                          res.n_parameters, res.parameters, res.n, res.cases};
-    if (status == CLI_EXIT_OK && (opt.format == FORMAT_JSON || opt.out_dir)) {
+    if (status == CLI_EXIT_OK && (opt.format == CLI_FORMAT_JSON || opt.out_dir)) {
         arw_status st = arw_json_sweep_render(&js, &json);
         if (st != ARW_OK) {
             cli_error_set(&err, "cannot write JSON: %s", arw_status_to_string(st));
@@ -1075,10 +1052,10 @@ cli_exit cli_sweep(int argc, char **argv)
         }
     }
     if (status == CLI_EXIT_OK) {
-        if (opt.format == FORMAT_JSON) {
+        if (opt.format == CLI_FORMAT_JSON) {
             fputs(json, out.stream);
             fputc('\n', out.stream);
-        } else if (opt.format == FORMAT_CSV) {
+        } else if (opt.format == CLI_FORMAT_CSV) {
             write_csv(out.stream, &res);
         } else {
             write_table(out.stream, &opt, &res);

@@ -82,14 +82,12 @@ static const cli_range RANGE_SEED = {0.0, MAX_SEED, false};
 static const cli_range RANGE_THREADS = {0.0, 1024.0, false};
 static const cli_range RANGE_RATE = {1.0, 10000.0, false};
 
-typedef enum report_format { FORMAT_TABLE, FORMAT_CSV, FORMAT_JSON } report_format;
-
 typedef struct validate_options {
     bool help, paper;
     bool given[OPT_COUNT]; /* the command's own options (the mission's: m.given) */
     cli_mission_opts m;    /* profile, latitude, times, gyros, attitude, model */
     double runs, seed, threads, imu_rate_hz;
-    report_format format;
+    cli_format format;
     const char *output_path;
     const char *plot_dir;
     bool force;
@@ -188,18 +186,7 @@ static cli_exit take_option(validate_options *o, int opt, const char *value, cli
         return CLI_EXIT_OK;
     }
     case OPT_FORMAT:
-        if (strcmp(value, "table") == 0) {
-            o->format = FORMAT_TABLE;
-        } else if (strcmp(value, "csv") == 0) {
-            o->format = FORMAT_CSV;
-        } else if (strcmp(value, "json") == 0) {
-            o->format = FORMAT_JSON;
-        } else {
-            cli_error_set(err, "%s: unknown format '%s' (allowed: %s)", spec->name,
-                          cli_quote(q, value, strlen(value)), spec->allowed);
-            return CLI_EXIT_USAGE;
-        }
-        return CLI_EXIT_OK;
+        return cli_parse_format(spec, value, &o->format, err);
     case OPT_OUTPUT:
         o->output_path = value;
         return CLI_EXIT_OK;
@@ -288,7 +275,7 @@ static cli_exit parse_options(int argc, char **argv, validate_options *o, cli_er
     o->runs = DEFAULT_RUNS;
     o->seed = DEFAULT_SEED;
     o->imu_rate_hz = DEFAULT_IMU_RATE_HZ;
-    o->format = FORMAT_TABLE;
+    o->format = CLI_FORMAT_TABLE;
 
     cli_args it;
     cli_args_init(&it, argc, argv, PREFIX " --help");
@@ -916,11 +903,11 @@ cli_exit cli_validate(int argc, char **argv)
         status = CLI_EXIT_FAILURE;
     }
     if (status == CLI_EXIT_OK) {
-        if (opt.format == FORMAT_JSON)
+        if (opt.format == CLI_FORMAT_JSON)
             status = write_json(out.stream, &opt, res, &err);
-        else if (opt.format == FORMAT_CSV && !opt.paper)
+        else if (opt.format == CLI_FORMAT_CSV && !opt.paper)
             write_csv(out.stream, &res[0], NULL, true);
-        else if (opt.format == FORMAT_CSV) {
+        else if (opt.format == CLI_FORMAT_CSV) {
             static const char *const names[3] = {"east", "north", "up"};
             for (int c = 0; c < 3; c++)
                 write_csv(out.stream, &res[c], names[c], c == 0);
