@@ -139,6 +139,7 @@ add_executable(arwalloc_cli
   src/cli/alloc_inputs.c
   src/cli/sweep_cmd.c
   src/cli/mission_opts.c
+  src/cli/files.c
 )
 target_include_directories(arwalloc_cli PRIVATE ${CMAKE_BINARY_DIR}/generated)
 set_target_properties(arwalloc_cli PROPERTIES OUTPUT_NAME arwalloc)

@@ -8,55 +8,8 @@
 #include <string.h>
 
 #include "cli/alloc_inputs.h"
+#include "cli/files.h"
 #include "default_mission.h"
-
-char *cli_read_file(const char *path, size_t *len, const char *opt, cli_error *err)
-{
-    char q[CLI_QUOTE_SIZE];
-    FILE *f = fopen(path, "rb");
-    if (!f) {
-        cli_error_set(err, "%s: cannot open '%s': %s", opt, cli_quote(q, path, strlen(path)),
-                      strerror(errno));
-        return NULL;
-    }
-    size_t cap = 4096, n = 0;
-    char *buf = malloc(cap);
-    while (buf) {
-        if (n + 1 >= cap) {
-            if (cap >= ARW_PROFILE_MAX_BYTES) {
-                cli_error_set(err, "%s: '%s' is larger than 16 MiB", opt, cli_quote(q, path, strlen(path)));
-                free(buf);
-                buf = NULL;
-                break;
-            }
-            char *g = realloc(buf, cap * 2);
-            if (!g) {
-                free(buf);
-                buf = NULL;
-                break;
-            }
-            buf = g;
-            cap *= 2;
-        }
-        size_t got = fread(buf + n, 1, cap - n - 1, f);
-        n += got;
-        if (got == 0)
-            break;
-    }
-    if (buf && ferror(f)) {
-        cli_error_set(err, "%s: cannot read '%s'", opt, cli_quote(q, path, strlen(path)));
-        free(buf);
-        buf = NULL;
-    } else if (!buf && err->msg[0] == '\0') {
-        cli_error_set(err, "out of memory reading '%s'", cli_quote(q, path, strlen(path)));
-    }
-    fclose(f);
-    if (buf) {
-        buf[n] = '\0';
-        *len = n;
-    }
-    return buf;
-}
 
 cli_exit alloc_inputs_load(const char *const *profiles, size_t n_profiles,
                            const char *requirements_path, const char *cost_path,
@@ -85,7 +38,8 @@ cli_exit alloc_inputs_load(const char *const *profiles, size_t n_profiles,
     }
     size_t len = 0;
     if (requirements_path) {
-        char *text = cli_read_file(requirements_path, &len, "--requirements", err);
+        char *text = cli_read_file(requirements_path, CLI_FILE_OPTION_FIRST, "--requirements",
+                                   ARW_PROFILE_MAX_BYTES, ARW_PROFILE_MAX_BYTES >> 20, &len, err);
         if (!text)
             return CLI_EXIT_USAGE;
         st = arw_requirements_parse(text, len, requirements_path, 0.0, shared_reqs, msg, sizeof msg);
@@ -131,7 +85,8 @@ cli_exit alloc_inputs_load(const char *const *profiles, size_t n_profiles,
     if (!cost) /* the caller needs no cost model */
         return CLI_EXIT_OK;
     if (cost_path) {
-        char *text = cli_read_file(cost_path, &len, "--cost", err);
+        char *text = cli_read_file(cost_path, CLI_FILE_OPTION_FIRST, "--cost",
+                                   ARW_PROFILE_MAX_BYTES, ARW_PROFILE_MAX_BYTES >> 20, &len, err);
         if (!text)
             return CLI_EXIT_USAGE;
         st = arw_cost_parse(text, len, cost_path, cost, msg, sizeof msg);

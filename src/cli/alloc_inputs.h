@@ -18,10 +18,6 @@
 #include "cli/args.h"
 #include "cli/cli.h"
 
-/* The whole file, NUL-terminated, malloc'd (the caller frees); NULL with a
- * message naming opt on error.  At most ARW_PROFILE_MAX_BYTES. */
-char *cli_read_file(const char *path, size_t *len, const char *opt, cli_error *err);
-
 /* Loads n_profiles profiles (none: the built-in default mission, label
  * "default mission") into missions[] and *n_missions; requirements: with
  * requirements_path, one set in *shared_reqs checked against every

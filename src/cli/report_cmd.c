@@ -19,6 +19,7 @@
 
 #include "cli/args.h"
 #include "cli/cli.h"
+#include "cli/files.h"
 #include "cli/report_out.h"
 #include "json/report_json.h"
 #include "report/report_write.h"
@@ -30,58 +31,11 @@ static const char *const report_files[4] = {"result.json", "sigma.csv", "report.
 
 /* ---- reading files ---- */
 
-/* The whole file, NUL-terminated, or NULL with err set ("OPT: 'PATH': ..."). */
+/* The whole file, NUL-terminated, or NULL with err set ("OPT: 'PATH': ..."):
+ * a file of 2 * max - 1 bytes or more is refused as larger than max. */
 static char *slurp(const char *path, size_t max, size_t *len, const char *what, cli_error *err)
 {
-    char q[CLI_QUOTE_SIZE];
-    FILE *f = fopen(path, "rb");
-    if (!f) {
-        cli_error_set(err, "%s'%s': cannot open: %s", what, cli_quote(q, path, strlen(path)), strerror(errno));
-        return NULL;
-    }
-    size_t cap = 4096, n = 0;
-    char *buf = malloc(cap);
-    while (buf) {
-        if (n + 1 >= cap) {
-            if (cap > max) {
-                cli_error_set(err, "%s'%s': larger than %zu MiB", what, cli_quote(q, path, strlen(path)),
-                              max >> 20);
-                free(buf);
-                buf = NULL;
-                fclose(f);
-                return NULL;
-            }
-            char *g = realloc(buf, cap * 2);
-            if (!g) {
-                free(buf);
-                buf = NULL;
-                break;
-            }
-            buf = g;
-            cap *= 2;
-        }
-        size_t got = fread(buf + n, 1, cap - n - 1, f);
-        n += got;
-        if (got == 0)
-            break;
-    }
-    if (!buf) {
-        cli_error_set(err, "out of memory reading '%s'", cli_quote(q, path, strlen(path)));
-    } else if (ferror(f)) {
-        cli_error_set(err, "%s'%s': cannot read: %s", what, cli_quote(q, path, strlen(path)), strerror(errno));
-        free(buf);
-        buf = NULL;
-    } else if (memchr(buf, '\0', n)) {
-        cli_error_set(err, "%s'%s': holds a NUL byte (allowed: JSON text)", what, cli_quote(q, path, strlen(path)));
-        free(buf);
-        buf = NULL;
-    }
-    fclose(f);
-    if (buf) {
-        buf[n] = '\0';
-        *len = n;
-    }
-    return buf;
+    return cli_read_file(path, CLI_FILE_PATH_FIRST, what, 2 * max, max >> 20, len, err);
 }
 
 /* ---- the report directory ---- */
