@@ -11,103 +11,18 @@
 # Needs python3 (JSON parsing and numeric comparison).
 
 set -u
+# shellcheck source=cli_lib.sh source-path=SCRIPTDIR
+. "$(dirname "$0")/cli_lib.sh"
 
-if [ $# -ne 1 ]; then
-    echo "usage: sh tests/test_cli.sh /path/to/arwalloc" >&2
-    exit 2
-fi
-BIN=$1
-case $BIN in
-/*) ;;
-*) BIN=$(pwd)/$BIN ;;
-esac
-if [ ! -x "$BIN" ]; then
-    echo "test_cli.sh: '$BIN' is not an executable" >&2
-    exit 2
-fi
-command -v python3 >/dev/null 2>&1 || { echo "test_cli.sh: python3 not found" >&2; exit 2; }
+args_bin "$@"
+temp_dir arwalloc_cli
 
-T=$(mktemp -d "${TMPDIR:-/tmp}/arwalloc_cli.XXXXXX") || exit 2
-trap 'rm -rf "$T"' EXIT
-trap 'exit 2' HUP INT TERM
-
-passed=0
-failed=0
-
-pass() { passed=$((passed + 1)); }
-fail() {
-    failed=$((failed + 1))
-    printf 'FAIL: %s\n' "$1"
-    shift
-    for line in "$@"; do
-        printf '      %s\n' "$line"
-    done
-}
-
-# run DIR ARGS...: runs arwalloc in DIR; stdout in $T/out, stderr in $T/err,
-# exit status in $status.
-run() {
-    run_dir=$1
-    shift
-    (cd "$run_dir" && exec "$BIN" "$@") >"$T/out" 2>"$T/err"
-    status=$?
-}
-
-# fresh_dir: an empty working directory $W.
-fresh_dir() {
-    W=$T/work
-    rm -rf "$W"
-    mkdir "$W"
-}
-
-# check_failure NAME STATUS MESSAGE: the last run failed as expected, with
-# nothing on stdout and nothing left in $W.
-check_failure() {
-    printf '%s\n' "$3" >"$T/want_err"
-    if [ "$status" -ne "$2" ]; then
-        fail "$1: exit status $status, expected $2" "stderr: $(cat "$T/err")"
-    elif ! cmp -s "$T/err" "$T/want_err"; then
-        fail "$1: wrong stderr" "got:      $(cat "$T/err")" "expected: $3"
-    elif [ -s "$T/out" ]; then
-        fail "$1: stdout is not empty" "$(head -c 200 "$T/out")"
-    elif [ -n "$(ls -A "$W")" ]; then
-        fail "$1: files were left behind" "$(ls -A "$W")"
-    else
-        pass
-    fi
-}
+# run DIR ARGS...: runs arwalloc in DIR (run_in).
+run() { run_in "$@"; }
 
 # bad NAME STATUS MESSAGE OPTIONS...: 'arwalloc predict OPTIONS' fails with
 # exactly "arwalloc predict: MESSAGE", with and without -o out.txt in front.
-bad() {
-    bad_name=$1
-    bad_status=$2
-    bad_msg="arwalloc predict: $3"
-    shift 3
-    fresh_dir
-    run "$W" predict "$@"
-    check_failure "$bad_name" "$bad_status" "$bad_msg"
-    fresh_dir
-    run "$W" predict -o out.txt "$@"
-    check_failure "$bad_name (with -o)" "$bad_status" "$bad_msg"
-}
-
-# ok NAME ARGS...: arwalloc ARGS succeeds with an empty stderr.
-ok() {
-    ok_name=$1
-    shift
-    fresh_dir
-    run "$W" "$@"
-    if [ "$status" -ne 0 ]; then
-        fail "$ok_name: exit status $status" "stderr: $(cat "$T/err")"
-        return 1
-    elif [ -s "$T/err" ]; then
-        fail "$ok_name: stderr is not empty" "$(cat "$T/err")"
-        return 1
-    fi
-    pass
-    return 0
-}
+bad() { refuse predict "$@"; }
 
 # expect NAME CONDITION-STATUS MESSAGE: record a check on $?.
 expect() {
@@ -705,5 +620,4 @@ else
     fail "allocate infeasible: exit 3 and the table" "status $status" "stderr: $(cat "$T/err")"
 fi
 
-echo "$passed passed, $failed failed"
-[ "$failed" -eq 0 ]
+finish

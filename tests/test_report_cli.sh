@@ -13,61 +13,26 @@
 # Needs python3 and xmllint (Debian: libxml2-utils).
 
 set -u
+# shellcheck source=cli_lib.sh source-path=SCRIPTDIR
+. "$(dirname "$0")/cli_lib.sh"
 
-if [ $# -ne 2 ]; then
-    echo "usage: sh tests/test_report_cli.sh /path/to/arwalloc /path/to/source" >&2
-    exit 2
-fi
-BIN=$1
-SRC=$2
-case $BIN in /*) ;; *) BIN=$(pwd)/$BIN ;; esac
-case $SRC in /*) ;; *) SRC=$(pwd)/$SRC ;; esac
-command -v python3 >/dev/null 2>&1 || { echo "test_report_cli.sh: python3 not found" >&2; exit 2; }
+args_bin_src "$@"
 command -v xmllint >/dev/null 2>&1 || {
     echo "test_report_cli.sh: xmllint not found (apt-get install libxml2-utils)" >&2; exit 2; }
 CHECK="$SRC/tests/report/check_report.py"
 PREDICT="$SRC/tests/report/check_predict.py"
 P="$SRC/mission_profiles"
 
-T=$(mktemp -d "${TMPDIR:-/tmp}/arwalloc_report.XXXXXX") || exit 2
-trap 'chmod -R u+w "$T" 2>/dev/null; rm -rf "$T"' EXIT
-trap 'exit 2' HUP INT TERM
+temp_dir arwalloc_report
 W=$T/w
 mkdir "$W"
 
-passed=0
-failed=0
-pass() { passed=$((passed + 1)); }
-fail() {
-    failed=$((failed + 1))
-    printf 'FAIL: %s\n' "$1"
-    shift
-    for line in "$@"; do printf '      %s\n' "$line"; done
-}
-
 # run ARGS...: arwalloc in $W; stdout $T/out, stderr $T/err, status $status
-run() {
-    (cd "$W" && exec "$BIN" "$@") >"$T/out" 2>"$T/err"
-    status=$?
-}
+run() { run_in "$W" "$@"; }
 
 # expect NAME STATUS: the last run's exit status
 expect() {
     if [ "$status" -eq "$2" ]; then pass; else fail "$1: exit status $status, expected $2" "$(cat "$T/err")"; fi
-}
-
-# expect_err NAME STATUS MESSAGE: status, exactly MESSAGE on stderr, empty stdout
-expect_err() {
-    printf '%s\n' "$3" >"$T/want"
-    if [ "$status" -ne "$2" ]; then
-        fail "$1: exit status $status, expected $2" "stderr: $(cat "$T/err")"
-    elif ! cmp -s "$T/err" "$T/want"; then
-        fail "$1: wrong stderr" "got:      $(cat "$T/err")" "expected: $3"
-    elif [ -s "$T/out" ]; then
-        fail "$1: stdout is not empty" "$(head -c 200 "$T/out")"
-    else
-        pass
-    fi
 }
 
 # no_temp NAME: no temporary report directory left in $W
@@ -269,5 +234,4 @@ expect_err "two files" 2 "arwalloc report: 'rep/result.json': more than one resu
 [ -e "$W/out" ] && fail "a bad input left a report" || pass
 no_temp "bad input"
 
-echo "$passed passed, $failed failed"
-[ "$failed" -eq 0 ]
+finish

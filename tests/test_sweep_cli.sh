@@ -14,37 +14,14 @@
 # Needs python3 (JSON, CSV and XML parsing).
 
 set -u
+# shellcheck source=cli_lib.sh source-path=SCRIPTDIR
+. "$(dirname "$0")/cli_lib.sh"
 
-if [ $# -ne 2 ]; then
-    echo "usage: sh tests/test_sweep_cli.sh /path/to/arwalloc /path/to/source" >&2
-    exit 2
-fi
-BIN=$1
-SRC=$2
-case $BIN in /*) ;; *) BIN=$(pwd)/$BIN ;; esac
-case $SRC in /*) ;; *) SRC=$(pwd)/$SRC ;; esac
-command -v python3 >/dev/null 2>&1 || { echo "test_sweep_cli.sh: python3 not found" >&2; exit 2; }
+args_bin_src "$@"
+temp_dir arwalloc_sweep
 
-T=$(mktemp -d "${TMPDIR:-/tmp}/arwalloc_sweep.XXXXXX") || exit 2
-trap 'rm -rf "$T"' EXIT
-trap 'exit 2' HUP INT TERM
-
-passed=0
-failed=0
-pass() { passed=$((passed + 1)); }
-fail() {
-    failed=$((failed + 1))
-    printf 'FAIL: %s\n' "$1"
-    shift
-    for line in "$@"; do printf '      %s\n' "$line"; done
-}
-
-# run ARGS...: arwalloc in the empty directory $W; $T/out, $T/err, $status.
-fresh_dir() { W=$T/work; rm -rf "$W"; mkdir "$W"; }
-run() {
-    (cd "$W" && exec "$BIN" "$@") >"$T/out" 2>"$T/err"
-    status=$?
-}
+# run ARGS...: arwalloc in the empty directory $W (fresh_dir); $T/out, $T/err, $status.
+run() { run_in "$W" "$@"; }
 
 # check NAME STATUS: the last run's status, with its stderr on failure.
 check_status() {
@@ -54,10 +31,7 @@ check_status() {
 }
 
 # py NAME SCRIPT ARGS...: a python check; prints why on failure.
-py() {
-    py_name=$1; shift
-    if python3 -c "$@" >"$T/py" 2>&1; then pass; else fail "$py_name" "$(cat "$T/py")"; fi
-}
+py() { py_check "$@"; }
 
 mkdir -p "$T/in"
 DEFAULT=$SRC/mission_profiles/default.json
@@ -398,5 +372,4 @@ for ax in "xyz":
     assert titles[:len(want)] == want, (ax, titles, want)
 ' "$W/heat"
 
-printf '%d passed, %d failed\n' "$passed" "$failed"
-[ "$failed" -eq 0 ]
+finish

@@ -12,106 +12,24 @@
 # Ctrl-C.  Needs python3.
 
 set -u
+# shellcheck source=cli_lib.sh source-path=SCRIPTDIR
+. "$(dirname "$0")/cli_lib.sh"
 
-if [ $# -ne 1 ]; then
-    echo "usage: sh tests/test_validate_cli.sh /path/to/arwalloc" >&2
-    exit 2
-fi
-BIN=$1
-case $BIN in
-/*) ;;
-*) BIN=$(pwd)/$BIN ;;
-esac
-if [ ! -x "$BIN" ]; then
-    echo "test_validate_cli.sh: '$BIN' is not an executable" >&2
-    exit 2
-fi
-command -v python3 >/dev/null 2>&1 || { echo "test_validate_cli.sh: python3 not found" >&2; exit 2; }
+args_bin "$@"
+temp_dir arwalloc_validate
 
-T=$(mktemp -d "${TMPDIR:-/tmp}/arwalloc_validate.XXXXXX") || exit 2
-trap 'rm -rf "$T"' EXIT
-trap 'exit 2' HUP INT TERM
-
-passed=0
-failed=0
-pass() { passed=$((passed + 1)); }
-fail() {
-    failed=$((failed + 1))
-    printf 'FAIL: %s\n' "$1"
-    shift
-    for line in "$@"; do
-        printf '      %s\n' "$line"
-    done
-}
-
-run() {
-    run_dir=$1
-    shift
-    (cd "$run_dir" && exec "$BIN" "$@") >"$T/out" 2>"$T/err"
-    status=$?
-}
-
-fresh_dir() {
-    W=$T/work
-    rm -rf "$W"
-    mkdir "$W"
-}
-
-check_failure() {
-    printf '%s\n' "$3" >"$T/want_err"
-    if [ "$status" -ne "$2" ]; then
-        fail "$1: exit status $status, expected $2" "stderr: $(cat "$T/err")"
-    elif ! cmp -s "$T/err" "$T/want_err"; then
-        fail "$1: wrong stderr" "got:      $(cat "$T/err")" "expected: $3"
-    elif [ -s "$T/out" ]; then
-        fail "$1: stdout is not empty" "$(head -c 200 "$T/out")"
-    elif [ -n "$(ls -A "$W")" ]; then
-        fail "$1: files were left behind" "$(ls -A "$W")"
-    else
-        pass
-    fi
-}
+# run DIR ARGS...: runs arwalloc in DIR (run_in).
+run() { run_in "$@"; }
 
 # bad NAME MESSAGE OPTIONS...: exit 2 with "arwalloc validate: MESSAGE".
 bad() {
     bad_name=$1
-    bad_msg="arwalloc validate: $2"
-    shift 2
-    fresh_dir
-    run "$W" validate "$@"
-    check_failure "$bad_name" 2 "$bad_msg"
-    fresh_dir
-    run "$W" validate -o out.txt "$@"
-    check_failure "$bad_name (with -o)" 2 "$bad_msg"
-}
-
-ok() {
-    ok_name=$1
     shift
-    fresh_dir
-    run "$W" "$@"
-    if [ "$status" -ne 0 ]; then
-        fail "$ok_name: exit status $status" "stderr: $(cat "$T/err")"
-        return 1
-    elif [ -s "$T/err" ]; then
-        fail "$ok_name: stderr is not empty" "$(cat "$T/err")"
-        return 1
-    fi
-    pass
-    return 0
+    refuse validate "$bad_name" 2 "$@"
 }
 
 # py NAME SCRIPT ARGS...: a python3 check; a non-zero exit is a failure.
-py() {
-    py_name=$1
-    py_script=$2
-    shift 2
-    if python3 -c "$py_script" "$@" >"$T/py" 2>&1; then
-        pass
-    else
-        fail "$py_name" "$(cat "$T/py")"
-    fi
-}
+py() { py_check "$@"; }
 
 RUNS_A='(allowed: a whole number of runs from 1 to 1000000)'
 PROFILES=$(cd "$(dirname "$0")/../mission_profiles" && pwd)
@@ -402,5 +320,4 @@ assert v["completed"] is False
 assert 1 <= len(v["times_h"]) < 61, len(v["times_h"])
 ' "$W/stopped.json"
 
-echo "$passed passed, $failed failed"
-[ "$failed" -eq 0 ]
+finish
