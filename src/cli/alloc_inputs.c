@@ -11,6 +11,19 @@
 #include "cli/files.h"
 #include "default_mission.h"
 
+cli_exit alloc_inputs_add_profile(const char **profiles, size_t *n_profiles, const char *path,
+                                  cli_error *err)
+{
+    if (*n_profiles == ALLOC_MAX_PROFILES) {
+        char q[CLI_QUOTE_SIZE];
+        cli_error_set(err, "'%s': too many profiles (allowed: at most %d)",
+                      cli_quote(q, path, strlen(path)), ALLOC_MAX_PROFILES);
+        return CLI_EXIT_USAGE;
+    }
+    profiles[(*n_profiles)++] = path;
+    return CLI_EXIT_OK;
+}
+
 cli_exit alloc_inputs_load(const char *const *profiles, size_t n_profiles,
                            const char *requirements_path, const char *cost_path,
                            arw_mission **missions, size_t *n_missions,

@@ -18,6 +18,15 @@
 #include "cli/args.h"
 #include "cli/cli.h"
 
+/* The most profiles one command line may name. */
+#define ALLOC_MAX_PROFILES 64
+
+/* A positional argument: one more profile path in profiles[*n_profiles]
+ * (room for ALLOC_MAX_PROFILES), or CLI_EXIT_USAGE with "'PATH': too many
+ * profiles (allowed: at most 64)". */
+cli_exit alloc_inputs_add_profile(const char **profiles, size_t *n_profiles, const char *path,
+                                  cli_error *err);
+
 /* Loads n_profiles profiles (none: the built-in default mission, label
  * "default mission") into missions[] and *n_missions; requirements: with
  * requirements_path, one set in *shared_reqs checked against every

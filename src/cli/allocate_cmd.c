@@ -23,7 +23,7 @@
 #include "json/json_out.h"
 
 #define PREFIX CLI_PROGRAM " allocate"
-#define MAX_PROFILES 64
+#define MAX_PROFILES ALLOC_MAX_PROFILES
 
 enum { OPT_REQUIREMENTS, OPT_COST, OPT_FORMAT, OPT_OUTPUT, OPT_FORCE, OPT_HELP, OPT_REPORT, OPT_COUNT };
 
@@ -91,24 +91,18 @@ static cli_exit parse_options(int argc, char **argv, alloc_options *o, cli_error
         if (opt == CLI_ARGS_ERROR)
             return CLI_EXIT_USAGE;
         if (opt == CLI_ARGS_POSITIONAL) {
-            if (o->n_profiles == MAX_PROFILES) {
-                char q[CLI_QUOTE_SIZE];
-                cli_error_set(err, "'%s': too many profiles (allowed: at most %d)",
-                              cli_quote(q, value, strlen(value)), MAX_PROFILES);
-                return CLI_EXIT_USAGE;
-            }
-            o->profiles[o->n_profiles++] = value;
+            cli_exit st = alloc_inputs_add_profile(o->profiles, &o->n_profiles, value, err);
+            if (st != CLI_EXIT_OK)
+                return st;
             continue;
         }
         if (opt == OPT_HELP) {
             o->help = true;
             return CLI_EXIT_OK;
         }
-        if (o->given[opt]) {
-            cli_error_set(err, "%s: given more than once", specs[opt].name);
-            return CLI_EXIT_USAGE;
-        }
-        o->given[opt] = true;
+        cli_exit once = cli_set_once(o->given, specs, opt, err);
+        if (once != CLI_EXIT_OK)
+            return once;
         char q[CLI_QUOTE_SIZE];
         switch (opt) {
         case OPT_REQUIREMENTS: o->requirements_path = value; break;

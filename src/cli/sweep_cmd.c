@@ -30,7 +30,7 @@
 #include "plot/svg.h"
 
 #define PREFIX CLI_PROGRAM " sweep"
-#define MAX_PROFILES 64
+#define MAX_PROFILES ALLOC_MAX_PROFILES
 #define MAX_TIME_H 1e5
 #define MAX_THREADS 64
 /* The allowed texts below state these limits. */
@@ -267,13 +267,9 @@ static cli_exit parse_options(int argc, char **argv, sweep_options *o, cli_error
         if (opt == CLI_ARGS_ERROR)
             return CLI_EXIT_USAGE;
         if (opt == CLI_ARGS_POSITIONAL) {
-            if (o->n_profiles == MAX_PROFILES) {
-                char q[CLI_QUOTE_SIZE];
-                cli_error_set(err, "'%s': too many profiles (allowed: at most %d)",
-                              cli_quote(q, value, strlen(value)), MAX_PROFILES);
-                return CLI_EXIT_USAGE;
-            }
-            o->profiles[o->n_profiles++] = value;
+            cli_exit st = alloc_inputs_add_profile(o->profiles, &o->n_profiles, value, err);
+            if (st != CLI_EXIT_OK)
+                return st;
             continue;
         }
         if (opt == OPT_HELP) {
