@@ -78,51 +78,46 @@ static void print_usage(FILE *f)
           f);
 }
 
+static cli_exit take_option(void *ctx, int opt, const char *value, cli_error *err)
+{
+    alloc_options *o = ctx;
+    cli_exit once = cli_set_once(o->given, specs, opt, err);
+    if (once != CLI_EXIT_OK)
+        return once;
+    char q[CLI_QUOTE_SIZE];
+    switch (opt) {
+    case OPT_REQUIREMENTS: o->requirements_path = value; break;
+    case OPT_COST: o->cost_path = value; break;
+    case OPT_OUTPUT: o->output_path = value; break;
+    case OPT_REPORT: o->report_dir = value; break;
+    case OPT_FORCE: o->force = true; break;
+    case OPT_FORMAT:
+        if (strcmp(value, "json") == 0)
+            o->json = true;
+        else if (strcmp(value, "table") != 0) {
+            cli_error_set(err, "--format: unknown format '%s' (allowed: table, json)",
+                          cli_quote(q, value, strlen(value)));
+            return CLI_EXIT_USAGE;
+        }
+        break;
+    default: break;
+    }
+    return CLI_EXIT_OK;
+}
+
+static cli_exit take_profile(void *ctx, const char *value, cli_error *err)
+{
+    alloc_options *o = ctx;
+    return alloc_inputs_add_profile(o->profiles, &o->n_profiles, value, err);
+}
+
+static const cli_parser parser = {specs, OPT_COUNT, OPT_HELP, PREFIX " --help", take_option,
+                                  take_profile};
+
 static cli_exit parse_options(int argc, char **argv, alloc_options *o, cli_error *err)
 {
     memset(o, 0, sizeof *o);
-    cli_args it;
-    cli_args_init(&it, argc, argv, PREFIX " --help");
-    for (;;) {
-        const char *value = NULL;
-        int opt = cli_args_next(&it, specs, OPT_COUNT, &value, err);
-        if (opt == CLI_ARGS_DONE)
-            break;
-        if (opt == CLI_ARGS_ERROR)
-            return CLI_EXIT_USAGE;
-        if (opt == CLI_ARGS_POSITIONAL) {
-            cli_exit st = alloc_inputs_add_profile(o->profiles, &o->n_profiles, value, err);
-            if (st != CLI_EXIT_OK)
-                return st;
-            continue;
-        }
-        if (opt == OPT_HELP) {
-            o->help = true;
-            return CLI_EXIT_OK;
-        }
-        cli_exit once = cli_set_once(o->given, specs, opt, err);
-        if (once != CLI_EXIT_OK)
-            return once;
-        char q[CLI_QUOTE_SIZE];
-        switch (opt) {
-        case OPT_REQUIREMENTS: o->requirements_path = value; break;
-        case OPT_COST: o->cost_path = value; break;
-        case OPT_OUTPUT: o->output_path = value; break;
-        case OPT_REPORT: o->report_dir = value; break;
-        case OPT_FORCE: o->force = true; break;
-        case OPT_FORMAT:
-            if (strcmp(value, "json") == 0)
-                o->json = true;
-            else if (strcmp(value, "table") != 0) {
-                cli_error_set(err, "--format: unknown format '%s' (allowed: table, json)",
-                              cli_quote(q, value, strlen(value)));
-                return CLI_EXIT_USAGE;
-            }
-            break;
-        default: break;
-        }
-    }
-    return CLI_EXIT_OK;
+    return cli_args_parse(&parser, argc, argv, o, &o->help, err);
 }
 
 static cli_exit load_inputs(alloc_options *o, cli_error *err)

@@ -107,6 +107,33 @@ int cli_args_next(cli_args *it, const cli_option_spec *specs, size_t count,
     return (int)i;
 }
 
+cli_exit cli_args_parse(const cli_parser *p, int argc, char **argv, void *ctx, bool *help,
+                        cli_error *err)
+{
+    cli_args it;
+    cli_args_init(&it, argc, argv, p->help_hint);
+    *help = false;
+    for (;;) {
+        const char *value = NULL;
+        int opt = cli_args_next(&it, p->specs, p->count, &value, err);
+        if (opt == CLI_ARGS_DONE) {
+            return CLI_EXIT_OK;
+        }
+        if (opt == CLI_ARGS_ERROR) {
+            return CLI_EXIT_USAGE;
+        }
+        if (opt == p->help_opt) {
+            *help = true;
+            return CLI_EXIT_OK;
+        }
+        cli_exit st = opt == CLI_ARGS_POSITIONAL ? p->positional(ctx, value, err)
+                                                 : p->take(ctx, opt, value, err);
+        if (st != CLI_EXIT_OK) {
+            return st;
+        }
+    }
+}
+
 cli_exit cli_set_once(bool *given, const cli_option_spec *specs, int opt, cli_error *err)
 {
     if (given[opt]) {

@@ -70,6 +70,25 @@ enum { CLI_ARGS_DONE = -1, CLI_ARGS_ERROR = -2, CLI_ARGS_POSITIONAL = -3 };
 int cli_args_next(cli_args *it, const cli_option_spec *specs, size_t count,
                   const char **value, cli_error *err);
 
+/* A command's whole command line, walked by cli_args_parse. */
+typedef struct cli_parser {
+    const cli_option_spec *specs;
+    size_t count;
+    int help_opt;          /* the index of --help in specs */
+    const char *help_hint; /* as in cli_args */
+    /* an option (its index in specs) with its value (NULL for a flag) */
+    cli_exit (*take)(void *ctx, int opt, const char *value, cli_error *err);
+    /* a word that is not an option */
+    cli_exit (*positional)(void *ctx, const char *value, cli_error *err);
+} cli_parser;
+
+/* Hands each option and each positional word of argv[1..argc-1] to the
+ * parser's callbacks, in order, until the end (*help false) or help_opt
+ * (*help true, the rest not looked at).  The first failure is returned:
+ * CLI_EXIT_USAGE from cli_args_next, or what a callback returned. */
+cli_exit cli_args_parse(const cli_parser *p, int argc, char **argv, void *ctx, bool *help,
+                        cli_error *err);
+
 /* Marks option opt as given; CLI_EXIT_USAGE ("<opt>: given more than once")
  * when given[opt] already is. */
 cli_exit cli_set_once(bool *given, const cli_option_spec *specs, int opt, cli_error *err);

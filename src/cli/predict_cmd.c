@@ -106,9 +106,10 @@ static void print_usage(FILE *f)
           f);
 }
 
-/* Option value -> o, checked on its own. */
-static cli_exit take_option(predict_options *o, int opt, const char *value, cli_error *err)
+/* Option value -> o (a predict_options), checked on its own. */
+static cli_exit take_option(void *ctx, int opt, const char *value, cli_error *err)
 {
+    predict_options *o = ctx;
     if (opt < CLI_MISSION_OPT_COUNT) {
         return cli_mission_take(&o->m, opt, value, err);
     }
@@ -131,40 +132,26 @@ static cli_exit take_option(predict_options *o, int opt, const char *value, cli_
     }
 }
 
+static cli_exit take_profile(void *ctx, const char *value, cli_error *err)
+{
+    predict_options *o = ctx;
+    return cli_mission_take_profile(&o->m, value, PREFIX " --help", err);
+}
+
+static const cli_parser parser = {predict_specs, OPT_COUNT, OPT_HELP, PREFIX " --help",
+                                  take_option, take_profile};
+
 static cli_exit parse_options(int argc, char **argv, predict_options *o, cli_error *err)
 {
     memset(o, 0, sizeof *o);
     cli_mission_init(&o->m, predict_specs, &predict_rules);
     o->format = CLI_FORMAT_TABLE;
 
-    cli_args it;
-    cli_args_init(&it, argc, argv, PREFIX " --help");
-    for (;;) {
-        const char *value = NULL;
-        int opt = cli_args_next(&it, predict_specs, OPT_COUNT, &value, err);
-        if (opt == CLI_ARGS_DONE) {
-            break;
-        }
-        if (opt == CLI_ARGS_ERROR) {
-            return CLI_EXIT_USAGE;
-        }
-        if (opt == CLI_ARGS_POSITIONAL) {
-            cli_exit st = cli_mission_take_profile(&o->m, value, PREFIX " --help", err);
-            if (st != CLI_EXIT_OK) {
-                return st;
-            }
-            continue;
-        }
-        if (opt == OPT_HELP) {
-            o->help = true;
-            return CLI_EXIT_OK;
-        }
-        cli_exit st = take_option(o, opt, value, err);
-        if (st != CLI_EXIT_OK) {
-            return st;
-        }
+    cli_exit st = cli_args_parse(&parser, argc, argv, o, &o->help, err);
+    if (st != CLI_EXIT_OK || o->help) {
+        return st;
     }
-    cli_exit st = cli_mission_check_conflicts(&o->m, err);
+    st = cli_mission_check_conflicts(&o->m, err);
     if (st == CLI_EXIT_OK) {
         st = cli_mission_finish(&o->m, err);
     }

@@ -193,8 +193,12 @@ static cli_exit parse_rotation(sweep_options *o, const char *value, cli_error *e
     return CLI_EXIT_OK;
 }
 
-static cli_exit take_option(sweep_options *o, int opt, const char *value, cli_error *err)
+static cli_exit take_option(void *ctx, int opt, const char *value, cli_error *err)
 {
+    sweep_options *o = ctx;
+    cli_exit once = cli_set_once(o->given, specs, opt, err);
+    if (once != CLI_EXIT_OK)
+        return once;
     char q[CLI_QUOTE_SIZE];
     const cli_option_spec *spec = &specs[opt];
     static const cli_range rate = {-ARW_ROTATION_MAX_RATE_DEG_PER_S,
@@ -253,35 +257,22 @@ static cli_exit take_option(sweep_options *o, int opt, const char *value, cli_er
     }
 }
 
+static cli_exit take_profile(void *ctx, const char *value, cli_error *err)
+{
+    sweep_options *o = ctx;
+    return alloc_inputs_add_profile(o->profiles, &o->n_profiles, value, err);
+}
+
+static const cli_parser parser = {specs, OPT_COUNT, OPT_HELP, PREFIX " --help", take_option,
+                                  take_profile};
+
 static cli_exit parse_options(int argc, char **argv, sweep_options *o, cli_error *err)
 {
     memset(o, 0, sizeof *o);
     o->rotation_rate_deg_per_s = ARW_SWEEP_DEFAULT_ROTATION_RATE_DEG_PER_S;
-    cli_args it;
-    cli_args_init(&it, argc, argv, PREFIX " --help");
-    for (;;) {
-        const char *value = NULL;
-        int opt = cli_args_next(&it, specs, OPT_COUNT, &value, err);
-        if (opt == CLI_ARGS_DONE)
-            break;
-        if (opt == CLI_ARGS_ERROR)
-            return CLI_EXIT_USAGE;
-        if (opt == CLI_ARGS_POSITIONAL) {
-            cli_exit st = alloc_inputs_add_profile(o->profiles, &o->n_profiles, value, err);
-            if (st != CLI_EXIT_OK)
-                return st;
-            continue;
-        }
-        if (opt == OPT_HELP) {
-            o->help = true;
-            return CLI_EXIT_OK;
-        }
-        cli_exit st = cli_set_once(o->given, specs, opt, err);
-        if (st == CLI_EXIT_OK)
-            st = take_option(o, opt, value, err);
-        if (st != CLI_EXIT_OK)
-            return st;
-    }
+    cli_exit st = cli_args_parse(&parser, argc, argv, o, &o->help, err);
+    if (st != CLI_EXIT_OK || o->help)
+        return st;
     if (o->given[OPT_ARW] && o->given[OPT_COST]) {
         cli_error_set(err, "--arw conflicts with --cost (--arw predicts with the given gyros, "
                       "--cost allocates)");

@@ -154,8 +154,9 @@ static cli_exit parse_whole(int opt, const char *value, cli_range range, double 
     return st;
 }
 
-static cli_exit take_option(validate_options *o, int opt, const char *value, cli_error *err)
+static cli_exit take_option(void *ctx, int opt, const char *value, cli_error *err)
 {
+    validate_options *o = ctx;
     if (opt < CLI_MISSION_OPT_COUNT)
         return cli_mission_take(&o->m, opt, value, err);
     cli_exit once = cli_set_once(o->given, specs, opt, err);
@@ -268,6 +269,15 @@ static cli_exit check_plot_files(const validate_options *o, cli_error *err)
     return CLI_EXIT_OK;
 }
 
+static cli_exit take_profile(void *ctx, const char *value, cli_error *err)
+{
+    validate_options *o = ctx;
+    return cli_mission_take_profile(&o->m, value, PREFIX " --help", err);
+}
+
+static const cli_parser parser = {specs, OPT_COUNT, OPT_HELP, PREFIX " --help", take_option,
+                                  take_profile};
+
 static cli_exit parse_options(int argc, char **argv, validate_options *o, cli_error *err)
 {
     memset(o, 0, sizeof *o);
@@ -277,30 +287,10 @@ static cli_exit parse_options(int argc, char **argv, validate_options *o, cli_er
     o->imu_rate_hz = DEFAULT_IMU_RATE_HZ;
     o->format = CLI_FORMAT_TABLE;
 
-    cli_args it;
-    cli_args_init(&it, argc, argv, PREFIX " --help");
-    for (;;) {
-        const char *value = NULL;
-        int opt = cli_args_next(&it, specs, OPT_COUNT, &value, err);
-        if (opt == CLI_ARGS_DONE)
-            break;
-        if (opt == CLI_ARGS_ERROR)
-            return CLI_EXIT_USAGE;
-        if (opt == CLI_ARGS_POSITIONAL) {
-            cli_exit st = cli_mission_take_profile(&o->m, value, PREFIX " --help", err);
-            if (st != CLI_EXIT_OK)
-                return st;
-            continue;
-        }
-        if (opt == OPT_HELP) {
-            o->help = true;
-            return CLI_EXIT_OK;
-        }
-        cli_exit st = take_option(o, opt, value, err);
-        if (st != CLI_EXIT_OK)
-            return st;
-    }
-    cli_exit st = check_conflicts(o, err);
+    cli_exit st = cli_args_parse(&parser, argc, argv, o, &o->help, err);
+    if (st != CLI_EXIT_OK || o->help)
+        return st;
+    st = check_conflicts(o, err);
     if (st == CLI_EXIT_OK && o->paper) {
         if (!o->given[OPT_RUNS])
             o->runs = PAPER_RUNS;
