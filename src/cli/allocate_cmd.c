@@ -23,7 +23,7 @@
 #include "json/json_out.h"
 
 #define PREFIX CLI_PROGRAM " allocate"
-#define MAX_PROFILES 64
+#define MAX_PROFILES ALLOC_MAX_PROFILES
 
 enum { OPT_REQUIREMENTS, OPT_COST, OPT_FORMAT, OPT_OUTPUT, OPT_FORCE, OPT_HELP, OPT_REPORT, OPT_COUNT };
 
@@ -78,57 +78,46 @@ static void print_usage(FILE *f)
           f);
 }
 
+static cli_exit take_option(void *ctx, int opt, const char *value, cli_error *err)
+{
+    alloc_options *o = ctx;
+    cli_exit once = cli_set_once(o->given, specs, opt, err);
+    if (once != CLI_EXIT_OK)
+        return once;
+    char q[CLI_QUOTE_SIZE];
+    switch (opt) {
+    case OPT_REQUIREMENTS: o->requirements_path = value; break;
+    case OPT_COST: o->cost_path = value; break;
+    case OPT_OUTPUT: o->output_path = value; break;
+    case OPT_REPORT: o->report_dir = value; break;
+    case OPT_FORCE: o->force = true; break;
+    case OPT_FORMAT:
+        if (strcmp(value, "json") == 0)
+            o->json = true;
+        else if (strcmp(value, "table") != 0) {
+            cli_error_set(err, "--format: unknown format '%s' (allowed: table, json)",
+                          cli_quote(q, value, strlen(value)));
+            return CLI_EXIT_USAGE;
+        }
+        break;
+    default: break;
+    }
+    return CLI_EXIT_OK;
+}
+
+static cli_exit take_profile(void *ctx, const char *value, cli_error *err)
+{
+    alloc_options *o = ctx;
+    return alloc_inputs_add_profile(o->profiles, &o->n_profiles, value, err);
+}
+
+static const cli_parser parser = {specs, OPT_COUNT, OPT_HELP, PREFIX " --help", take_option,
+                                  take_profile};
+
 static cli_exit parse_options(int argc, char **argv, alloc_options *o, cli_error *err)
 {
     memset(o, 0, sizeof *o);
-    cli_args it;
-    cli_args_init(&it, argc, argv, PREFIX " --help");
-    for (;;) {
-        const char *value = NULL;
-        int opt = cli_args_next(&it, specs, OPT_COUNT, &value, err);
-        if (opt == CLI_ARGS_DONE)
-            break;
-        if (opt == CLI_ARGS_ERROR)
-            return CLI_EXIT_USAGE;
-        if (opt == CLI_ARGS_POSITIONAL) {
-            if (o->n_profiles == MAX_PROFILES) {
-                char q[CLI_QUOTE_SIZE];
-                cli_error_set(err, "'%s': too many profiles (allowed: at most %d)",
-                              cli_quote(q, value, strlen(value)), MAX_PROFILES);
-                return CLI_EXIT_USAGE;
-            }
-            o->profiles[o->n_profiles++] = value;
-            continue;
-        }
-        if (opt == OPT_HELP) {
-            o->help = true;
-            return CLI_EXIT_OK;
-        }
-        if (o->given[opt]) {
-            cli_error_set(err, "%s: given more than once", specs[opt].name);
-            return CLI_EXIT_USAGE;
-        }
-        o->given[opt] = true;
-        char q[CLI_QUOTE_SIZE];
-        switch (opt) {
-        case OPT_REQUIREMENTS: o->requirements_path = value; break;
-        case OPT_COST: o->cost_path = value; break;
-        case OPT_OUTPUT: o->output_path = value; break;
-        case OPT_REPORT: o->report_dir = value; break;
-        case OPT_FORCE: o->force = true; break;
-        case OPT_FORMAT:
-            if (strcmp(value, "json") == 0)
-                o->json = true;
-            else if (strcmp(value, "table") != 0) {
-                cli_error_set(err, "--format: unknown format '%s' (allowed: table, json)",
-                              cli_quote(q, value, strlen(value)));
-                return CLI_EXIT_USAGE;
-            }
-            break;
-        default: break;
-        }
-    }
-    return CLI_EXIT_OK;
+    return cli_args_parse(&parser, argc, argv, o, &o->help, err);
 }
 
 static cli_exit load_inputs(alloc_options *o, cli_error *err)

@@ -107,6 +107,43 @@ int cli_args_next(cli_args *it, const cli_option_spec *specs, size_t count,
     return (int)i;
 }
 
+cli_exit cli_args_parse(const cli_parser *p, int argc, char **argv, void *ctx, bool *help,
+                        cli_error *err)
+{
+    cli_args it;
+    cli_args_init(&it, argc, argv, p->help_hint);
+    *help = false;
+    for (;;) {
+        const char *value = NULL;
+        int opt = cli_args_next(&it, p->specs, p->count, &value, err);
+        if (opt == CLI_ARGS_DONE) {
+            return CLI_EXIT_OK;
+        }
+        if (opt == CLI_ARGS_ERROR) {
+            return CLI_EXIT_USAGE;
+        }
+        if (opt == p->help_opt) {
+            *help = true;
+            return CLI_EXIT_OK;
+        }
+        cli_exit st = opt == CLI_ARGS_POSITIONAL ? p->positional(ctx, value, err)
+                                                 : p->take(ctx, opt, value, err);
+        if (st != CLI_EXIT_OK) {
+            return st;
+        }
+    }
+}
+
+cli_exit cli_set_once(bool *given, const cli_option_spec *specs, int opt, cli_error *err)
+{
+    if (given[opt]) {
+        cli_error_set(err, "%s: given more than once", specs[opt].name);
+        return CLI_EXIT_USAGE;
+    }
+    given[opt] = true;
+    return CLI_EXIT_OK;
+}
+
 /* ---- numbers ---- */
 
 typedef enum number_kind { NUMBER_OK, NUMBER_NOT_A_NUMBER, NUMBER_NOT_FINITE } number_kind;
@@ -239,6 +276,26 @@ cli_exit cli_parse_number_list(const cli_option_spec *spec, const char *text, cl
         *list = values;
     }
     *n = count;
+    return CLI_EXIT_OK;
+}
+
+/* ---- report format ---- */
+
+cli_exit cli_parse_format(const cli_option_spec *spec, const char *text, cli_format *out,
+                          cli_error *err)
+{
+    if (strcmp(text, "table") == 0) {
+        *out = CLI_FORMAT_TABLE;
+    } else if (strcmp(text, "csv") == 0) {
+        *out = CLI_FORMAT_CSV;
+    } else if (strcmp(text, "json") == 0) {
+        *out = CLI_FORMAT_JSON;
+    } else {
+        char q[CLI_QUOTE_SIZE];
+        cli_error_set(err, "%s: unknown format '%s' (allowed: %s)", spec->name,
+                      cli_quote(q, text, strlen(text)), spec->allowed);
+        return CLI_EXIT_USAGE;
+    }
     return CLI_EXIT_OK;
 }
 

@@ -30,7 +30,7 @@
 #include "plot/svg.h"
 
 #define PREFIX CLI_PROGRAM " sweep"
-#define MAX_PROFILES 64
+#define MAX_PROFILES ALLOC_MAX_PROFILES
 #define MAX_TIME_H 1e5
 #define MAX_THREADS 64
 /* The allowed texts below state these limits. */
@@ -71,11 +71,9 @@ static const char *const grid_name[G_COUNT] = {"latitude", "duration", "heading"
 static const char *const grid_label[G_COUNT] = {"latitude (deg)", "duration (h)",
                                                 "heading (deg)", "rotation"};
 
-typedef enum { FORMAT_TABLE, FORMAT_CSV, FORMAT_JSON } out_format;
-
 typedef struct sweep_options {
     bool help, force, given[OPT_COUNT], predict;
-    out_format format;
+    cli_format format;
     const char *profiles[MAX_PROFILES];
     size_t n_profiles;
     const char *requirements_path, *cost_path, *output_path, *out_dir;
@@ -140,16 +138,6 @@ static void print_usage(FILE *f)
           f);
 }
 
-static cli_exit set_once(sweep_options *o, int opt, cli_error *err)
-{
-    if (o->given[opt]) {
-        cli_error_set(err, "%s: given more than once", specs[opt].name);
-        return CLI_EXIT_USAGE;
-    }
-    o->given[opt] = true;
-    return CLI_EXIT_OK;
-}
-
 static cli_exit check_distinct(const cli_option_spec *spec, const double *v, size_t n,
                                cli_error *err)
 {
@@ -205,8 +193,12 @@ static cli_exit parse_rotation(sweep_options *o, const char *value, cli_error *e
     return CLI_EXIT_OK;
 }
 
-static cli_exit take_option(sweep_options *o, int opt, const char *value, cli_error *err)
+static cli_exit take_option(void *ctx, int opt, const char *value, cli_error *err)
 {
+    sweep_options *o = ctx;
+    cli_exit once = cli_set_once(o->given, specs, opt, err);
+    if (once != CLI_EXIT_OK)
+        return once;
     char q[CLI_QUOTE_SIZE];
     const cli_option_spec *spec = &specs[opt];
     static const cli_range rate = {-ARW_ROTATION_MAX_RATE_DEG_PER_S,
@@ -257,18 +249,7 @@ static cli_exit take_option(sweep_options *o, int opt, const char *value, cli_er
         o->threads = (int)x;
         return st;
     case OPT_FORMAT:
-        if (strcmp(value, "table") == 0)
-            o->format = FORMAT_TABLE;
-        else if (strcmp(value, "csv") == 0)
-            o->format = FORMAT_CSV;
-        else if (strcmp(value, "json") == 0)
-            o->format = FORMAT_JSON;
-        else {
-            cli_error_set(err, "%s: unknown format '%s' (allowed: %s)", spec->name,
-                          cli_quote(q, value, strlen(value)), spec->allowed);
-            return CLI_EXIT_USAGE;
-        }
-        return CLI_EXIT_OK;
+        return cli_parse_format(spec, value, &o->format, err);
     case OPT_OUTPUT: o->output_path = value; return CLI_EXIT_OK;
     case OPT_OUT_DIR: o->out_dir = value; return CLI_EXIT_OK;
     case OPT_FORCE: o->force = true; return CLI_EXIT_OK;
@@ -276,39 +257,22 @@ static cli_exit take_option(sweep_options *o, int opt, const char *value, cli_er
     }
 }
 
+static cli_exit take_profile(void *ctx, const char *value, cli_error *err)
+{
+    sweep_options *o = ctx;
+    return alloc_inputs_add_profile(o->profiles, &o->n_profiles, value, err);
+}
+
+static const cli_parser parser = {specs, OPT_COUNT, OPT_HELP, PREFIX " --help", take_option,
+                                  take_profile};
+
 static cli_exit parse_options(int argc, char **argv, sweep_options *o, cli_error *err)
 {
     memset(o, 0, sizeof *o);
     o->rotation_rate_deg_per_s = ARW_SWEEP_DEFAULT_ROTATION_RATE_DEG_PER_S;
-    cli_args it;
-    cli_args_init(&it, argc, argv, PREFIX " --help");
-    for (;;) {
-        const char *value = NULL;
-        int opt = cli_args_next(&it, specs, OPT_COUNT, &value, err);
-        if (opt == CLI_ARGS_DONE)
-            break;
-        if (opt == CLI_ARGS_ERROR)
-            return CLI_EXIT_USAGE;
-        if (opt == CLI_ARGS_POSITIONAL) {
-            if (o->n_profiles == MAX_PROFILES) {
-                char q[CLI_QUOTE_SIZE];
-                cli_error_set(err, "'%s': too many profiles (allowed: at most %d)",
-                              cli_quote(q, value, strlen(value)), MAX_PROFILES);
-                return CLI_EXIT_USAGE;
-            }
-            o->profiles[o->n_profiles++] = value;
-            continue;
-        }
-        if (opt == OPT_HELP) {
-            o->help = true;
-            return CLI_EXIT_OK;
-        }
-        cli_exit st = set_once(o, opt, err);
-        if (st == CLI_EXIT_OK)
-            st = take_option(o, opt, value, err);
-        if (st != CLI_EXIT_OK)
-            return st;
-    }
+    cli_exit st = cli_args_parse(&parser, argc, argv, o, &o->help, err);
+    if (st != CLI_EXIT_OK || o->help)
+        return st;
     if (o->given[OPT_ARW] && o->given[OPT_COST]) {
         cli_error_set(err, "--arw conflicts with --cost (--arw predicts with the given gyros, "
                       "--cost allocates)");
@@ -1051,7 +1015,7 @@ cli_exit cli_sweep(int argc, char **argv)
             .duration_h = arw_mission_duration_s(opt.missions[b]) / ARW_HOUR_S};
     arw_json_sweep js = {opt.predict ? "predict" : "allocate", opt.n_missions, bases,
                          res.n_parameters, res.parameters, res.n, res.cases};
-    if (status == CLI_EXIT_OK && (opt.format == FORMAT_JSON || opt.out_dir)) {
+    if (status == CLI_EXIT_OK && (opt.format == CLI_FORMAT_JSON || opt.out_dir)) {
         arw_status st = arw_json_sweep_render(&js, &json);
         if (st != ARW_OK) {
             cli_error_set(&err, "cannot write JSON: %s", arw_status_to_string(st));
@@ -1075,10 +1039,10 @@ cli_exit cli_sweep(int argc, char **argv)
         }
     }
     if (status == CLI_EXIT_OK) {
-        if (opt.format == FORMAT_JSON) {
+        if (opt.format == CLI_FORMAT_JSON) {
             fputs(json, out.stream);
             fputc('\n', out.stream);
-        } else if (opt.format == FORMAT_CSV) {
+        } else if (opt.format == CLI_FORMAT_CSV) {
             write_csv(out.stream, &res);
         } else {
             write_table(out.stream, &opt, &res);
