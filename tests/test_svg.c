@@ -177,6 +177,23 @@ static size_t count(const char *hay, const char *needle)
 }
 
 /* the checker itself rejects what it should */
+/* a plot rendered and checked well-formed */
+static char *render(const arw__svg_plot *p)
+{
+    char *svg = arw__svg_render_plot(p);
+    assert_well_formed(svg);
+    return svg;
+}
+
+/* a plot of one series, no labels */
+static arw__svg_plot only(const arw__svg_series *s)
+{
+    arw__svg_plot p = {0};
+    p.series = s;
+    p.n_series = 1;
+    return p;
+}
+
 static void checker_rejects_broken_markup(void **state)
 {
     (void)state;
@@ -209,8 +226,7 @@ static void plot_is_well_formed_and_escapes_labels(void **state)
     (void)state;
     arw__svg_series s = {"model 'closed'", xs, ys, 11, NULL, NULL, ARW__SVG_SOLID, 0};
     arw__svg_plot p = simple_plot(&s, 1);
-    char *svg = arw__svg_render_plot(&p);
-    assert_well_formed(svg);
+    char *svg = render(&p);
     assert_non_null(strstr(svg, "sigma &lt;east&gt; &amp; &quot;north&quot;"));
     assert_non_null(strstr(svg, "model &#39;closed&#39;"));
     assert_non_null(strstr(svg, "xmlns=\"http://www.w3.org/2000/svg\""));
@@ -224,8 +240,7 @@ static void plot_ticks_cover_the_data(void **state)
     (void)state;
     arw__svg_series s = {NULL, xs, ys, 11, NULL, NULL, ARW__SVG_SOLID, 0};
     arw__svg_plot p = simple_plot(&s, 1);
-    char *svg = arw__svg_render_plot(&p);
-    assert_well_formed(svg);
+    char *svg = render(&p);
     static const char *const ticks[] = {">0<", ">2<", ">4<", ">6<", ">8<", ">10<"};
     for (size_t i = 0; i < 6; i++) {
         assert_int_equal(count(svg, ticks[i]), 2); /* once on each axis */
@@ -237,28 +252,21 @@ static void plot_ticks_cover_the_data(void **state)
     double y2[3] = {0.0, 0.0021, 0.0042};
     arw__svg_series s2 = {NULL, xs, y2, 3, NULL, NULL, ARW__SVG_SOLID, 0};
     p = simple_plot(&s2, 1);
-    svg = arw__svg_render_plot(&p);
-    assert_well_formed(svg);
+    svg = render(&p);
     assert_non_null(strstr(svg, ">0.004<"));
     assert_non_null(strstr(svg, ">0.005<"));
     assert_null(strstr(svg, ">0.006<"));
     free(svg);
 }
 
-/* The pixel position of a point follows from the axes: with the plot area
- * 72..700 px (width 720, no limit labels) and x from 0 to 10, x = 5 sits at
- * 72 + 628/2 = 386. */
 /* A time axis ends at the mission's end when a round step divides it. */
 static void x_axis_ends_at_the_data(void **state)
 {
     (void)state;
     double x[2] = {0, 72}, y[2] = {0, 1};
     arw__svg_series s = {NULL, x, y, 2, NULL, NULL, ARW__SVG_POINTS, 0};
-    arw__svg_plot p = {0};
-    p.series = &s;
-    p.n_series = 1;
-    char *svg = arw__svg_render_plot(&p);
-    assert_well_formed(svg);
+    arw__svg_plot p = only(&s);
+    char *svg = render(&p);
     /* 0, 12, ..., 72 (not 0, 20, ..., 80): the last point on the right edge */
     assert_non_null(strstr(svg, ">72<"));
     assert_non_null(strstr(svg, ">60<"));
@@ -267,29 +275,27 @@ static void x_axis_ends_at_the_data(void **state)
     free(svg);
     /* 0 to 3 h: half-hour ticks, written with one decimal */
     x[1] = 3;
-    svg = arw__svg_render_plot(&p);
-    assert_well_formed(svg);
+    svg = render(&p);
     assert_non_null(strstr(svg, ">2.5<"));
     assert_non_null(strstr(svg, ">3.0<"));
     free(svg);
     /* 0 to 7.3: no round step divides it, so the padded axis 0 to 8 */
     x[1] = 7.3;
-    svg = arw__svg_render_plot(&p);
-    assert_well_formed(svg);
+    svg = render(&p);
     assert_non_null(strstr(svg, ">8<"));
     free(svg);
 }
 
+/* The pixel position of a point follows from the axes: with the plot area
+ * 72..700 px (width 720, no limit labels) and x from 0 to 10, x = 5 sits at
+ * 72 + 628/2 = 386. */
 static void plot_places_points_linearly(void **state)
 {
     (void)state;
     double x[2] = {0, 10}, y[2] = {0, 10};
     arw__svg_series s = {NULL, x, y, 2, NULL, NULL, ARW__SVG_POINTS, 0};
-    arw__svg_plot p = {0};
-    p.series = &s;
-    p.n_series = 1;
-    char *svg = arw__svg_render_plot(&p);
-    assert_well_formed(svg);
+    arw__svg_plot p = only(&s);
+    char *svg = render(&p);
     /* top margin 14, height 400 - 14 - 46 = 340: y = 0 at 354, y = 10 at 14 */
     assert_non_null(strstr(svg, "cx=\"72.00\" cy=\"354.00\""));
     assert_non_null(strstr(svg, "cx=\"700.00\" cy=\"14.00\""));
@@ -312,8 +318,7 @@ static void plot_breaks_lines_at_nan_and_draws_bands(void **state)
     arw__svg_plot p = simple_plot(&s, 1);
     p.hlines = &lim;
     p.n_hlines = 1;
-    char *svg = arw__svg_render_plot(&p);
-    assert_well_formed(svg);
+    char *svg = render(&p);
     /* the dashed curve restarts after the gap: two move-to commands */
     const char *path = strstr(svg, "<path fill=\"none\"");
     assert_non_null(path);
@@ -344,8 +349,7 @@ static void plot_rejects_invalid_descriptions(void **state)
     assert_null(arw__svg_render_plot(NULL));
     /* no data at all still gives a valid (empty) plot */
     arw__svg_plot empty = {0};
-    char *svg = arw__svg_render_plot(&empty);
-    assert_well_formed(svg);
+    char *svg = render(&empty);
     free(svg);
 }
 
@@ -361,11 +365,8 @@ static void legend_avoids_the_data(void **state)
         y[i] = i < 5 ? 9.5 : 0.0; /* 31 px from the top: inside a top box */
     }
     arw__svg_series s = {"falling", x, y, 11, NULL, NULL, ARW__SVG_POINTS, 0};
-    arw__svg_plot p = {0};
-    p.series = &s;
-    p.n_series = 1;
-    char *svg = arw__svg_render_plot(&p);
-    assert_well_formed(svg);
+    arw__svg_plot p = only(&s);
+    char *svg = render(&p);
     /* plot area 72..700 x 14..354 (y axis 0..10); the box, 44 + 6.2 * 7 =
      * 87.4 by 24 px, would hide points at the top left (y = 9.5) and the
      * bottom (y = 0): it goes top right, 10 px in and 8 px down */
@@ -379,8 +380,7 @@ static void legend_avoids_the_data(void **state)
         many[k] = (arw__svg_series){names[k], xs, ys, 11, NULL, NULL, ARW__SVG_SOLID, k};
     p.series = many;
     p.n_series = 6;
-    svg = arw__svg_render_plot(&p);
-    assert_well_formed(svg);
+    svg = render(&p);
     /* two rows of three below the 400-px plot: 400 + 14 + 32 */
     assert_non_null(strstr(svg, "height=\"446\" viewBox=\"0 0 720 446\""));
     /* no legend box inside; the entries below the plot, in three columns of
@@ -398,8 +398,7 @@ static void legend_avoids_the_data(void **state)
     for (int k = 0; k < 5; k++)
         many[k].label = longer[k];
     p.n_series = 5;
-    svg = arw__svg_render_plot(&p);
-    assert_well_formed(svg);
+    svg = render(&p);
     assert_non_null(strstr(svg, "height=\"494\" viewBox=\"0 0 720 494\""));
     free(svg);
 }
