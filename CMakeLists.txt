@@ -114,7 +114,7 @@ target_compile_options(arwalloc_json PRIVATE ${ARW_WARNINGS})
 target_link_libraries(arwalloc_json PUBLIC arwalloc_static PkgConfig::CJSON)
 
 # SVG plots for the reports and the validation figures (internal)
-add_library(arwalloc_plot STATIC src/plot/svg.c)
+add_library(arwalloc_plot STATIC src/plot/svg.c src/plot/text.c)
 target_compile_options(arwalloc_plot PRIVATE ${ARW_WARNINGS})
 target_include_directories(arwalloc_plot PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(arwalloc_plot PUBLIC m)

@@ -5,6 +5,7 @@
  * so that the decimal separator is '.' whatever the process locale is.
  */
 #include "plot/svg.h"
+#include "plot/text.h"
 
 #include <math.h>
 #include <stdarg.h>
@@ -12,66 +13,6 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-
-/* ---- a growing text buffer; on out of memory it stays failed ---- */
-
-typedef struct sbuf {
-    char *s;
-    size_t len, cap;
-    int failed;
-} sbuf;
-
-static void sb_add(sbuf *b, const char *text, size_t n)
-{
-    if (b->failed) {
-        return;
-    }
-    if (b->len + n + 1 > b->cap) {
-        size_t cap = b->cap ? b->cap : 4096;
-        while (cap < b->len + n + 1) {
-            cap *= 2;
-        }
-        char *s = realloc(b->s, cap);
-        if (s == NULL) {
-            b->failed = 1;
-            return;
-        }
-        b->s = s;
-        b->cap = cap;
-    }
-    memcpy(b->s + b->len, text, n);
-    b->len += n;
-    b->s[b->len] = '\0';
-}
-
-static void sb_str(sbuf *b, const char *text)
-{
-    sb_add(b, text, strlen(text));
-}
-
-/* XML text or attribute value. */
-static void sb_esc(sbuf *b, const char *text)
-{
-    if (text == NULL) {
-        return;
-    }
-    for (const char *p = text; *p != '\0'; p++) {
-        switch (*p) {
-        case '&': sb_str(b, "&amp;"); break;
-        case '<': sb_str(b, "&lt;"); break;
-        case '>': sb_str(b, "&gt;"); break;
-        case '"': sb_str(b, "&quot;"); break;
-        case '\'': sb_str(b, "&#39;"); break;
-        default:
-            /* control characters are not allowed in XML 1.0 */
-            if ((unsigned char)*p < 0x20 && *p != '\t' && *p != '\n') {
-                sb_str(b, "?");
-            } else {
-                sb_add(b, p, 1);
-            }
-        }
-    }
-}
 
 /* v with d (0..9) decimals, locale-independent; |v| must be < 9e15 / 10^d. */
 static void fmt_fixed(char out[48], double v, int d)
@@ -146,16 +87,16 @@ static void fmt_sig(char out[48], double v, int sig)
 }
 
 /* a coordinate in pixels, two decimals */
-static void sb_px(sbuf *b, double v)
+static void sb_px(arw__text *b, double v)
 {
     char t[48];
     fmt_fixed(t, v, 2);
-    sb_str(b, t);
+    arw__text_str(b, t);
 }
 
 /* printf-like for the markup only: %s (escaped string), %r (raw string),
  * %p (pixel double), %d (int), %g (double, 4 significant digits). */
-static void sb_fmt(sbuf *b, const char *fmt, ...)
+static void sb_fmt(arw__text *b, const char *fmt, ...)
 {
     va_list ap;
     va_start(ap, fmt);
@@ -163,32 +104,23 @@ static void sb_fmt(sbuf *b, const char *fmt, ...)
         if (*p != '%') {
             const char *q = strchr(p, '%');
             size_t n = q ? (size_t)(q - p) : strlen(p);
-            sb_add(b, p, n);
+            arw__text_add(b, p, n);
             p += n - 1;
             continue;
         }
         p++;
         char t[48];
         switch (*p) {
-        case 's': sb_esc(b, va_arg(ap, const char *)); break;
-        case 'r': sb_str(b, va_arg(ap, const char *)); break;
+        case 's': arw__text_xml(b, va_arg(ap, const char *)); break;
+        case 'r': arw__text_str(b, va_arg(ap, const char *)); break;
         case 'p': sb_px(b, va_arg(ap, double)); break;
-        case 'd': snprintf(t, sizeof t, "%d", va_arg(ap, int)); sb_str(b, t); break;
-        case 'g': fmt_sig(t, va_arg(ap, double), 4); sb_str(b, t); break;
-        case '%': sb_str(b, "%"); break;
+        case 'd': snprintf(t, sizeof t, "%d", va_arg(ap, int)); arw__text_str(b, t); break;
+        case 'g': fmt_sig(t, va_arg(ap, double), 4); arw__text_str(b, t); break;
+        case '%': arw__text_str(b, "%"); break;
         default: break;
         }
     }
     va_end(ap);
-}
-
-static char *sb_finish(sbuf *b)
-{
-    if (b->failed) {
-        free(b->s);
-        return NULL;
-    }
-    return b->s;
 }
 
 /* ---- shared pieces ---- */
@@ -205,7 +137,7 @@ static const char *colour(int i)
 
 static const char *const font = "font-family=\"Helvetica, Arial, sans-serif\"";
 
-static void svg_open(sbuf *b, int w, int h)
+static void svg_open(arw__text *b, int w, int h)
 {
     sb_fmt(b,
            "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"%d\" height=\"%d\" "
@@ -214,7 +146,7 @@ static void svg_open(sbuf *b, int w, int h)
            w, h, w, h, font, w, h);
 }
 
-static void svg_title(sbuf *b, const char *title, double x_mid)
+static void svg_title(arw__text *b, const char *title, double x_mid)
 {
     if (title != NULL) {
         sb_fmt(b, "<text x=\"%p\" y=\"20\" text-anchor=\"middle\" font-size=\"14\" "
@@ -319,11 +251,11 @@ static double px_y(const frame *f, double y)
     return f->y0 + f->h - (y - f->ay.lo) / (f->ay.hi - f->ay.lo) * f->h;
 }
 
-static void draw_axes(sbuf *b, const frame *f, const char *x_label, const char *y_label,
+static void draw_axes(arw__text *b, const frame *f, const char *x_label, const char *y_label,
                       int width, int height)
 {
     char t[48];
-    sb_str(b, "<g stroke=\"#dddddd\" stroke-width=\"1\">\n");
+    arw__text_str(b, "<g stroke=\"#dddddd\" stroke-width=\"1\">\n");
     for (int i = 0;; i++) {
         double v = f->ax.lo + i * f->ax.step;
         if (v > f->ax.hi + 1e-9 * f->ax.step) {
@@ -340,11 +272,11 @@ static void draw_axes(sbuf *b, const frame *f, const char *x_label, const char *
         double y = px_y(f, v);
         sb_fmt(b, "<line x1=\"%p\" y1=\"%p\" x2=\"%p\" y2=\"%p\"/>\n", f->x0, y, f->x0 + f->w, y);
     }
-    sb_str(b, "</g>\n");
+    arw__text_str(b, "</g>\n");
     sb_fmt(b, "<rect x=\"%p\" y=\"%p\" width=\"%p\" height=\"%p\" fill=\"none\" "
               "stroke=\"#333333\"/>\n",
            f->x0, f->y0, f->w, f->h);
-    sb_str(b, "<g fill=\"#333333\">\n");
+    arw__text_str(b, "<g fill=\"#333333\">\n");
     for (int i = 0;; i++) {
         double v = f->ax.lo + i * f->ax.step;
         if (v > f->ax.hi + 1e-9 * f->ax.step) {
@@ -363,7 +295,7 @@ static void draw_axes(sbuf *b, const frame *f, const char *x_label, const char *
         sb_fmt(b, "<text x=\"%p\" y=\"%p\" text-anchor=\"end\">%s</text>\n", f->x0 - 6,
                px_y(f, v) + 4, t);
     }
-    sb_str(b, "</g>\n");
+    arw__text_str(b, "</g>\n");
     if (x_label != NULL) {
         sb_fmt(b, "<text x=\"%p\" y=\"%d\" text-anchor=\"middle\">%s</text>\n", f->x0 + f->w / 2,
                height - 10, x_label);
@@ -387,7 +319,7 @@ static int ok_band(const arw__svg_series *s, size_t i)
     return isfinite(s->x[i]) && isfinite(s->y_lo[i]) && isfinite(s->y_hi[i]);
 }
 
-static void draw_band(sbuf *b, const frame *f, const arw__svg_series *s)
+static void draw_band(arw__text *b, const frame *f, const arw__svg_series *s)
 {
     size_t i = 0;
     while (i < s->n) {
@@ -407,13 +339,13 @@ static void draw_band(sbuf *b, const frame *f, const arw__svg_series *s)
             for (size_t k = j; k > i; k--) {
                 sb_fmt(b, "%p,%p ", px_x(f, s->x[k - 1]), px_y(f, s->y_lo[k - 1]));
             }
-            sb_str(b, "\"/>\n");
+            arw__text_str(b, "\"/>\n");
         }
         i = j;
     }
 }
 
-static void draw_series(sbuf *b, const frame *f, const arw__svg_series *s, int step)
+static void draw_series(arw__text *b, const frame *f, const arw__svg_series *s, int step)
 {
     const char *c = colour(s->color);
     if (s->style == ARW__SVG_POINTS) {
@@ -424,7 +356,7 @@ static void draw_series(sbuf *b, const frame *f, const arw__svg_series *s, int s
                        px_y(f, s->y[i]));
             }
         }
-        sb_str(b, "</g>\n");
+        arw__text_str(b, "</g>\n");
         return;
     }
     sb_fmt(b, "<path fill=\"none\" stroke=\"%r\" stroke-width=\"1.8\"%r d=\"", c,
@@ -447,7 +379,7 @@ static void draw_series(sbuf *b, const frame *f, const arw__svg_series *s, int s
         }
         prev_y = y;
     }
-    sb_str(b, "\"/>\n");
+    arw__text_str(b, "\"/>\n");
 }
 
 /* at most this many legend entries sit inside the plot */
@@ -578,7 +510,7 @@ char *arw__svg_render_plot(const arw__svg_plot *p)
     int rows = below ? (n_legend + cols - 1) / cols : n_legend;
     int total_h = below ? height + 14 + 16 * rows : height;
 
-    sbuf b = {0};
+    arw__text b = {0};
     svg_open(&b, width, total_h);
     svg_title(&b, p->title, f.x0 + f.w / 2);
     draw_axes(&b, &f, p->x_label, p->y_label, width, height);
@@ -636,8 +568,8 @@ char *arw__svg_render_plot(const arw__svg_plot *p)
             sb_fmt(&b, "<text x=\"%p\" y=\"%p\">%s</text>\n", x + 34, y, s->label);
         }
     }
-    sb_str(&b, "</svg>\n");
-    return sb_finish(&b);
+    arw__text_str(&b, "</svg>\n");
+    return arw__text_finish(&b);
 }
 
 /* ---- heatmaps ---- */
@@ -665,11 +597,11 @@ static void viridis(double t, int rgb[3])
     }
 }
 
-static void sb_rgb(sbuf *b, const int rgb[3])
+static void sb_rgb(arw__text *b, const int rgb[3])
 {
     char t[16];
     snprintf(t, sizeof t, "#%02x%02x%02x", rgb[0] & 255, rgb[1] & 255, rgb[2] & 255);
-    sb_str(b, t);
+    arw__text_str(b, t);
 }
 
 char *arw__svg_render_heatmap(const arw__svg_heatmap *h)
@@ -704,7 +636,7 @@ char *arw__svg_render_heatmap(const arw__svg_heatmap *h)
         return NULL;
     }
     double cw = w / (double)h->nx, ch = hh / (double)h->ny;
-    sbuf b = {0};
+    arw__text b = {0};
     char t[48];
     svg_open(&b, width, height);
     svg_title(&b, h->title, x0 + w / 2);
@@ -767,7 +699,7 @@ char *arw__svg_render_heatmap(const arw__svg_heatmap *h)
         sb_fmt(&b, "<rect x=\"%p\" y=\"%p\" width=\"%p\" height=\"%p\" fill=\"", bx,
                y0 + hh - (i + 1) * hh / 32.0, bw, hh / 32.0 + 0.5);
         sb_rgb(&b, rgb);
-        sb_str(&b, "\"/>\n");
+        arw__text_str(&b, "\"/>\n");
     }
     for (int i = 0; i <= 4; i++) {
         double z = zmin + (zmax - zmin) * i / 4.0;
@@ -781,8 +713,8 @@ char *arw__svg_render_heatmap(const arw__svg_heatmap *h)
                    "%s</text>\n",
                xc, yc, xc, yc, h->z_label);
     }
-    sb_str(&b, "</svg>\n");
-    return sb_finish(&b);
+    arw__text_str(&b, "</svg>\n");
+    return arw__text_finish(&b);
 }
 
 /* ---- stacked bars ---- */
@@ -812,7 +744,7 @@ char *arw__svg_render_bars(const arw__svg_bars *bars)
         return NULL;
     }
     axis ax = bars->normalise ? (axis){0, 100, 20} : make_axis(0, vmax > 0 ? vmax : 1);
-    sbuf b = {0};
+    arw__text b = {0};
     char t[48];
     svg_open(&b, width, height);
     svg_title(&b, bars->title, x0 + w / 2);
@@ -870,6 +802,6 @@ char *arw__svg_render_bars(const arw__svg_bars *bars)
         sb_fmt(&b, "<text x=\"%p\" y=\"%p\" text-anchor=\"end\">%s</text>\n", x0 + w, ly,
                bars->x_label);
     }
-    sb_str(&b, "</svg>\n");
-    return sb_finish(&b);
+    arw__text_str(&b, "</svg>\n");
+    return arw__text_finish(&b);
 }

@@ -12,47 +12,16 @@
 #include <string.h>
 
 #include "plot/svg.h"
+#include "plot/text.h"
 
 static const char *const axes[3] = {"x", "y", "z"};
 
-/* ---- a growing string ---- */
-
-typedef struct sb {
-    char *s;
-    size_t n, cap;
-    bool oom;
-} sb;
-
-static void sb_put(sb *b, const char *t, size_t n)
-{
-    if (b->oom)
-        return;
-    if (b->n + n + 1 > b->cap) {
-        size_t cap = b->cap ? b->cap : 4096;
-        while (cap < b->n + n + 1)
-            cap *= 2;
-        char *g = realloc(b->s, cap);
-        if (!g) {
-            b->oom = true;
-            return;
-        }
-        b->s = g;
-        b->cap = cap;
-    }
-    memcpy(b->s + b->n, t, n);
-    b->n += n;
-    b->s[b->n] = '\0';
-}
-
-static void sb_str(sb *b, const char *t)
-{
-    sb_put(b, t, strlen(t));
-}
+/* ---- text (plot/text.h) ---- */
 
 #if defined(__GNUC__)
 __attribute__((format(printf, 2, 3)))
 #endif
-static void sb_fmt(sb *b, const char *fmt, ...)
+static void sb_fmt(arw__text *b, const char *fmt, ...)
 {
     char buf[1024];
     va_list ap;
@@ -60,65 +29,36 @@ static void sb_fmt(sb *b, const char *fmt, ...)
     int n = vsnprintf(buf, sizeof buf, fmt, ap);
     va_end(ap);
     if (n < 0) {
-        b->oom = true;
+        b->failed = 1;
         return;
     }
     if ((size_t)n < sizeof buf) {
-        sb_put(b, buf, (size_t)n);
+        arw__text_add(b, buf, (size_t)n);
         return;
     }
     char *big = malloc((size_t)n + 1);
     if (!big) {
-        b->oom = true;
+        b->failed = 1;
         return;
     }
     va_start(ap, fmt);
     vsnprintf(big, (size_t)n + 1, fmt, ap);
     va_end(ap);
-    sb_put(b, big, (size_t)n);
+    arw__text_add(b, big, (size_t)n);
     free(big);
 }
 
-/* XML text or attribute value. */
-static void sb_esc(sb *b, const char *t)
-{
-    for (; *t; t++) {
-        switch (*t) {
-        case '&': sb_str(b, "&amp;"); break;
-        case '<': sb_str(b, "&lt;"); break;
-        case '>': sb_str(b, "&gt;"); break;
-        case '"': sb_str(b, "&quot;"); break;
-        case '\'': sb_str(b, "&#39;"); break;
-        default:
-            /* control characters are not allowed in XML 1.0 */
-            if ((unsigned char)*t < 0x20 && *t != '\n' && *t != '\t')
-                sb_str(b, "?");
-            else
-                sb_put(b, t, 1);
-        }
-    }
-}
-
 /* Markdown table cell: escape the pipe. */
-static void sb_md(sb *b, const char *t)
+static void sb_md(arw__text *b, const char *t)
 {
     for (; *t; t++) {
         if (*t == '|')
-            sb_str(b, "\\|");
+            arw__text_str(b, "\\|");
         else if (*t == '\n' || *t == '\r')
-            sb_str(b, " ");
+            arw__text_str(b, " ");
         else
-            sb_put(b, t, 1);
+            arw__text_add(b, t, 1);
     }
-}
-
-static char *sb_done(sb *b)
-{
-    if (b->oom || !b->s) {
-        free(b->s);
-        return NULL;
-    }
-    return b->s;
 }
 
 /* Margins in percent: three decimals, a binding limit's round-off as 0.000
@@ -147,7 +87,7 @@ static const char *num(char buf[40], double v, int digits)
 }
 
 /* <tag data-field=.. [data-req=..] [data-axis=..] data-value=..>shown</tag> */
-static void sb_data(sb *b, const char *tag, const char *field, long req, int axis, double v,
+static void sb_data(arw__text *b, const char *tag, const char *field, long req, int axis, double v,
                     int digits, const char *suffix)
 {
     char full[40], shown[40];
@@ -173,7 +113,7 @@ static const arw_requirement *req_of(const arw__report_doc *d, size_t k, size_t 
 }
 
 /* "at 10 h", "at 20, 72 h", "over 0 to 10 h" */
-static void sb_times(sb *b, const arw_requirement *q)
+static void sb_times(arw__text *b, const arw_requirement *q)
 {
     char x[40], y[40];
     if (q->window) {
@@ -181,12 +121,12 @@ static void sb_times(sb *b, const arw_requirement *q)
                num(y, q->window_s[1] / ARW_HOUR_S, 10));
         return;
     }
-    sb_str(b, "at ");
+    arw__text_str(b, "at ");
     for (size_t i = 0; i < q->time_count && i < 12; i++)
         sb_fmt(b, "%s%s", i ? ", " : "", num(x, q->times_s[i] / ARW_HOUR_S, 10));
     if (q->time_count > 12)
         sb_fmt(b, ", ... (%zu times)", q->time_count);
-    sb_str(b, " h");
+    arw__text_str(b, " h");
 }
 
 static const char *const intro_spec =
@@ -315,15 +255,15 @@ static char *share_plot(const arw__report_doc *d)
     return svg;
 }
 
-static bool put_svg(sb *b, char *svg)
+static bool put_svg(arw__text *b, char *svg)
 {
     if (!svg) {
-        b->oom = true;
+        b->failed = 1;
         return false;
     }
-    sb_str(b, "<figure>");
-    sb_str(b, svg);
-    sb_str(b, "</figure>\n");
+    arw__text_str(b, "<figure>");
+    arw__text_str(b, svg);
+    arw__text_str(b, "</figure>\n");
     free(svg);
     return true;
 }
@@ -347,13 +287,13 @@ static const char css[] =
 
 char *arw__report_html(const arw__report_doc *d)
 {
-    sb b = {0};
+    arw__text b = {0};
     const arw_json_allocation *al = d->alloc;
     size_t nr = d->rows->row_count;
-    sb_str(&b, "<!DOCTYPE html>\n<html xmlns=\"http://www.w3.org/1999/xhtml\" lang=\"en\">\n<head>\n"
+    arw__text_str(&b, "<!DOCTYPE html>\n<html xmlns=\"http://www.w3.org/1999/xhtml\" lang=\"en\">\n<head>\n"
                "<meta charset=\"utf-8\"/>\n<title>arwalloc: gyro ARW requirement report</title>\n<style>\n");
-    sb_str(&b, css);
-    sb_str(&b, "</style>\n</head>\n<body>\n<h1>Gyro ARW requirement report</h1>\n");
+    arw__text_str(&b, css);
+    arw__text_str(&b, "</style>\n</head>\n<body>\n<h1>Gyro ARW requirement report</h1>\n");
     sb_fmt(&b, "<p class=\"status%s\" data-field=\"feasible\" data-value=\"%s\">%s</p>\n",
            al->feasible ? "" : " infeasible", al->feasible ? "true" : "false",
            al->feasible ? "Feasible: the gyros below meet every requirement."
@@ -361,141 +301,141 @@ char *arw__report_html(const arw__report_doc *d)
                           "the best allowed; the values are what they achieve.");
 
     /* mission summary */
-    sb_str(&b, "<h2>1. Mission</h2>\n<table>\n<tr><th>profile</th><th>latitude (deg)</th>"
+    arw__text_str(&b, "<h2>1. Mission</h2>\n<table>\n<tr><th>profile</th><th>latitude (deg)</th>"
                "<th>duration (h)</th><th>description</th></tr>\n");
     for (size_t m = 0; m < d->n_missions; m++) {
-        sb_str(&b, "<tr><td>");
-        sb_esc(&b, d->missions[m].label);
-        sb_str(&b, "</td>");
+        arw__text_str(&b, "<tr><td>");
+        arw__text_xml(&b, d->missions[m].label);
+        arw__text_str(&b, "</td>");
         sb_data(&b, "td", "inputs.profiles.latitude_deg", (long)m, -1, d->missions[m].latitude_deg, 10, NULL);
         sb_data(&b, "td", "inputs.profiles.duration_h", (long)m, -1, d->missions[m].duration_h, 10, NULL);
-        sb_str(&b, "<td>");
-        sb_esc(&b, d->missions[m].description);
-        sb_str(&b, "</td></tr>\n");
+        arw__text_str(&b, "<td>");
+        arw__text_xml(&b, d->missions[m].description);
+        arw__text_str(&b, "</td></tr>\n");
     }
-    sb_str(&b, "</table>\n");
+    arw__text_str(&b, "</table>\n");
     for (size_t m = 0; m < d->n_missions; m++)
         put_svg(&b, attitude_plot(d, m));
 
     /* requirements */
-    sb_str(&b, "<h2>2. Requirements</h2>\n<table>\n<tr><th>profile</th><th>id</th><th>quantity</th>"
+    arw__text_str(&b, "<h2>2. Requirements</h2>\n<table>\n<tr><th>profile</th><th>id</th><th>quantity</th>"
                "<th>statistic</th><th>limit</th><th>unit</th><th>when</th></tr>\n");
     for (size_t k = 0; k < nr; k++) {
         const arw_json_alloc_row *r = &al->rows[k];
         const arw_requirement *q = req_of(d, k, NULL);
-        sb_str(&b, "<tr><td>");
-        sb_esc(&b, r->profile);
-        sb_str(&b, "</td><td>");
-        sb_esc(&b, r->id);
-        sb_str(&b, "</td><td>");
-        sb_esc(&b, r->quantity);
-        sb_str(&b, "</td><td>");
-        sb_esc(&b, r->statistic);
-        sb_str(&b, "</td>");
+        arw__text_str(&b, "<tr><td>");
+        arw__text_xml(&b, r->profile);
+        arw__text_str(&b, "</td><td>");
+        arw__text_xml(&b, r->id);
+        arw__text_str(&b, "</td><td>");
+        arw__text_xml(&b, r->quantity);
+        arw__text_str(&b, "</td><td>");
+        arw__text_xml(&b, r->statistic);
+        arw__text_str(&b, "</td>");
         sb_data(&b, "td", "requirements.limit", (long)k, -1, r->limit, 10, NULL);
-        sb_str(&b, "<td>");
-        sb_esc(&b, r->unit);
-        sb_str(&b, "</td><td>");
+        arw__text_str(&b, "<td>");
+        arw__text_xml(&b, r->unit);
+        arw__text_str(&b, "</td><td>");
         if (q)
             sb_times(&b, q);
-        sb_str(&b, "</td></tr>\n");
+        arw__text_str(&b, "</td></tr>\n");
     }
-    sb_str(&b, "</table>\n");
+    arw__text_str(&b, "</table>\n");
 
     /* specification */
-    sb_str(&b, "<h2>3. Gyro specification</h2>\n<p>");
-    sb_esc(&b, intro_spec);
-    sb_str(&b, "</p>\n<table>\n<tr><th>gyro</th><th>ARW N (deg/sqrt(h), 1 sigma)</th>"
+    arw__text_str(&b, "<h2>3. Gyro specification</h2>\n<p>");
+    arw__text_xml(&b, intro_spec);
+    arw__text_str(&b, "</p>\n<table>\n<tr><th>gyro</th><th>ARW N (deg/sqrt(h), 1 sigma)</th>"
                "<th>ARW N (deg/h/sqrt(Hz))</th>");
     if (al->grade[0])
-        sb_str(&b, "<th>grade</th>");
-    sb_str(&b, "</tr>\n");
+        arw__text_str(&b, "<th>grade</th>");
+    arw__text_str(&b, "</tr>\n");
     for (int i = 0; i < 3; i++) {
         sb_fmt(&b, "<tr><td>%s</td>", axes[i]);
         sb_data(&b, "td", "arw_deg_per_sqrt_h", -1, i, al->arw_deg_per_sqrt_h[i], 6, NULL);
         sb_data(&b, "td", "arw_deg_per_h_per_sqrt_hz", -1, i,
                 al->arw_deg_per_sqrt_h[i] * ARW_DEG_PER_SQRT_H_TO_DEG_PER_H_PER_SQRT_HZ, 6, NULL);
         if (al->grade[0]) {
-            sb_str(&b, "<td>");
-            sb_esc(&b, al->grade[i]);
-            sb_str(&b, "</td>");
+            arw__text_str(&b, "<td>");
+            arw__text_xml(&b, al->grade[i]);
+            arw__text_str(&b, "</td>");
         }
-        sb_str(&b, "</tr>\n");
+        arw__text_str(&b, "</tr>\n");
     }
-    sb_str(&b, "</table>\n<p>Total cost: ");
+    arw__text_str(&b, "</table>\n<p>Total cost: ");
     sb_data(&b, "span", "cost", -1, -1, al->cost, 8, NULL);
-    sb_str(&b, al->feasible ? "</p>\n" : " (the best gyros allowed)</p>\n");
+    arw__text_str(&b, al->feasible ? "</p>\n" : " (the best gyros allowed)</p>\n");
 
     /* compliance */
-    sb_str(&b, "<h2>4. Requirements against the prediction</h2>\n<table>\n<tr><th>profile</th>"
+    arw__text_str(&b, "<h2>4. Requirements against the prediction</h2>\n<table>\n<tr><th>profile</th>"
                "<th>id</th><th>predicted</th><th>limit</th><th>unit</th><th>margin (%)</th>"
                "<th>binding</th><th>worst time (h)</th></tr>\n");
     for (size_t k = 0; k < nr; k++) {
         const arw_json_alloc_row *r = &al->rows[k];
         sb_fmt(&b, "<tr%s><td>", r->binding ? " class=\"bind\"" : "");
-        sb_esc(&b, r->profile);
-        sb_str(&b, "</td><td>");
-        sb_esc(&b, r->id);
-        sb_str(&b, "</td>");
+        arw__text_xml(&b, r->profile);
+        arw__text_str(&b, "</td><td>");
+        arw__text_xml(&b, r->id);
+        arw__text_str(&b, "</td>");
         sb_data(&b, "td", "requirements.predicted", (long)k, -1, r->predicted, 6, NULL);
         sb_data(&b, "td", "requirements.limit", (long)k, -1, r->limit, 10, NULL);
-        sb_str(&b, "<td>");
-        sb_esc(&b, r->unit);
-        sb_str(&b, "</td>");
+        arw__text_str(&b, "<td>");
+        arw__text_xml(&b, r->unit);
+        arw__text_str(&b, "</td>");
         sb_data(&b, "td", "requirements.margin_percent", (long)k, -1, r->margin_percent, PCT, NULL);
         sb_fmt(&b, "<td data-field=\"requirements.binding\" data-req=\"%zu\" data-value=\"%s\">%s</td>", k,
                r->binding ? "true" : "false", r->binding ? "yes" : "no");
         sb_data(&b, "td", "requirements.worst_time_h", (long)k, -1, r->worst_time_h, 6, NULL);
-        sb_str(&b, "</tr>\n");
+        arw__text_str(&b, "</tr>\n");
     }
-    sb_str(&b, "</table>\n<p>Binding: ");
+    arw__text_str(&b, "</table>\n<p>Binding: ");
     size_t nb = 0;
     for (size_t k = 0; k < nr; k++) {
         if (!al->rows[k].binding)
             continue;
-        sb_str(&b, nb++ ? ", " : "");
-        sb_esc(&b, al->rows[k].profile);
-        sb_str(&b, " / ");
-        sb_esc(&b, al->rows[k].id);
+        arw__text_str(&b, nb++ ? ", " : "");
+        arw__text_xml(&b, al->rows[k].profile);
+        arw__text_str(&b, " / ");
+        arw__text_xml(&b, al->rows[k].id);
     }
-    sb_str(&b, nb ? ".</p>\n" : "none.</p>\n");
+    arw__text_str(&b, nb ? ".</p>\n" : "none.</p>\n");
     if (!al->feasible) {
-        sb_str(&b, "<p>Best achievable with the best gyros allowed:</p>\n<table>\n<tr><th>id</th>"
+        arw__text_str(&b, "<p>Best achievable with the best gyros allowed:</p>\n<table>\n<tr><th>id</th>"
                    "<th>best achievable</th><th>limit</th><th>unit</th></tr>\n");
         for (size_t k = 0; k < nr; k++) {
-            sb_str(&b, "<tr><td>");
-            sb_esc(&b, al->rows[k].id);
-            sb_str(&b, "</td>");
+            arw__text_str(&b, "<tr><td>");
+            arw__text_xml(&b, al->rows[k].id);
+            arw__text_str(&b, "</td>");
             sb_data(&b, "td", "requirements.best_achievable", (long)k, -1, al->rows[k].best, 6, NULL);
             sb_data(&b, "td", "requirements.limit", (long)k, -1, al->rows[k].limit, 10, NULL);
-            sb_str(&b, "<td>");
-            sb_esc(&b, al->rows[k].unit);
-            sb_str(&b, "</td></tr>\n");
+            arw__text_str(&b, "<td>");
+            arw__text_xml(&b, al->rows[k].unit);
+            arw__text_str(&b, "</td></tr>\n");
         }
-        sb_str(&b, "</table>\n");
+        arw__text_str(&b, "</table>\n");
     }
 
     /* curves */
-    sb_str(&b, "<h2>5. Errors over the mission</h2>\n<p>Each required statistic over the mission "
+    arw__text_str(&b, "<h2>5. Errors over the mission</h2>\n<p>Each required statistic over the mission "
                "(closed model), with its limit, the required times or window, and the worst "
                "point.</p>\n");
     for (size_t k = 0; k < nr; k++)
         put_svg(&b, requirement_plot(d, k));
 
     /* shares */
-    sb_str(&b, "<h2>6. Each gyro's share</h2>\n<p>");
-    sb_esc(&b, intro_share);
-    sb_str(&b, "</p>\n");
+    arw__text_str(&b, "<h2>6. Each gyro's share</h2>\n<p>");
+    arw__text_xml(&b, intro_share);
+    arw__text_str(&b, "</p>\n");
     put_svg(&b, share_plot(d));
-    sb_str(&b, "<table>\n<tr><th>profile</th><th>id</th><th>at (h)</th><th>gyro x (%)</th>"
+    arw__text_str(&b, "<table>\n<tr><th>profile</th><th>id</th><th>at (h)</th><th>gyro x (%)</th>"
                "<th>gyro y (%)</th><th>gyro z (%)</th></tr>\n");
     for (size_t k = 0; k < nr; k++) {
         const arw_json_report_row *w = &d->rows->rows[k];
-        sb_str(&b, "<tr><td>");
-        sb_esc(&b, w->profile);
-        sb_str(&b, "</td><td>");
-        sb_esc(&b, w->id);
-        sb_str(&b, "</td>");
+        arw__text_str(&b, "<tr><td>");
+        arw__text_xml(&b, w->profile);
+        arw__text_str(&b, "</td><td>");
+        arw__text_xml(&b, w->id);
+        arw__text_str(&b, "</td>");
         sb_data(&b, "td", "report.requirements.worst_time_h", (long)k, -1, w->worst_time_h, 6, NULL);
         for (int i = 0; i < 3; i++) {
             char full[40], shown[40];
@@ -503,38 +443,38 @@ char *arw__report_html(const arw__report_doc *d)
                        "data-value=\"%s\">%s</td>",
                    k, axes[i], num(full, w->share[i], 17), num(shown, 100.0 * w->share[i], 4));
         }
-        sb_str(&b, "</tr>\n");
+        arw__text_str(&b, "</tr>\n");
     }
-    sb_str(&b, "</table>\n");
+    arw__text_str(&b, "</table>\n");
 
     /* sensitivity */
-    sb_str(&b, "<h2>7. A gyro 10 % worse</h2>\n<p>");
-    sb_esc(&b, intro_worse);
-    sb_str(&b, "</p>\n<table>\n<tr><th>profile</th><th>id</th><th>margin (%)</th>"
+    arw__text_str(&b, "<h2>7. A gyro 10 % worse</h2>\n<p>");
+    arw__text_xml(&b, intro_worse);
+    arw__text_str(&b, "</p>\n<table>\n<tr><th>profile</th><th>id</th><th>margin (%)</th>"
                "<th>x worse: margin (%)</th><th>y worse: margin (%)</th><th>z worse: margin (%)</th>"
                "<th>linear estimate x / y / z (%)</th></tr>\n");
     for (size_t k = 0; k < nr; k++) {
         const arw_json_report_row *w = &d->rows->rows[k];
-        sb_str(&b, "<tr><td>");
-        sb_esc(&b, w->profile);
-        sb_str(&b, "</td><td>");
-        sb_esc(&b, w->id);
-        sb_str(&b, "</td>");
+        arw__text_str(&b, "<tr><td>");
+        arw__text_xml(&b, w->profile);
+        arw__text_str(&b, "</td><td>");
+        arw__text_xml(&b, w->id);
+        arw__text_str(&b, "</td>");
         sb_data(&b, "td", "requirements.margin_percent", (long)k, -1, al->rows[k].margin_percent, PCT, NULL);
         for (int i = 0; i < 3; i++)
             sb_data(&b, "td", "report.requirements.worse_margin_percent", (long)k, i, w->worse_margin_percent[i], PCT, NULL);
-        sb_str(&b, "<td>");
+        arw__text_str(&b, "<td>");
         for (int i = 0; i < 3; i++) {
-            sb_str(&b, i ? " / " : "");
+            arw__text_str(&b, i ? " / " : "");
             sb_data(&b, "span", "report.requirements.worse_linear_margin_percent", (long)k, i,
                     w->worse_linear_margin_percent[i], PCT, NULL);
         }
-        sb_str(&b, "</td></tr>\n");
+        arw__text_str(&b, "</td></tr>\n");
     }
-    sb_str(&b, "</table>\n");
+    arw__text_str(&b, "</table>\n");
 
     /* model */
-    sb_str(&b, "<h2>8. Model</h2>\n<p>The allocation and the curves use the closed model (complete "
+    arw__text_str(&b, "<h2>8. Model</h2>\n<p>The allocation and the curves use the closed model (complete "
                "closed-form responses of the Ren, Du and Shao (2013) error model, exact modal "
                "frequencies, cross terms). The exact model (Van Loan matrix-exponential covariance "
                "of the same linear system) re-evaluates each requirement at its worst time:</p>\n"
@@ -543,20 +483,20 @@ char *arw__report_html(const arw__report_doc *d)
     for (size_t k = 0; k < nr; k++) {
         const arw_json_report_row *w = &d->rows->rows[k];
         sb_fmt(&b, "<tr%s><td>", al->rows[k].binding ? " class=\"bind\"" : "");
-        sb_esc(&b, w->profile);
-        sb_str(&b, "</td><td>");
-        sb_esc(&b, w->id);
+        arw__text_xml(&b, w->profile);
+        arw__text_str(&b, "</td><td>");
+        arw__text_xml(&b, w->id);
         sb_fmt(&b, "</td><td>%s</td>", al->rows[k].binding ? "yes" : "no");
         sb_data(&b, "td", "report.requirements.worst_time_h", (long)k, -1, w->worst_time_h, 6, NULL);
         sb_data(&b, "td", "report.requirements.predicted", (long)k, -1, w->predicted, 12, NULL);
         sb_data(&b, "td", "report.requirements.exact", (long)k, -1, w->exact, 12, NULL);
-        sb_str(&b, "<td>");
-        sb_esc(&b, w->unit);
-        sb_str(&b, "</td>");
+        arw__text_str(&b, "<td>");
+        arw__text_xml(&b, w->unit);
+        arw__text_str(&b, "</td>");
         sb_data(&b, "td", "report.requirements.relative_difference", (long)k, -1, w->relative_difference, 3, NULL);
-        sb_str(&b, "</tr>\n");
+        arw__text_str(&b, "</tr>\n");
     }
-    sb_str(&b, "</table>\n");
+    arw__text_str(&b, "</table>\n");
 
     /* traceability */
     sb_fmt(&b, "<h2>9. Traceability</h2>\n<p>arwalloc <span data-field=\"arwalloc_version\">%s"
@@ -574,62 +514,62 @@ char *arw__report_html(const arw__report_doc *d)
         arw_sha256_hex(x->text, x->len, hex);
         sb_fmt(&b, "<tr><td>%s</td><td>", i < in->profile_count ? "profile"
                                           : i == in->profile_count ? "requirements" : "cost");
-        sb_esc(&b, x->label);
+        arw__text_xml(&b, x->label);
         sb_fmt(&b, "</td><td class=\"n\">%zu</td><td><code data-field=\"inputs.sha256\" data-req=\"%zu\">"
                "%s</code></td></tr>\n", x->len, i, hex);
         if (i < in->profile_count && x->csv_path && x->csv_sha256) {
-            sb_str(&b, "<tr><td>attitude CSV (read, not embedded)</td><td>");
-            sb_esc(&b, x->csv_path);
+            arw__text_str(&b, "<tr><td>attitude CSV (read, not embedded)</td><td>");
+            arw__text_xml(&b, x->csv_path);
             sb_fmt(&b, "</td><td class=\"n\"></td><td><code data-field=\"inputs.attitude_csv.sha256\" "
                        "data-req=\"%zu\">%s</code></td></tr>\n", i, x->csv_sha256);
         }
     }
-    sb_str(&b, "</table>\n");
+    arw__text_str(&b, "</table>\n");
     if (!in->requirements)
-        sb_str(&b, "<p>Requirements: each profile's own.</p>\n");
+        arw__text_str(&b, "<p>Requirements: each profile's own.</p>\n");
     if (!in->cost)
-        sb_str(&b, "<p>Cost model: the first profile's that has one.</p>\n");
-    sb_str(&b, "</body>\n</html>\n");
-    return sb_done(&b);
+        arw__text_str(&b, "<p>Cost model: the first profile's that has one.</p>\n");
+    arw__text_str(&b, "</body>\n</html>\n");
+    return arw__text_finish(&b);
 }
 
 /* ---- Markdown ---- */
 
 char *arw__report_markdown(const arw__report_doc *d)
 {
-    sb b = {0};
+    arw__text b = {0};
     char v1[40], v2[40], v3[40], v4[40];
     const arw_json_allocation *al = d->alloc;
     size_t nr = d->rows->row_count;
-    sb_str(&b, "# Gyro ARW requirement report\n\n");
-    sb_str(&b, al->feasible ? "**Feasible**: the gyros below meet every requirement.\n\n"
+    arw__text_str(&b, "# Gyro ARW requirement report\n\n");
+    arw__text_str(&b, al->feasible ? "**Feasible**: the gyros below meet every requirement.\n\n"
                             : "**INFEASIBLE**: no allowed gyros meet every requirement. The gyros "
                               "below are the best allowed; the values are what they achieve.\n\n");
-    sb_str(&b, "Plots: see report.html.\n\n## 1. Mission\n\n| profile | latitude (deg) | duration (h) | "
+    arw__text_str(&b, "Plots: see report.html.\n\n## 1. Mission\n\n| profile | latitude (deg) | duration (h) | "
                "description |\n|---|---|---|---|\n");
     for (size_t m = 0; m < d->n_missions; m++) {
-        sb_str(&b, "| ");
+        arw__text_str(&b, "| ");
         sb_md(&b, d->missions[m].label);
         sb_fmt(&b, " | %s | %s | ", num(v1, d->missions[m].latitude_deg, 10),
                num(v2, d->missions[m].duration_h, 10));
         sb_md(&b, d->missions[m].description);
-        sb_str(&b, " |\n");
+        arw__text_str(&b, " |\n");
     }
-    sb_str(&b, "\n## 2. Requirements\n\n| profile | id | quantity | statistic | limit | unit | when |\n"
+    arw__text_str(&b, "\n## 2. Requirements\n\n| profile | id | quantity | statistic | limit | unit | when |\n"
                "|---|---|---|---|---|---|---|\n");
     for (size_t k = 0; k < nr; k++) {
         const arw_json_alloc_row *r = &al->rows[k];
         const arw_requirement *q = req_of(d, k, NULL);
-        sb_str(&b, "| ");
+        arw__text_str(&b, "| ");
         sb_md(&b, r->profile);
-        sb_str(&b, " | ");
+        arw__text_str(&b, " | ");
         sb_md(&b, r->id);
         sb_fmt(&b, " | %s | ", r->quantity);
         sb_md(&b, r->statistic);
         sb_fmt(&b, " | %s | %s | ", num(v1, r->limit, 10), r->unit);
         if (q)
             sb_times(&b, q);
-        sb_str(&b, " |\n");
+        arw__text_str(&b, " |\n");
     }
     sb_fmt(&b, "\n## 3. Gyro specification\n\n%s\n\n| gyro | ARW N (deg/sqrt(h), 1 sigma) | "
                "ARW N (deg/h/sqrt(Hz)) |%s\n|---|---|---|%s\n",
@@ -638,30 +578,30 @@ char *arw__report_markdown(const arw__report_doc *d)
         sb_fmt(&b, "| %s | %s | %s |", axes[i], num(v1, al->arw_deg_per_sqrt_h[i], 6),
                num(v2, al->arw_deg_per_sqrt_h[i] * ARW_DEG_PER_SQRT_H_TO_DEG_PER_H_PER_SQRT_HZ, 6));
         if (al->grade[0]) {
-            sb_str(&b, " ");
+            arw__text_str(&b, " ");
             sb_md(&b, al->grade[i]);
-            sb_str(&b, " |");
+            arw__text_str(&b, " |");
         }
-        sb_str(&b, "\n");
+        arw__text_str(&b, "\n");
     }
     sb_fmt(&b, "\nTotal cost: %s%s\n\n", num(v1, al->cost, 8), al->feasible ? "" : " (the best gyros allowed)");
-    sb_str(&b, "## 4. Requirements against the prediction\n\n| profile | id | predicted | limit | unit | "
+    arw__text_str(&b, "## 4. Requirements against the prediction\n\n| profile | id | predicted | limit | unit | "
                "margin (%) | binding | worst time (h) |\n|---|---|---|---|---|---|---|---|\n");
     for (size_t k = 0; k < nr; k++) {
         const arw_json_alloc_row *r = &al->rows[k];
-        sb_str(&b, "| ");
+        arw__text_str(&b, "| ");
         sb_md(&b, r->profile);
-        sb_str(&b, " | ");
+        arw__text_str(&b, " | ");
         sb_md(&b, r->id);
         sb_fmt(&b, " | %s | %s | %s | %s | %s | %s |\n", num(v1, r->predicted, 6), num(v2, r->limit, 10),
                r->unit, num(v3, r->margin_percent, PCT), r->binding ? "**yes**" : "no",
                num(v4, r->worst_time_h, 6));
     }
     if (!al->feasible) {
-        sb_str(&b, "\nBest achievable with the best gyros allowed:\n\n| id | best achievable | limit | unit |\n"
+        arw__text_str(&b, "\nBest achievable with the best gyros allowed:\n\n| id | best achievable | limit | unit |\n"
                    "|---|---|---|---|\n");
         for (size_t k = 0; k < nr; k++) {
-            sb_str(&b, "| ");
+            arw__text_str(&b, "| ");
             sb_md(&b, al->rows[k].id);
             sb_fmt(&b, " | %s | %s | %s |\n", num(v1, al->rows[k].best, 6), num(v2, al->rows[k].limit, 10),
                    al->rows[k].unit);
@@ -671,9 +611,9 @@ char *arw__report_markdown(const arw__report_doc *d)
                "gyro z (%%) |\n|---|---|---|---|---|---|\n", intro_share);
     for (size_t k = 0; k < nr; k++) {
         const arw_json_report_row *w = &d->rows->rows[k];
-        sb_str(&b, "| ");
+        arw__text_str(&b, "| ");
         sb_md(&b, w->profile);
-        sb_str(&b, " | ");
+        arw__text_str(&b, " | ");
         sb_md(&b, w->id);
         sb_fmt(&b, " | %s | %s | %s | %s |\n", num(v1, w->worst_time_h, 6), num(v2, 100 * w->share[0], 4),
                num(v3, 100 * w->share[1], 4), num(v4, 100 * w->share[2], 4));
@@ -683,9 +623,9 @@ char *arw__report_markdown(const arw__report_doc *d)
                "|---|---|---|---|---|---|---|\n", intro_worse);
     for (size_t k = 0; k < nr; k++) {
         const arw_json_report_row *w = &d->rows->rows[k];
-        sb_str(&b, "| ");
+        arw__text_str(&b, "| ");
         sb_md(&b, w->profile);
-        sb_str(&b, " | ");
+        arw__text_str(&b, " | ");
         sb_md(&b, w->id);
         sb_fmt(&b, " | %s | %s | %s | %s | ", num(v1, al->rows[k].margin_percent, PCT),
                num(v2, w->worse_margin_percent[0], PCT), num(v3, w->worse_margin_percent[1], PCT),
@@ -693,14 +633,14 @@ char *arw__report_markdown(const arw__report_doc *d)
         sb_fmt(&b, "%s / %s / %s |\n", num(v1, w->worse_linear_margin_percent[0], PCT),
                num(v2, w->worse_linear_margin_percent[1], PCT), num(v3, w->worse_linear_margin_percent[2], PCT));
     }
-    sb_str(&b, "\n## 7. Model\n\nThe allocation and the curves use the closed model; the exact model "
+    arw__text_str(&b, "\n## 7. Model\n\nThe allocation and the curves use the closed model; the exact model "
                "(Van Loan) re-evaluates each requirement at its worst time.\n\n| profile | id | binding | "
                "at (h) | closed | exact | unit | relative difference |\n|---|---|---|---|---|---|---|---|\n");
     for (size_t k = 0; k < nr; k++) {
         const arw_json_report_row *w = &d->rows->rows[k];
-        sb_str(&b, "| ");
+        arw__text_str(&b, "| ");
         sb_md(&b, w->profile);
-        sb_str(&b, " | ");
+        arw__text_str(&b, " | ");
         sb_md(&b, w->id);
         sb_fmt(&b, " | %s | %s | %s | %s | %s | ", al->rows[k].binding ? "yes" : "no",
                num(v1, w->worst_time_h, 6), num(v2, w->predicted, 12), num(v3, w->exact, 12), w->unit);
@@ -721,22 +661,22 @@ char *arw__report_markdown(const arw__report_doc *d)
         sb_md(&b, x->label);
         sb_fmt(&b, " | %zu | `%s` |\n", x->len, hex);
         if (i < in->profile_count && x->csv_path && x->csv_sha256) {
-            sb_str(&b, "| attitude CSV (read, not embedded) | ");
+            arw__text_str(&b, "| attitude CSV (read, not embedded) | ");
             sb_md(&b, x->csv_path);
             sb_fmt(&b, " | | `%s` |\n", x->csv_sha256);
         }
     }
-    return sb_done(&b);
+    return arw__text_finish(&b);
 }
 
 /* ---- CSV ---- */
 
-static void csv_field(sb *b, const char *t)
+static void csv_field(arw__text *b, const char *t)
 {
-    sb_str(b, "\"");
+    arw__text_str(b, "\"");
     for (; *t; t++)
-        sb_put(b, *t == '"' ? "\"\"" : t, *t == '"' ? 2 : 1);
-    sb_str(b, "\"");
+        arw__text_add(b, *t == '"' ? "\"\"" : t, *t == '"' ? 2 : 1);
+    arw__text_str(b, "\"");
 }
 
 char *arw__report_csv(const arw__report_doc *d)
@@ -757,12 +697,12 @@ char *arw__report_csv(const arw__report_doc *d)
         {"tilt_east_deg", ARW_OUT_TILT_EAST, 0, 1 / ARW_DEG_TO_RAD},
         {"tilt_north_deg", ARW_OUT_TILT_NORTH, 0, 1 / ARW_DEG_TO_RAD},
     };
-    sb b = {0};
+    arw__text b = {0};
     char v[40];
-    sb_str(&b, "profile,time_h,attitude_heading_deg,attitude_pitch_deg,attitude_roll_deg");
+    arw__text_str(&b, "profile,time_h,attitude_heading_deg,attitude_pitch_deg,attitude_roll_deg");
     for (size_t c = 0; c < sizeof cols / sizeof cols[0]; c++)
         sb_fmt(&b, ",%s", cols[c].key);
-    sb_str(&b, "\n");
+    arw__text_str(&b, "\n");
     for (size_t m = 0; m < d->n_missions; m++) {
         size_t n = arw_report_curve_length(d->content, m);
         for (size_t k = 0; k < n; k++) {
@@ -779,8 +719,8 @@ char *arw__report_csv(const arw__report_doc *d)
                                                      : arw_errors_sigma(&p.errors, cols[c].m) * cols[c].scale;
                 sb_fmt(&b, ",%s", num(v, s, 17));
             }
-            sb_str(&b, "\n");
+            arw__text_str(&b, "\n");
         }
     }
-    return sb_done(&b);
+    return arw__text_finish(&b);
 }
