@@ -15,7 +15,7 @@ static void print_usage(FILE *f)
 {
     fputs("Usage: arwalloc <command> [options]\n"
           "\n"
-          "Navigation errors from gyro angle random walk (ARW).\n"
+          "Per-axis gyro angle random walk (ARW) specifications for inertial navigation.\n"
           "\n"
           "Commands:\n"
           "  allocate    the least-cost gyro ARW that meets the requirements\n"
