@@ -2,7 +2,9 @@
  * bench_history.c - a 72-h profile of 1 Hz attitude samples (259,200), sigma
  * and sensitivities at 1-min report times: the one-pass closed evaluation
  * against the exact Van Loan chain at the same resolution.
- * Target: closed <= 50 ms on one core, >= 10x faster than the chain.
+ * Target: closed <= 50 ms on one core.  The chain was once to be 10x
+ * slower; it now sums runs of equal steps in blocks and is about as fast as
+ * the closed pass (docs/models.md), so the ratio is printed, not targeted.
  */
 #define _POSIX_C_SOURCE 199309L
 #include <math.h>
@@ -68,7 +70,8 @@ int main(void)
            arw_version(), ns, nt);
     printf("  closed one-pass %8.1f ms (median of %d)   exact chain %8.1f ms (median of 3)\n",
            1e3 * tc_med, REPS, 1e3 * te_med);
-    printf("  exact/closed %.1f   (targets: closed <= 50 ms, ratio >= 10)\n", te_med / tc_med);
+    printf("  exact/closed %.1f   (target: closed <= 50 ms; the exact chain sums equal steps in "
+           "blocks, docs/models.md)\n", te_med / tc_med);
     printf("  worst relative sigma difference closed vs exact: %.2g\n", worst);
     arw_history_destroy(h);
     free(s);
