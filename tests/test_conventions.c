@@ -22,6 +22,35 @@ static void unit_constants_match_the_definitions(void **state)
     assert_close(e.rate_rad_per_s, 7.292115e-5, 0, 0, "Earth rate");
 }
 
+/* arw_attitude_angles undoes arw_attitude_dcm; at pitch 90 deg the one
+ * rotation about the vertical that is defined goes into heading. */
+static void angles_invert_the_dcm(void **state)
+{
+    (void)state;
+    static const double hpr[][3] = {{0, 0, 0},   {30, 10, -5}, {-170, -80, 175},
+                                    {180, 0, -179.9}, {95, 45, 90}, {-1e-9, 1e-9, -1e-9}};
+    for (size_t i = 0; i < sizeof hpr / sizeof hpr[0]; i++) {
+        double c[3][3], h, p, r;
+        arw_attitude_dcm(hpr[i][0] * ARW_DEG_TO_RAD, hpr[i][1] * ARW_DEG_TO_RAD,
+                         hpr[i][2] * ARW_DEG_TO_RAD, c);
+        arw_attitude_angles(c, &h, &p, &r);
+        assert_close(h / ARW_DEG_TO_RAD, hpr[i][0], 0, 1e-9, "heading");
+        assert_close(p / ARW_DEG_TO_RAD, hpr[i][1], 0, 1e-9, "pitch");
+        assert_close(r / ARW_DEG_TO_RAD, hpr[i][2], 0, 1e-9, "roll");
+    }
+    /* pitch 90: heading 30 and roll 20 act as one turn; the angles rebuild
+     * the same matrix */
+    double c[3][3], d[3][3], h, p, r;
+    arw_attitude_dcm(30 * ARW_DEG_TO_RAD, 90 * ARW_DEG_TO_RAD, 20 * ARW_DEG_TO_RAD, c);
+    arw_attitude_angles(c, &h, &p, &r);
+    assert_close(p / ARW_DEG_TO_RAD, 90.0, 0, 1e-9, "pitch at the pole");
+    assert_close(r, 0.0, 0, 0, "roll at the pole");
+    arw_attitude_dcm(h, p, r, d);
+    for (int i = 0; i < 3; i++)
+        for (int j = 0; j < 3; j++)
+            assert_close(d[i][j], c[i][j], 0, 1e-12, "matrix rebuilt at the pole");
+}
+
 static void zero_attitude_is_identity(void **state)
 {
     (void)state;
@@ -144,6 +173,7 @@ int main(void)
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(unit_constants_match_the_definitions),
         cmocka_unit_test(zero_attitude_is_identity),
+        cmocka_unit_test(angles_invert_the_dcm),
         cmocka_unit_test(heading_90_puts_the_forward_axis_on_east),
         cmocka_unit_test(pitch_up_raises_the_nose_and_roll_lowers_the_right_wing),
         cmocka_unit_test(heading_90_swaps_the_roles_of_the_x_and_y_gyros),

@@ -24,6 +24,13 @@ extern "C" {
 ARW_API arw_status arw_attitude_dcm(double heading_rad, double pitch_rad, double roll_rad,
                                     double c_bn[3][3]);
 
+/* Heading, pitch and roll (rad) of a C_b^n (the inverse of arw_attitude_dcm):
+ * heading in (-pi, pi], pitch in [-pi/2, pi/2], roll in (-pi, pi].  At pitch
+ * +-90 deg only one rotation about the vertical is defined: roll is 0 then
+ * and heading takes it all. */
+ARW_API void arw_attitude_angles(double c_bn[3][3], double *heading_rad, double *pitch_rad,
+                                 double *roll_rad);
+
 #ifdef __cplusplus
 }
 #endif

@@ -19,6 +19,7 @@
 #include <stddef.h>
 #include <stdint.h>
 
+#include "arwalloc/attitude.h"
 #include "arwalloc/common.h"
 #include "arwalloc/mission.h"
 #include "arwalloc/model.h"
@@ -122,11 +123,6 @@ ARW_API size_t arw_report_mission_count(const arw_report *r);
 ARW_API size_t arw_report_curve_length(const arw_report *r, size_t mission);
 ARW_API arw_status arw_report_curve_point(const arw_report *r, size_t mission, size_t k,
                                           arw_report_point *out);
-
-/* Heading, pitch and roll (rad) of a C_b^n (the inverse of arw_attitude_dcm):
- * heading in (-pi, pi], pitch in [-pi/2, pi/2], roll in (-pi, pi]. */
-ARW_API void arw_attitude_angles(double c_bn[3][3], double *heading_rad, double *pitch_rad,
-                                 double *roll_rad);
 
 /* The last error's message; "" when there is none.  Never NULL. */
 ARW_API const char *arw_report_errmsg(const arw_report *r);

@@ -31,3 +31,24 @@ arw_status arw_attitude_dcm(double heading_rad, double pitch_rad, double roll_ra
     memcpy(c_bn, c, sizeof c);
     return ARW_OK;
 }
+
+/* The inverse, from row U = [-cos p sin r, sin p, cos p cos r] and column
+ * y = [sin h cos p, cos h cos p, sin p].  Pitch by atan2 against
+ * cos p = hypot(C[U][x], C[U][z]), well conditioned near +-90 deg; there only
+ * h - r is defined, and column x = Rz(-h) e_x = [cos h, -sin h, 0] gives h. */
+void arw_attitude_angles(double c_bn[3][3], double *heading_rad, double *pitch_rad,
+                         double *roll_rad)
+{
+    double cp = hypot(c_bn[2][0], c_bn[2][2]);
+    double h;
+    *pitch_rad = atan2(c_bn[2][1], cp);
+    if (cp > 1e-12) {
+        double r = atan2(-c_bn[2][0], c_bn[2][2]);
+        *roll_rad = r <= -ARW_PI ? r + 2.0 * ARW_PI : r;
+        h = atan2(c_bn[0][1], c_bn[1][1]);
+    } else {
+        *roll_rad = 0.0;
+        h = atan2(-c_bn[1][0], c_bn[0][0]);
+    }
+    *heading_rad = h <= -ARW_PI ? h + 2.0 * ARW_PI : h;
+}

@@ -1,5 +1,9 @@
-/* status.c - status strings and the library version. */
+/* status.c - status strings, the library version, one-line messages. */
 #include "arwalloc/common.h"
+#include "core/core_internal.h"
+
+#include <stdarg.h>
+#include <stdio.h>
 
 const char *arw_status_to_string(arw_status status)
 {
@@ -19,4 +23,14 @@ const char *arw_status_to_string(arw_status status)
 const char *arw_version(void)
 {
     return ARWALLOC_VERSION_STRING;
+}
+
+void arw__set_err(char *err, size_t err_size, const char *fmt, ...)
+{
+    if (!err || err_size == 0)
+        return;
+    va_list ap;
+    va_start(ap, fmt);
+    (void)vsnprintf(err, err_size, fmt, ap);
+    va_end(ap);
 }

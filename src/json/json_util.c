@@ -16,16 +16,6 @@
 #include <stdlib.h>
 #include <string.h>
 
-void arw__set_err(char *err, size_t err_size, const char *fmt, ...)
-{
-    if (!err || err_size == 0)
-        return;
-    va_list ap;
-    va_start(ap, fmt);
-    (void)vsnprintf(err, err_size, fmt, ap);
-    va_end(ap);
-}
-
 arw__numtext arw__num(double v)
 {
     arw__numtext t;

@@ -16,11 +16,7 @@
 #include "arwalloc/mission.h"
 #include "arwalloc/report.h"
 
-#if defined(__GNUC__)
-#define ARW__PRINTF(f, a) __attribute__((format(printf, f, a)))
-#else
-#define ARW__PRINTF(f, a)
-#endif
+#include "core/core_internal.h"
 
 /* ---- message helpers (json_util.c) ---- */
 
@@ -42,8 +38,6 @@ void arw__quote(char *out, size_t out_size, const char *s, size_t len, size_t ma
 /* strerror_r into buf (the thread-safe strerror); returns buf. */
 const char *arw__errno_text(int errnum, char *buf, size_t size);
 
-/* Writes a formatted one-line message into err (NULL or size 0: nothing). */
-void arw__set_err(char *err, size_t err_size, const char *fmt, ...) ARW__PRINTF(3, 4);
 
 /* ---- the rules for attitude samples (csv_attitude.c) ---- */
 

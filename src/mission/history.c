@@ -10,6 +10,7 @@
 #include <string.h>
 
 #include "arwalloc/attitude.h"
+#include "core/core_internal.h"
 #include "mission/history_internal.h"
 
 enum { HIST_HELD = 0, HIST_ROTATION = 1 };
@@ -31,16 +32,6 @@ struct arw_attitude_history {
     double cycle_s;
     double c_base[3][3];
 };
-
-static void set_err(char *err, size_t size, const char *fmt, ...)
-{
-    if (!err || size == 0)
-        return;
-    va_list ap;
-    va_start(ap, fmt);
-    vsnprintf(err, size, fmt, ap);
-    va_end(ap);
-}
 
 static arw_attitude_history *alloc_history(void)
 {
@@ -66,7 +57,7 @@ void arw_history_destroy(arw_attitude_history *h)
 static int check_duration(double duration_s, char *err, size_t err_size)
 {
     if (!isfinite(duration_s) || !(duration_s > 0.0)) {
-        set_err(err, err_size, "duration %g s is not allowed (allowed: finite, > 0 s)", duration_s);
+        arw__set_err(err, err_size, "duration %g s is not allowed (allowed: finite, > 0 s)", duration_s);
         return 0;
     }
     return 1;
@@ -79,38 +70,38 @@ static arw_status build_held(const arw_attitude_sample *p, size_t n, double end_
 {
     *out = NULL;
     if (!p || n == 0) {
-        set_err(err, err_size, "no %s given", what);
+        arw__set_err(err, err_size, "no %s given", what);
         return ARW_ERR_INVALID_ARGUMENT;
     }
     for (size_t k = 0; k < n; k++) {
         if (!isfinite(p[k].time_s) || !isfinite(p[k].heading_rad) || !isfinite(p[k].pitch_rad) ||
             !isfinite(p[k].roll_rad)) {
-            set_err(err, err_size, "%s %zu: a value is not finite", what, k);
+            arw__set_err(err, err_size, "%s %zu: a value is not finite", what, k);
             return ARW_ERR_NOT_FINITE;
         }
         if (k == 0 && p[0].time_s != 0.0) {
-            set_err(err, err_size, "%s 0 starts at %g s (the history must start at time 0)", what,
+            arw__set_err(err, err_size, "%s 0 starts at %g s (the history must start at time 0)", what,
                     p[0].time_s);
             return ARW_ERR_OUT_OF_RANGE;
         }
         if (k > 0 && !(p[k].time_s > p[k - 1].time_s)) {
-            set_err(err, err_size, "%s %zu at %g s is not after %s %zu at %g s (times must increase)",
+            arw__set_err(err, err_size, "%s %zu at %g s is not after %s %zu at %g s (times must increase)",
                     what, k, p[k].time_s, what, k - 1, p[k - 1].time_s);
             return ARW_ERR_OUT_OF_RANGE;
         }
         if (!(fabs(p[k].pitch_rad) <= 0.5 * ARW_PI)) {
-            set_err(err, err_size, "%s %zu: pitch %g deg (allowed: -90 to 90 deg)", what, k,
+            arw__set_err(err, err_size, "%s %zu: pitch %g deg (allowed: -90 to 90 deg)", what, k,
                     p[k].pitch_rad / ARW_DEG_TO_RAD);
             return ARW_ERR_OUT_OF_RANGE;
         }
     }
     if (!(p[n - 1].time_s < duration_s)) {
-        set_err(err, err_size, "%s %zu starts at %g s, not before the end of the %g s mission", what,
+        arw__set_err(err, err_size, "%s %zu starts at %g s, not before the end of the %g s mission", what,
                 n - 1, p[n - 1].time_s, duration_s);
         return ARW_ERR_OUT_OF_RANGE;
     }
     if (!(end_s >= duration_s)) {
-        set_err(err, err_size, "the %ss cover %g s of a %g s mission (the history must cover the duration)",
+        arw__set_err(err, err_size, "the %ss cover %g s of a %g s mission (the history must cover the duration)",
                 what, end_s, duration_s);
         return ARW_ERR_OUT_OF_RANGE;
     }
@@ -133,7 +124,7 @@ static arw_status build_held(const arw_attitude_sample *p, size_t n, double end_
     return ARW_OK;
 nomem:
     arw_history_destroy(h);
-    set_err(err, err_size, "out of memory for %zu %ss", n, what);
+    arw__set_err(err, err_size, "out of memory for %zu %ss", n, what);
     return ARW_ERR_NO_MEMORY;
 }
 
@@ -157,7 +148,7 @@ arw_status arw_history_from_samples(const arw_attitude_sample *s, size_t n, doub
     if (!check_duration(duration_s, err, err_size))
         return ARW_ERR_OUT_OF_RANGE;
     if (!s || n < 2) {
-        set_err(err, err_size, "at least 2 samples are needed (a sample holds until the next)");
+        arw__set_err(err, err_size, "at least 2 samples are needed (a sample holds until the next)");
         return ARW_ERR_INVALID_ARGUMENT;
     }
     /* the last sample holds for the interval before it */
@@ -203,25 +194,25 @@ arw_status arw_history_from_rotation(const arw_rotation *r, double duration_s,
     if (!check_duration(duration_s, err, err_size))
         return ARW_ERR_OUT_OF_RANGE;
     if (r->axis_count < 1 || r->axis_count > 2) {
-        set_err(err, err_size, "rotation: %d axes (allowed: 1 or 2)", r->axis_count);
+        arw__set_err(err, err_size, "rotation: %d axes (allowed: 1 or 2)", r->axis_count);
         return ARW_ERR_OUT_OF_RANGE;
     }
     for (int j = 0; j < r->axis_count; j++)
         if (r->axes[j] < 0 || r->axes[j] > 2) {
-            set_err(err, err_size, "rotation: axis %d (allowed: 0 = x, 1 = y, 2 = z)", r->axes[j]);
+            arw__set_err(err, err_size, "rotation: axis %d (allowed: 0 = x, 1 = y, 2 = z)", r->axes[j]);
             return ARW_ERR_OUT_OF_RANGE;
         }
     if (r->axis_count == 2 && r->axes[0] == r->axes[1]) {
-        set_err(err, err_size, "rotation: the two axes must differ");
+        arw__set_err(err, err_size, "rotation: the two axes must differ");
         return ARW_ERR_OUT_OF_RANGE;
     }
     if (!isfinite(r->base_heading_rad) || !isfinite(r->base_pitch_rad) || !isfinite(r->base_roll_rad)) {
-        set_err(err, err_size, "rotation: the base attitude is not finite");
+        arw__set_err(err, err_size, "rotation: the base attitude is not finite");
         return ARW_ERR_NOT_FINITE;
     }
     arw_attitude_history *h = alloc_history();
     if (!h) {
-        set_err(err, err_size, "out of memory");
+        arw__set_err(err, err_size, "out of memory");
         return ARW_ERR_NO_MEMORY;
     }
     h->kind = HIST_ROTATION;
@@ -234,20 +225,20 @@ arw_status arw_history_from_rotation(const arw_rotation *r, double duration_s,
         int moving = 0;
         for (int j = 0; j < r->axis_count; j++) {
             if (!isfinite(r->rate_rad_per_s[j])) {
-                set_err(err, err_size, "rotation: rate %d is not finite", j);
+                arw__set_err(err, err_size, "rotation: rate %d is not finite", j);
                 st = ARW_ERR_NOT_FINITE;
                 goto fail;
             }
             moving |= r->rate_rad_per_s[j] != 0.0;
         }
         if (!moving) {
-            set_err(err, err_size, "rotation: every rate is 0 (use a constant attitude instead)");
+            arw__set_err(err, err_size, "rotation: every rate is 0 (use a constant attitude instead)");
             st = ARW_ERR_OUT_OF_RANGE;
             goto fail;
         }
         for (int j = 0; j < r->axis_count; j++)
             if (!(fabs(r->rate_rad_per_s[j]) <= ARW_ROTATION_MAX_RATE_DEG_PER_S * ARW_DEG_TO_RAD)) {
-                set_err(err, err_size, "rotation: rate %g deg/s (allowed: up to %g deg/s)",
+                arw__set_err(err, err_size, "rotation: rate %g deg/s (allowed: up to %g deg/s)",
                         r->rate_rad_per_s[j] / ARW_DEG_TO_RAD, ARW_ROTATION_MAX_RATE_DEG_PER_S);
                 st = ARW_ERR_OUT_OF_RANGE;
                 goto fail;
@@ -255,18 +246,18 @@ arw_status arw_history_from_rotation(const arw_rotation *r, double duration_s,
     } else if (r->kind == ARW_ROTATION_INDEXED) {
         size_t P = r->position_count;
         if (P < 2 || !r->positions_rad) {
-            set_err(err, err_size, "rotation: %zu positions (allowed: at least 2)", P);
+            arw__set_err(err, err_size, "rotation: %zu positions (allowed: at least 2)", P);
             st = ARW_ERR_OUT_OF_RANGE;
             goto fail;
         }
         if (!isfinite(r->dwell_s) || r->dwell_s < 0.0) {
-            set_err(err, err_size, "rotation: dwell %g s (allowed: >= 0 s)", r->dwell_s);
+            arw__set_err(err, err_size, "rotation: dwell %g s (allowed: >= 0 s)", r->dwell_s);
             st = ARW_ERR_OUT_OF_RANGE;
             goto fail;
         }
         if (!isfinite(r->slew_rate_rad_per_s) || !(r->slew_rate_rad_per_s > 0.0) ||
             !(r->slew_rate_rad_per_s <= ARW_ROTATION_MAX_RATE_DEG_PER_S * ARW_DEG_TO_RAD)) {
-            set_err(err, err_size, "rotation: slew rate %g deg/s (allowed: > 0, up to %g deg/s)",
+            arw__set_err(err, err_size, "rotation: slew rate %g deg/s (allowed: > 0, up to %g deg/s)",
                     r->slew_rate_rad_per_s / ARW_DEG_TO_RAD, ARW_ROTATION_MAX_RATE_DEG_PER_S);
             st = ARW_ERR_OUT_OF_RANGE;
             goto fail;
@@ -274,7 +265,7 @@ arw_status arw_history_from_rotation(const arw_rotation *r, double duration_s,
         h->positions = malloc(P * sizeof *h->positions);
         h->slew_s = malloc(P * sizeof *h->slew_s);
         if (!h->positions || !h->slew_s) {
-            set_err(err, err_size, "out of memory");
+            arw__set_err(err, err_size, "out of memory");
             st = ARW_ERR_NO_MEMORY;
             goto fail;
         }
@@ -282,7 +273,7 @@ arw_status arw_history_from_rotation(const arw_rotation *r, double duration_s,
             for (int j = 0; j < 2; j++) {
                 double v = j < r->axis_count ? r->positions_rad[p][j] : 0.0;
                 if (!isfinite(v)) {
-                    set_err(err, err_size, "rotation: position %zu is not finite", p);
+                    arw__set_err(err, err_size, "rotation: position %zu is not finite", p);
                     st = ARW_ERR_NOT_FINITE;
                     goto fail;
                 }
@@ -298,19 +289,19 @@ arw_status arw_history_from_rotation(const arw_rotation *r, double duration_s,
             h->cycle_s += r->dwell_s + h->slew_s[p];
         }
         if (!(h->cycle_s > 0.0)) {
-            set_err(err, err_size, "rotation: the positions are all equal and the dwell is 0");
+            arw__set_err(err, err_size, "rotation: the positions are all equal and the dwell is 0");
             st = ARW_ERR_OUT_OF_RANGE;
             goto fail;
         }
         if (!(duration_s / h->cycle_s <= ARW_ROTATION_MAX_CYCLES)) {
-            set_err(err, err_size, "rotation: a %g s cycle repeats %.3g times in the mission "
+            arw__set_err(err, err_size, "rotation: a %g s cycle repeats %.3g times in the mission "
                     "(allowed: at most %g cycles)", h->cycle_s, duration_s / h->cycle_s,
                     ARW_ROTATION_MAX_CYCLES);
             st = ARW_ERR_OUT_OF_RANGE;
             goto fail;
         }
     } else {
-        set_err(err, err_size, "rotation: unknown kind %d", (int)r->kind);
+        arw__set_err(err, err_size, "rotation: unknown kind %d", (int)r->kind);
         st = ARW_ERR_INVALID_ARGUMENT;
         goto fail;
     }

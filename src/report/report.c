@@ -22,6 +22,8 @@
 typedef struct rep_mission {
     arw_model closed, exact;
     arw_attitude_history *h;
+    int constant;      /* the history holds one attitude, c_bn */
+    double c_bn[3][3];
     const arw_requirement_set *reqs;
     size_t n_points;
     arw_report_point *points;
@@ -104,6 +106,7 @@ arw_status arw_report_add_mission(arw_report *r, const arw_earth *earth, double 
                         r->n_missions, i + 1, last / ARW_HOUR_S, dur / ARW_HOUR_S);
     }
     ms.h = arw_history_copy(h);
+    ms.constant = arw_history_is_constant(h, ms.c_bn);
     for (size_t m = 0; m < r->n_missions; m++) { /* they point into the array, which may move */
         arw__history_eval_destroy(r->missions[m].ev);
         r->missions[m].ev = NULL;
@@ -128,29 +131,11 @@ static arw_status sens_cb(void *ctx, const double *t, size_t n, double (*s)[ARW_
 {
     const sens_ctx *c = ctx;
     const arw_model *m = c->exact ? &c->ms->exact : &c->ms->closed;
-    double cbn[3][3];
-    if (arw_history_is_constant(c->ms->h, cbn))
-        return arw_model_sensitivity(m, cbn, t, n, s);
+    if (c->ms->constant)
+        return arw_model_sensitivity(m, (double (*)[3])c->ms->c_bn, t, n, s);
     if (!c->exact && c->ms->ev) /* many scattered times over one history */
         return arw__history_eval_sensitivity(c->ms->ev, t, n, s);
     return arw_model_sensitivity_history(m, c->ms->h, t, n, s);
-}
-
-void arw_attitude_angles(double c_bn[3][3], double *heading_rad, double *pitch_rad,
-                         double *roll_rad)
-{
-    /* C_b^n = Rz(-h) Rx(p) Ry(r): row U = [-cos p sin r, sin p, cos p cos r],
-     * column y = [sin h cos p, cos h cos p, sin p]. */
-    double sp = fmax(-1.0, fmin(1.0, c_bn[2][1]));
-    *pitch_rad = asin(sp);
-    *roll_rad = atan2(-c_bn[2][0], c_bn[2][2]);
-    double h = atan2(c_bn[0][1], c_bn[1][1]);
-    if (fabs(sp) > 1.0 - 1e-12) {
-        /* pitch +-90 deg: heading and roll are one rotation; put it in heading */
-        *roll_rad = 0.0;
-        h = atan2(c_bn[1][0], c_bn[0][0]) * -1.0;
-    }
-    *heading_rad = h <= -ARW_PI ? h + 2.0 * ARW_PI : h;
 }
 
 /* Horizontal quantities use east and north. */
@@ -308,8 +293,7 @@ arw_status arw_report_run(arw_report *r, const double arw_rad_per_sqrt_s[3], siz
     arw_status st = ARW_OK;
     for (size_t m = 0; st == ARW_OK && m < r->n_missions; m++) {
         rep_mission *ms = &r->missions[m];
-        double cbn[3][3];
-        if (!ms->ev && !arw_history_is_constant(ms->h, cbn))
+        if (!ms->ev && !ms->constant)
             st = arw__history_eval_create(&ms->closed, ms->h, &ms->ev);
         if (st != ARW_OK) {
             clear_results(r);

@@ -14,26 +14,6 @@
 #include "json/profile_internal.h"
 #include "mission/history_internal.h"
 
-/* ---- attitude ---- */
-
-/* heading, pitch, roll of C_b^n = Rz(-h) Rx(p) Ry(r):
- *   row U = [-cos p sin r, sin p, cos p cos r],
- *   column y = [sin h cos p, cos h cos p, sin p].
- * At pitch +-90 deg only h - r (or h + r) is defined: r = 0 then, and h from
- * column x = Rz(-h) e_x = [cos h, -sin h, 0]. */
-static void euler_from_dcm(double c[3][3], double *h, double *p, double *r)
-{
-    double cp = hypot(c[2][0], c[2][2]);
-    *p = atan2(c[2][1], cp);
-    if (cp > 1e-12) {
-        *r = atan2(-c[2][0], c[2][2]);
-        *h = atan2(c[0][1], c[1][1]);
-    } else {
-        *r = 0.0;
-        *h = atan2(-c[1][0], c[0][0]);
-    }
-}
-
 /* The held pieces of base that start before end_s, as segments. */
 static arw_status held_segments(const arw_attitude_history *base, double end_s,
                                 arw_attitude_sample **out, size_t *n, int *constant)
@@ -59,7 +39,7 @@ static arw_status held_segments(const arw_attitude_history *base, double end_s,
             cap *= 2;
         }
         seg[m].time_s = pc.t0;
-        euler_from_dcm(pc.c_bn, &seg[m].heading_rad, &seg[m].pitch_rad, &seg[m].roll_rad);
+        arw_attitude_angles(pc.c_bn, &seg[m].heading_rad, &seg[m].pitch_rad, &seg[m].roll_rad);
         if (m == 0)
             memcpy(first, pc.c_bn, sizeof first);
         else if (memcmp(first, pc.c_bn, sizeof first) != 0)
@@ -74,17 +54,6 @@ static arw_status held_segments(const arw_attitude_history *base, double end_s,
     return ARW_OK;
 }
 
-static void set_err(char *err, size_t size, const char *fmt, ...) ARW__PRINTF(3, 4);
-static void set_err(char *err, size_t size, const char *fmt, ...)
-{
-    if (!err || size == 0)
-        return;
-    va_list ap;
-    va_start(ap, fmt);
-    vsnprintf(err, size, fmt, ap);
-    va_end(ap);
-}
-
 arw_status arw_sweep_apply_history(const arw_attitude_history *base, const arw_sweep_point *p,
                                    double rotation_rate_rad_per_s, arw_attitude_history **out,
                                    char *err, size_t err_size)
@@ -93,16 +62,16 @@ arw_status arw_sweep_apply_history(const arw_attitude_history *base, const arw_s
         return ARW_ERR_INVALID_ARGUMENT;
     *out = NULL;
     if (!base || !p) {
-        set_err(err, err_size, "no base history or point given");
+        arw__set_err(err, err_size, "no base history or point given");
         return ARW_ERR_INVALID_ARGUMENT;
     }
     double dur = (p->set & ARW_SWEEP_DURATION) ? p->duration_s : arw_history_duration_s(base);
     if (!isfinite(dur) || !(dur > 0.0)) {
-        set_err(err, err_size, "duration %s h (allowed: finite, > 0 h)", arw__num(dur / ARW_HOUR_S).s);
+        arw__set_err(err, err_size, "duration %s h (allowed: finite, > 0 h)", arw__num(dur / ARW_HOUR_S).s);
         return ARW_ERR_OUT_OF_RANGE;
     }
     if ((p->set & ARW_SWEEP_HEADING) && !isfinite(p->heading_rad)) {
-        set_err(err, err_size, "heading is not finite (allowed: any finite angle)");
+        arw__set_err(err, err_size, "heading is not finite (allowed: any finite angle)");
         return ARW_ERR_NOT_FINITE;
     }
     arw_rotation rot;
@@ -112,7 +81,7 @@ arw_status arw_sweep_apply_history(const arw_attitude_history *base, const arw_s
         /* nothing changes: the base itself, exactly */
         *out = arw_history_copy(base);
         if (!*out) {
-            set_err(err, err_size, "out of memory (copying the attitude history)");
+            arw__set_err(err, err_size, "out of memory (copying the attitude history)");
             return ARW_ERR_NO_MEMORY;
         }
         return ARW_OK;
@@ -130,7 +99,7 @@ arw_status arw_sweep_apply_history(const arw_attitude_history *base, const arw_s
     int constant = 1;
     arw_status st = held_segments(base, dur, &seg, &n, &constant);
     if (st != ARW_OK) {
-        set_err(err, err_size, "out of memory (copying the attitude history)");
+        arw__set_err(err, err_size, "out of memory (copying the attitude history)");
         return st;
     }
     if (p->set & ARW_SWEEP_HEADING) {
@@ -141,12 +110,12 @@ arw_status arw_sweep_apply_history(const arw_attitude_history *base, const arw_s
     }
     if (want) {
         if (!constant) {
-            set_err(err, err_size, "rotation on: the base attitude varies (%zu held attitudes "
+            arw__set_err(err, err_size, "rotation on: the base attitude varies (%zu held attitudes "
                     "within the %s h; allowed: a base with a constant attitude or its own "
                     "rotation)", n, arw__num(dur / ARW_HOUR_S).s);
             st = ARW_ERR_INVALID_ARGUMENT;
         } else if (!isfinite(rotation_rate_rad_per_s) || rotation_rate_rad_per_s == 0.0) {
-            set_err(err, err_size, "rotation rate %s deg/s (allowed: nonzero, up to %g deg/s)",
+            arw__set_err(err, err_size, "rotation rate %s deg/s (allowed: nonzero, up to %g deg/s)",
                     arw__num(rotation_rate_rad_per_s / ARW_DEG_TO_RAD).s,
                     ARW_ROTATION_MAX_RATE_DEG_PER_S);
             st = ARW_ERR_OUT_OF_RANGE;
@@ -260,12 +229,12 @@ arw_status arw_sweep_apply_requirements(const arw_requirement_set *base, double 
         return ARW_ERR_INVALID_ARGUMENT;
     *out = NULL;
     if (!base) {
-        set_err(err, err_size, "no requirements given");
+        arw__set_err(err, err_size, "no requirements given");
         return ARW_ERR_INVALID_ARGUMENT;
     }
     if (!(base_duration_s > 0.0) || !isfinite(base_duration_s) || !(duration_s > 0.0) ||
         !isfinite(duration_s)) {
-        set_err(err, err_size, "durations %s s and %s s (allowed: finite, > 0 s)",
+        arw__set_err(err, err_size, "durations %s s and %s s (allowed: finite, > 0 s)",
                 arw__num(base_duration_s).s, arw__num(duration_s).s);
         return ARW_ERR_OUT_OF_RANGE;
     }
@@ -305,7 +274,7 @@ arw_status arw_sweep_apply_requirements(const arw_requirement_set *base, double 
             if (is_end(w1, base_duration_s) || w1 > duration_s)
                 w1 = duration_s;
             if (!(w0 < w1)) {
-                set_err(err, err_size, "%s: requirement %s: its window starts at %s h, not before "
+                arw__set_err(err, err_size, "%s: requirement %s: its window starts at %s h, not before "
                         "the case's end at %s h (allowed: windows that start before the end; "
                         "a window's end is cut to the case's duration)", label, name,
                         arw__num(w0 / ARW_HOUR_S).s, arw__num(duration_s / ARW_HOUR_S).s);
@@ -324,7 +293,7 @@ arw_status arw_sweep_apply_requirements(const arw_requirement_set *base, double 
                 if (is_end(ts, base_duration_s))
                     ts = duration_s;
                 else if (ts > duration_s) {
-                    set_err(err, err_size, "%s: requirement %s: at_h %s h is beyond the case's "
+                    arw__set_err(err, err_size, "%s: requirement %s: at_h %s h is beyond the case's "
                             "%s h (allowed: times up to the duration; a time equal to the base "
                             "duration %s h moves to the case's end)", label, name,
                             arw__num(ts / ARW_HOUR_S).s, arw__num(duration_s / ARW_HOUR_S).s,
@@ -343,7 +312,7 @@ arw_status arw_sweep_apply_requirements(const arw_requirement_set *base, double 
     puts_(&t, "]}");
     if (t.failed) {
         free(t.s);
-        set_err(err, err_size, "out of memory (rewriting the requirements)");
+        arw__set_err(err, err_size, "out of memory (rewriting the requirements)");
         return ARW_ERR_NO_MEMORY;
     }
     arw_status st = arw_requirements_parse(t.s, t.len, label, duration_s, out, err, err_size);
