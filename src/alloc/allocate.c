@@ -37,6 +37,8 @@
 typedef struct {
     arw_model closed, exact;
     arw_attitude_history *h;
+    int constant;      /* the history holds one attitude, c_bn */
+    double c_bn[3][3];
     const arw_requirement_set *reqs;
     /* built at run: the closed pass with checkpoints (a varying attitude),
      * and each window's sensitivities at its grid times (NULL otherwise) */
@@ -144,6 +146,7 @@ arw_status arw_allocator_add_mission(arw_allocator *a, const arw_earth *earth, d
     if (st != ARW_OK)
         return fail(a, st, "%s", err);
     m.h = arw_history_copy(h);
+    m.constant = arw_history_is_constant(h, m.c_bn);
     for (size_t i = 0; i < a->n_missions; i++) /* the array may move */
         mission_drop_caches(&a->missions[i]);
     mission *grown = realloc(a->missions, (a->n_missions + 1) * sizeof *grown);
@@ -180,10 +183,9 @@ arw_status arw_allocator_set_cost(arw_allocator *a, const arw_cost_model *cost)
 static arw_status mission_sensitivities(const mission *ms, int exact, const double *t, size_t n,
                                         double (*s)[ARW_MOMENT_COUNT][3])
 {
-    double c[3][3];
     const arw_model *m = exact ? &ms->exact : &ms->closed;
-    if (arw_history_is_constant(ms->h, c))
-        return arw_model_sensitivity(m, c, t, n, s);
+    if (ms->constant)
+        return arw_model_sensitivity(m, (double (*)[3])ms->c_bn, t, n, s);
     if (!exact && ms->ev)
         return arw__history_eval_sensitivity(ms->ev, t, n, s);
     return arw_model_sensitivity_history(m, ms->h, t, n, s);
@@ -196,9 +198,8 @@ static arw_status build_caches(arw_allocator *a)
 {
     for (size_t i = 0; i < a->n_missions; i++) {
         mission *ms = &a->missions[i];
-        double c[3][3];
         arw_status st = ARW_OK;
-        if (!ms->ev && !arw_history_is_constant(ms->h, c))
+        if (!ms->ev && !ms->constant)
             st = arw__history_eval_create(&ms->closed, ms->h, &ms->ev);
         if (st != ARW_OK)
             return st;
