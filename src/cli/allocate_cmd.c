@@ -84,22 +84,20 @@ static cli_exit take_option(void *ctx, int opt, const char *value, cli_error *er
     cli_exit once = cli_set_once(o->given, specs, opt, err);
     if (once != CLI_EXIT_OK)
         return once;
-    char q[CLI_QUOTE_SIZE];
     switch (opt) {
     case OPT_REQUIREMENTS: o->requirements_path = value; break;
     case OPT_COST: o->cost_path = value; break;
     case OPT_OUTPUT: o->output_path = value; break;
     case OPT_REPORT: o->report_dir = value; break;
     case OPT_FORCE: o->force = true; break;
-    case OPT_FORMAT:
-        if (strcmp(value, "json") == 0)
-            o->json = true;
-        else if (strcmp(value, "table") != 0) {
-            cli_error_set(err, "--format: unknown format '%s' (allowed: table, json)",
-                          cli_quote(q, value, strlen(value)));
-            return CLI_EXIT_USAGE;
-        }
+    case OPT_FORMAT: {
+        cli_format f;
+        cli_exit st = cli_parse_format(&specs[opt], value, false, &f, err);
+        if (st != CLI_EXIT_OK)
+            return st;
+        o->json = f == CLI_FORMAT_JSON;
         break;
+    }
     default: break;
     }
     return CLI_EXIT_OK;

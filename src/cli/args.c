@@ -281,12 +281,12 @@ cli_exit cli_parse_number_list(const cli_option_spec *spec, const char *text, cl
 
 /* ---- report format ---- */
 
-cli_exit cli_parse_format(const cli_option_spec *spec, const char *text, cli_format *out,
-                          cli_error *err)
+cli_exit cli_parse_format(const cli_option_spec *spec, const char *text, bool csv_ok,
+                          cli_format *out, cli_error *err)
 {
     if (strcmp(text, "table") == 0) {
         *out = CLI_FORMAT_TABLE;
-    } else if (strcmp(text, "csv") == 0) {
+    } else if (csv_ok && strcmp(text, "csv") == 0) {
         *out = CLI_FORMAT_CSV;
     } else if (strcmp(text, "json") == 0) {
         *out = CLI_FORMAT_JSON;

@@ -125,10 +125,10 @@ cli_exit cli_parse_number_list(const cli_option_spec *spec, const char *text, cl
 
 typedef enum cli_format { CLI_FORMAT_TABLE, CLI_FORMAT_CSV, CLI_FORMAT_JSON } cli_format;
 
-/* "table", "csv" or "json" -> *out; anything else is CLI_EXIT_USAGE with
- * "<opt>: unknown format 'xml' (allowed: <spec->allowed>)". */
-cli_exit cli_parse_format(const cli_option_spec *spec, const char *text, cli_format *out,
-                          cli_error *err);
+/* "table", "csv" (when csv_ok) or "json" -> *out; anything else is
+ * CLI_EXIT_USAGE with "<opt>: unknown format 'xml' (allowed: <spec->allowed>)". */
+cli_exit cli_parse_format(const cli_option_spec *spec, const char *text, bool csv_ok,
+                          cli_format *out, cli_error *err);
 
 /* ---- output target ---- */
 

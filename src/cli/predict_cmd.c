@@ -120,7 +120,7 @@ static cli_exit take_option(void *ctx, int opt, const char *value, cli_error *er
     const cli_option_spec *spec = &predict_specs[opt];
     switch (opt) {
     case OPT_FORMAT:
-        return cli_parse_format(spec, value, &o->format, err);
+        return cli_parse_format(spec, value, true, &o->format, err);
     case OPT_OUTPUT:
         o->output_path = value;
         return CLI_EXIT_OK;

@@ -249,7 +249,7 @@ static cli_exit take_option(void *ctx, int opt, const char *value, cli_error *er
         o->threads = (int)x;
         return st;
     case OPT_FORMAT:
-        return cli_parse_format(spec, value, &o->format, err);
+        return cli_parse_format(spec, value, true, &o->format, err);
     case OPT_OUTPUT: o->output_path = value; return CLI_EXIT_OK;
     case OPT_OUT_DIR: o->out_dir = value; return CLI_EXIT_OK;
     case OPT_FORCE: o->force = true; return CLI_EXIT_OK;

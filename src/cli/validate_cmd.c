@@ -187,7 +187,7 @@ static cli_exit take_option(void *ctx, int opt, const char *value, cli_error *er
         return CLI_EXIT_OK;
     }
     case OPT_FORMAT:
-        return cli_parse_format(spec, value, &o->format, err);
+        return cli_parse_format(spec, value, true, &o->format, err);
     case OPT_OUTPUT:
         o->output_path = value;
         return CLI_EXIT_OK;
