@@ -228,6 +228,20 @@ nowsum=$(python3 -c 'import hashlib,sys; print(hashlib.sha256(open(sys.argv[1],"
 run report csvrep/result.json -o csvbad
 expect_err "changed attitude CSV" 2 "arwalloc report: csvp/p.json: attitude CSV '$W/csvp/att.csv': sha256 $nowsum... is not the recorded $(echo "$csvsum" | cut -c1-16)...: the file changed after the report was made"
 [ -e "$W/csvbad" ] && fail "a changed CSV left a report" || pass
+python3 - "$W/csvrep/result.json" "$W/nocsv.json" "$W/rep/result.json" "$W/extracsv.json" <<'PY'
+import json, sys
+r = json.load(open(sys.argv[1]))
+r["inputs"]["profiles"][0]["attitude_csv"] = None
+json.dump(r, open(sys.argv[2], "w"))
+d = json.load(open(sys.argv[3]))
+d["inputs"]["profiles"][0]["attitude_csv"] = {"path": "/x.csv", "sha256": "0" * 64}
+json.dump(d, open(sys.argv[4], "w"))
+PY
+run report nocsv.json -o csvbad
+expect_err "attitude CSV record removed" 2 "arwalloc report: csvp/p.json: \$.inputs.profiles[0].attitude_csv: missing, but the profile reads an attitude CSV (allowed: the record that 'arwalloc allocate --report' writes)"
+run report extracsv.json -o csvbad
+expect_err "attitude CSV record added" 2 "arwalloc report: default mission: \$.inputs.profiles[0].attitude_csv: given, but the profile reads no attitude CSV (allowed: the record that 'arwalloc allocate --report' writes)"
+[ -e "$W/csvbad" ] && fail "a bad CSV record left a report" || pass
 
 run report rep/result.json rep/result.json -o out
 expect_err "two files" 2 "arwalloc report: 'rep/result.json': more than one result file (allowed: one RESULT.json)"

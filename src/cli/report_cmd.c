@@ -316,15 +316,20 @@ static cli_exit load(built *b, const arw_json_inputs *in, cli_error *err)
         const arw_mission *m = b->missions[i];
         /* an attitude CSV recorded by digest must be the same bytes now */
         const char *now = arw_mission_attitude_csv_sha256(m);
-        if (in->from_result && strcmp(p->csv_sha256 ? p->csv_sha256 : "", now) != 0) {
+        const char *was = p->csv_sha256 ? p->csv_sha256 : "";
+        if (in->from_result && strcmp(was, now) != 0) {
             char q1[CLI_QUOTE_SIZE], q2[CLI_QUOTE_SIZE];
             const char *path = arw_mission_attitude_csv_path(m);
-            cli_error_set(err, "%s: attitude CSV '%s': sha256 %.16s... is not the recorded %s...: "
-                               "the file changed after the report was made",
-                          p->label, cli_quote(q1, path, strlen(path)), now,
-                          p->csv_sha256 ? cli_quote(q2, p->csv_sha256, strlen(p->csv_sha256) < 16
-                                                                           ? strlen(p->csv_sha256) : 16)
-                                        : "(none)");
+            if (!now[0] || !was[0])
+                cli_error_set(err, "%s: $.inputs.profiles[%zu].attitude_csv: %s (allowed: the "
+                                   "record that 'arwalloc allocate --report' writes)",
+                              p->label, i, now[0] ? "missing, but the profile reads an attitude CSV"
+                                                  : "given, but the profile reads no attitude CSV");
+            else
+                cli_error_set(err, "%s: attitude CSV '%s': sha256 %.16s... is not the recorded %s...: "
+                                   "the file changed after the report was made",
+                              p->label, cli_quote(q1, path, strlen(path)), now,
+                              cli_quote(q2, was, strlen(was) < 16 ? strlen(was) : 16));
             return CLI_EXIT_USAGE;
         }
         double dur = arw_mission_duration_s(m);
