@@ -613,7 +613,7 @@ fi
 # infeasible: exit 3, one line naming how many, the table still written
 fresh_dir
 run "$W" allocate --requirements "$T/in/tight.json" --cost "$T/in/bounded.json"
-if [ "$status" -eq 3 ] && [ "$(cat "$T/err")" = "arwalloc allocate: infeasible: 1 requirement cannot be met even with the best gyros allowed" ] &&
+if [ "$status" -eq 3 ] && [ "$(cat "$T/err")" = "arwalloc allocate: infeasible: 1 requirement cannot be met even with the best gyros allowed: tight_heading (best 0.00451006, limit 0.0001 deg)" ] &&
     grep -q 'INFEASIBLE' "$T/out" && grep -q 'tight_heading' "$T/out"; then
     pass
 else

@@ -89,6 +89,58 @@ ARW_API size_t arw_allocator_alternative_count(const arw_allocator *a);
 ARW_API arw_status arw_allocator_alternative(const arw_allocator *a, size_t k, size_t grade[3],
                                              double *cost);
 
+/* The certificate of a run's answer.
+ *
+ * Power-law costs: the problem is solved as a geometric program, in
+ * w = ln(K^2): minimise ln(cost) subject to ln(value^2 / limit^2) <= 0 for
+ * every requirement at every constraint time, within the ARW bounds.  The
+ * answer is certified only when, at the returned point,
+ *   - every requirement is met (max_violation <= 0, windows at their true
+ *     maximum),
+ *   - the KKT conditions hold: kkt_residual, the norm of
+ *     grad ln(cost) + sum multiplier * grad constraint (bounds included,
+ *     every multiplier >= 0), relative to |grad ln(cost)|, is at most
+ *     ARW_ALLOC_KKT_TOL, and
+ *   - sigma, probability and DRMS limits only (a convex problem): the
+ *     Lagrangian dual bound at those multipliers proves the cost within
+ *     duality_gap (relative) of the least cost, at most ARW_ALLOC_GAP_TOL;
+ *     the optimum is then global.  With CEP limits the problem need not be
+ *     convex: the certificate is the KKT conditions (a local optimum), and
+ *     duality_gap is NaN.
+ * Catalog costs are certified by enumeration: every combination of grades
+ * within the bounds cheaper than the answer was evaluated and fails.  An
+ * infeasible answer is certified by the best gyros allowed failing (every
+ * statistic grows with every ARW).
+ *
+ * arw_allocator_run() returns ARW_OK only with a certified answer; when no
+ * method certifies it returns ARW_ERR_NUMERICAL, and the message says what
+ * was tried. */
+#define ARW_ALLOC_KKT_TOL 1e-6
+#define ARW_ALLOC_GAP_TOL 1e-9
+
+typedef enum arw_alloc_guarantee {
+    ARW_ALLOC_GLOBAL = 0,     /* power law, convex: KKT and the dual bound */
+    ARW_ALLOC_LOCAL,          /* power law with CEP limits: KKT */
+    ARW_ALLOC_EXHAUSTIVE,     /* catalog: enumeration */
+    ARW_ALLOC_INFEASIBLE      /* the best gyros allowed fail */
+} arw_alloc_guarantee;
+
+/* "global", "local", "exhaustive", "infeasible"; "unknown" otherwise
+ * (never NULL). */
+ARW_API const char *arw_alloc_guarantee_name(arw_alloc_guarantee g);
+
+typedef struct arw_alloc_optimality {
+    int certified;           /* 1 after a successful run */
+    arw_alloc_guarantee guarantee;
+    double kkt_residual;     /* relative; NaN for catalog and infeasible runs */
+    double duality_gap;      /* relative cost gap proved; NaN where not available */
+    double max_violation;    /* max over requirements of value / limit - 1 (<= 0 when met) */
+    char method[96];         /* how the answer was found and certified, for reports */
+} arw_alloc_optimality;
+
+/* The certificate of the last successful run (ARW_ERR_STATE before one). */
+ARW_API arw_status arw_allocator_optimality(const arw_allocator *a, arw_alloc_optimality *out);
+
 /* First-order optimality at the solution: the norm of grad cost + sum of
  * multiplier * grad constraint (bounds included), relative to |grad cost|,
  * with every multiplier >= 0 (a feasible run only; NaN otherwise). */

@@ -133,7 +133,20 @@ arw_status arw__requirement_worst_grid(const arw_requirement *r, arw_sensitivity
                                        double (*grid_s)[ARW_MOMENT_COUNT][3],
                                        double *worst_value_si, double *worst_time_s)
 {
-    if (!r || !fn || !arw_rad_per_sqrt_s || !worst_value_si || !worst_time_s)
+    return arw__requirement_peaks_grid(r, fn, ctx, arw_rad_per_sqrt_s, grid_s, INFINITY, 0, NULL,
+                                       NULL, NULL, worst_value_si, worst_time_s);
+}
+
+arw_status arw__requirement_peaks_grid(const arw_requirement *r, arw_sensitivity_fn fn, void *ctx,
+                                       const double arw_rad_per_sqrt_s[3],
+                                       double (*grid_s)[ARW_MOMENT_COUNT][3], double threshold_si,
+                                       size_t max_peaks, double *peak_t, double *peak_v,
+                                       size_t *n_peaks, double *worst_value_si, double *worst_time_s)
+{
+    if (n_peaks)
+        *n_peaks = 0;
+    if (!r || !fn || !arw_rad_per_sqrt_s || !worst_value_si || !worst_time_s ||
+        (max_peaks && (!peak_t || !peak_v || !n_peaks)))
         return ARW_ERR_INVALID_ARGUMENT;
     arw_status st = ARW_OK;
     double *t = NULL, *val = NULL, *lo = NULL, *hi = NULL, *best_t = NULL, *best_v = NULL;
@@ -180,9 +193,13 @@ arw_status arw__requirement_worst_grid(const arw_requirement *r, arw_sensitivity
             wv = val[i];
             wt = t[i];
         }
-    /* 2. the local maxima that could hold the peak: between grid points a
-     * sigma curve rises by far less than 5 % at this spacing */
+    /* 2. the local maxima that could hold the peak, or exceed the
+     * threshold: between grid points a sigma curve rises by far less than
+     * 5 % at this spacing */
     size_t nc = 0;
+    double floor_v = 0.95 * gmax;
+    if (max_peaks)
+        floor_v = fmin(floor_v, 0.95 * threshold_si);
     lo = malloc(MAX_CANDIDATES * sizeof *lo);
     hi = malloc(MAX_CANDIDATES * sizeof *hi);
     best_t = malloc(MAX_CANDIDATES * sizeof *best_t);
@@ -193,7 +210,7 @@ arw_status arw__requirement_worst_grid(const arw_requirement *r, arw_sensitivity
     }
     for (size_t i = 0; i < n && nc < MAX_CANDIDATES; i++) {
         int left = i == 0 || val[i] >= val[i - 1], right = i + 1 == n || val[i] >= val[i + 1];
-        if (left && right && val[i] >= 0.95 * gmax) {
+        if (left && right && val[i] >= floor_v) {
             lo[nc] = i == 0 ? t[0] : t[i - 1];
             hi[nc] = i + 1 == n ? t[n - 1] : t[i + 1];
             best_t[nc] = t[i];
@@ -237,11 +254,27 @@ arw_status arw__requirement_worst_grid(const arw_requirement *r, arw_sensitivity
             hi[c] = fmin(r->window_s[1], best_t[c] + step);
         }
     }
-    for (size_t c = 0; c < nc; c++)
+    for (size_t c = 0; c < nc; c++) {
         if (best_v[c] > wv) {
             wv = best_v[c];
             wt = best_t[c];
         }
+        if (max_peaks && best_v[c] > threshold_si) {
+            size_t q = *n_peaks;
+            if (q == max_peaks) { /* full: replace the lowest kept peak */
+                q = 0;
+                for (size_t j = 1; j < max_peaks; j++)
+                    if (peak_v[j] < peak_v[q])
+                        q = j;
+                if (!(best_v[c] > peak_v[q]))
+                    continue;
+            } else {
+                (*n_peaks)++;
+            }
+            peak_t[q] = best_t[c];
+            peak_v[q] = best_v[c];
+        }
+    }
 done:
     free(t);
     free(val);

@@ -22,4 +22,14 @@ arw_status arw__requirement_worst_grid(const arw_requirement *r, arw_sensitivity
                                        double (*grid_s)[ARW_MOMENT_COUNT][3],
                                        double *worst_value_si, double *worst_time_s);
 
+/* The same search, which also returns (at most max_peaks of) the refined
+ * local maxima of the window above threshold_si, the highest ones when
+ * there are more: every grid maximum within 5 % of the threshold is
+ * refined.  A listed-times requirement returns no peaks. */
+arw_status arw__requirement_peaks_grid(const arw_requirement *r, arw_sensitivity_fn fn, void *ctx,
+                                       const double arw_rad_per_sqrt_s[3],
+                                       double (*grid_s)[ARW_MOMENT_COUNT][3], double threshold_si,
+                                       size_t max_peaks, double *peak_t, double *peak_v,
+                                       size_t *n_peaks, double *worst_value_si, double *worst_time_s);
+
 #endif

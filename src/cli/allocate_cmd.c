@@ -180,7 +180,18 @@ static cli_exit write_result(FILE *f, const alloc_options *o, const arw_allocato
                                k[1] / ARW_DEG_PER_SQRT_H_TO_RAD_PER_SQRT_S,
                                k[2] / ARW_DEG_PER_SQRT_H_TO_RAD_PER_SQRT_S},
                               arw_allocator_cost(a), n, rows,
-                              {grade[0], grade[1], grade[2]}, n_alt, alt_grade, alt_cost};
+                              {grade[0], grade[1], grade[2]}, n_alt, alt_grade, alt_cost,
+                              false, NULL, NULL, NAN, NAN, NAN};
+    arw_alloc_optimality opt;
+    memset(&opt, 0, sizeof opt);
+    if (arw_allocator_optimality(a, &opt) == ARW_OK) {
+        al.certified = opt.certified != 0;
+        al.guarantee = arw_alloc_guarantee_name(opt.guarantee);
+        al.method = opt.method;
+        al.kkt_residual = opt.kkt_residual;
+        al.duality_gap = opt.duality_gap;
+        al.max_violation = opt.max_violation;
+    }
     /* the report first: if it fails, nothing is written */
     if (o->report_dir)
         status = cli_report_from_files(&al, o->profiles, o->n_profiles, arw_default_mission,
@@ -206,7 +217,17 @@ static cli_exit write_result(FILE *f, const alloc_options *o, const arw_allocato
             fprintf(f, "# mission:   %s (%.10g deg, %.10g h)\n", mission_label(o, i),
                     arw_mission_latitude_rad(o->missions[i]) / ARW_DEG_TO_RAD,
                     arw_mission_duration_s(o->missions[i]) / ARW_HOUR_S);
-        fprintf(f, "# result:    %s\n#\n", feasible ? "feasible" : "INFEASIBLE: no allowed gyros meet every requirement");
+        fprintf(f, "# result:    %s\n", feasible ? "feasible" : "INFEASIBLE: no allowed gyros meet every requirement");
+        if (feasible && opt.guarantee == ARW_ALLOC_GLOBAL)
+            fprintf(f, "# optimum:   global, certified: KKT residual %.1e, cost within %.1e of the least (%s)\n#\n",
+                    opt.kkt_residual, opt.duality_gap, opt.method);
+        else if (feasible && opt.guarantee == ARW_ALLOC_LOCAL)
+            fprintf(f, "# optimum:   local (CEP limits), certified: KKT residual %.1e (%s)\n#\n",
+                    opt.kkt_residual, opt.method);
+        else if (feasible)
+            fprintf(f, "# optimum:   exact (%s)\n#\n", opt.method);
+        else
+            fprintf(f, "# proof:     %s\n#\n", opt.method);
         fprintf(f, "%-6s %16s %20s  %s\n", "gyro", "ARW [deg/sqrt(h)]", "[deg/h/sqrt(Hz)]",
                 grade[0] ? "grade" : "");
         for (int i = 0; i < 3; i++) {
@@ -235,10 +256,22 @@ static cli_exit write_result(FILE *f, const alloc_options *o, const arw_allocato
     }
     if (status == CLI_EXIT_OK && !feasible) {
         size_t bad = 0;
-        for (size_t i = 0; i < n; i++)
-            bad += rows[i].best > rows[i].limit;
-        cli_error_set(err, "infeasible: %zu requirement%s cannot be met even with the best gyros allowed",
-                      bad, bad == 1 ? "" : "s");
+        char list[400] = "";
+        for (size_t i = 0; i < n; i++) {
+            if (!(rows[i].best > rows[i].limit))
+                continue;
+            bad++;
+            size_t len = strlen(list);
+            if (len + 80 < sizeof list)
+                snprintf(list + len, sizeof list - len, "%s%s%s%s (best %.6g, limit %.6g %s)",
+                         len ? "; " : "", o->n_missions > 1 ? rows[i].profile : "",
+                         o->n_missions > 1 ? " " : "", rows[i].id, rows[i].best, rows[i].limit,
+                         rows[i].unit);
+            else if (len + 6 < sizeof list && !strstr(list, "; ..."))
+                snprintf(list + len, sizeof list - len, "; ...");
+        }
+        cli_error_set(err, "infeasible: %zu requirement%s cannot be met even with the best gyros allowed: %s",
+                      bad, bad == 1 ? "" : "s", list);
         status = CLI_EXIT_INFEASIBLE;
     }
     free(rows);

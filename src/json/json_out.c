@@ -343,6 +343,19 @@ static arw_status build_allocation(cJSON *root, const arw_json_allocation *al)
                 return st;
         }
     }
+    cJSON *op = cJSON_AddObjectToObject(root, "optimality");
+    if (!op || !cJSON_AddBoolToObject(op, "certified", al->certified ? 1 : 0) ||
+        add_string(op, "guarantee", al->guarantee) != ARW_OK ||
+        add_string(op, "method", al->method) != ARW_OK)
+        return ARW_ERR_NO_MEMORY;
+    const char *opt_keys[3] = {"kkt_residual", "duality_gap", "max_violation"};
+    double opt_v[3] = {al->kkt_residual, al->duality_gap, al->max_violation};
+    for (int i = 0; i < 3; i++) {
+        st = isfinite(opt_v[i]) ? add_number(op, opt_keys[i], opt_v[i])
+             : cJSON_AddNullToObject(op, opt_keys[i]) ? ARW_OK : ARW_ERR_NO_MEMORY;
+        if (st != ARW_OK)
+            return st;
+    }
     cJSON *reqs = cJSON_AddArrayToObject(root, "requirements");
     cJSON *sens = cJSON_AddArrayToObject(root, "sensitivity");
     if (!reqs || !sens)

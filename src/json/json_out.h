@@ -108,6 +108,12 @@ typedef struct arw_json_allocation {
     size_t alternative_count;
     const char *(*alternative_grade)[3];
     const double *alternative_cost;
+    /* the certificate of the answer (arw_alloc_optimality): NaN numbers
+     * are written as null */
+    bool certified;
+    const char *guarantee;            /* "global", "local", "exhaustive", "infeasible" */
+    const char *method;
+    double kkt_residual, duality_gap, max_violation;
 } arw_json_allocation;
 
 /* As arw_json_prediction_render, for an allocation. */

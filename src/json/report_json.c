@@ -333,6 +333,20 @@ static void parse_allocation(pctx *c, const cJSON *root, arw_json_allocation *al
                 axis_keys[i], al->arw_deg_per_sqrt_h[i]);
     }
     al->cost = number_of(c, root, "$", "cost");
+    const cJSON *op = member(c, root, "$", "optimality", cJSON_IsObject, "an object");
+    if (op) {
+        al->certified = bool_of(c, op, "$.optimality", "certified") != 0;
+        al->guarantee = string_of(c, op, "$.optimality", "guarantee");
+        al->method = string_of(c, op, "$.optimality", "method");
+        const char *opt_keys[3] = {"kkt_residual", "duality_gap", "max_violation"};
+        double *opt_v[3] = {&al->kkt_residual, &al->duality_gap, &al->max_violation};
+        for (int i = 0; i < 3; i++) {
+            const cJSON *m = cJSON_GetObjectItemCaseSensitive(op, opt_keys[i]);
+            *opt_v[i] = cJSON_IsNull(m) ? (double)NAN : number_of(c, op, "$.optimality", opt_keys[i]);
+        }
+        if (c->status == ARW_OK && !al->certified)
+            bad(c, "$.optimality.certified", "false: an uncertified allocation is not a result");
+    }
     const cJSON *reqs = member(c, root, "$", "requirements", cJSON_IsArray, "an array");
     const cJSON *sens = member(c, root, "$", "sensitivity", cJSON_IsArray, "an array");
     if (c->status != ARW_OK)

@@ -67,6 +67,24 @@ static void sb_md(arw__text *b, const char *t)
 
 /* %.*g with a '.' whatever the locale; digits < 0: %.*f with -digits
  * decimals, values that round to 0 printed as 0. */
+/* One sentence on how the answer is known to be the least cost. */
+static void optimality_text(char *buf, size_t size, const arw_json_allocation *al)
+{
+    const char *g = al->guarantee ? al->guarantee : "";
+    const char *m = al->method ? al->method : "";
+    if (strcmp(g, "global") == 0)
+        snprintf(buf, size, "Optimality: certified global least cost (KKT residual %.1e; the cost is "
+                            "proved within %.1e of the least by the dual bound). Method: %s.",
+                 al->kkt_residual, al->duality_gap, m);
+    else if (strcmp(g, "local") == 0)
+        snprintf(buf, size, "Optimality: certified local least cost (KKT residual %.1e); with CEP "
+                            "limits the problem need not be convex. Method: %s.", al->kkt_residual, m);
+    else if (strcmp(g, "exhaustive") == 0)
+        snprintf(buf, size, "Optimality: exact (%s).", m);
+    else
+        snprintf(buf, size, "Infeasibility proved: %s.", m);
+}
+
 static const char *num(char buf[40], double v, int digits)
 {
     if (!isfinite(v)) {
@@ -101,6 +119,35 @@ static void sb_data(arw__text *b, const char *tag, const char *field, long req, 
 }
 
 /* ---- shared pieces ---- */
+
+/* The certificate, each value tied to its result.json field. */
+static void html_optimality(arw__text *b, const arw_json_allocation *al)
+{
+    const char *g = al->guarantee ? al->guarantee : "";
+    arw__text_str(b, "<p>");
+    if (strcmp(g, "global") == 0 || strcmp(g, "local") == 0) {
+        arw__text_str(b, "Optimality: certified <span data-field=\"optimality.guarantee\">");
+        arw__text_xml(b, g);
+        arw__text_str(b, "</span> least cost: KKT residual ");
+        sb_data(b, "span", "optimality.kkt_residual", -1, -1, al->kkt_residual, 2, NULL);
+        if (strcmp(g, "global") == 0) {
+            arw__text_str(b, "; the cost is proved within ");
+            sb_data(b, "span", "optimality.duality_gap", -1, -1, al->duality_gap, 2, NULL);
+            arw__text_str(b, " of the least by the dual bound");
+        } else {
+            arw__text_str(b, "; with CEP limits the problem need not be convex");
+        }
+    } else if (strcmp(g, "exhaustive") == 0) {
+        arw__text_str(b, "Optimality: <span data-field=\"optimality.guarantee\">exhaustive</span>");
+    } else {
+        arw__text_str(b, "Infeasibility proved (<span data-field=\"optimality.guarantee\">");
+        arw__text_xml(b, g);
+        arw__text_str(b, "</span>)");
+    }
+    arw__text_str(b, ". Method: <span data-field=\"optimality.method\">");
+    arw__text_xml(b, al->method ? al->method : "");
+    arw__text_str(b, "</span>.</p>\n");
+}
 
 static const arw_requirement *req_of(const arw__report_doc *d, size_t k, size_t *mission)
 {
@@ -299,6 +346,7 @@ char *arw__report_html(const arw__report_doc *d)
            al->feasible ? "Feasible: the gyros below meet every requirement."
                         : "INFEASIBLE: no allowed gyros meet every requirement. The gyros below are "
                           "the best allowed; the values are what they achieve.");
+    html_optimality(&b, al);
 
     /* mission summary */
     arw__text_str(&b, "<h2>1. Mission</h2>\n<table>\n<tr><th>profile</th><th>latitude (deg)</th>"
@@ -545,6 +593,10 @@ char *arw__report_markdown(const arw__report_doc *d)
     arw__text_str(&b, al->feasible ? "**Feasible**: the gyros below meet every requirement.\n\n"
                             : "**INFEASIBLE**: no allowed gyros meet every requirement. The gyros "
                               "below are the best allowed; the values are what they achieve.\n\n");
+    char v_opt[400];
+    optimality_text(v_opt, sizeof v_opt, al);
+    arw__text_str(&b, v_opt);
+    arw__text_str(&b, "\n\n");
     arw__text_str(&b, "Plots: see report.html.\n\n## 1. Mission\n\n| profile | latitude (deg) | duration (h) | "
                "description |\n|---|---|---|---|\n");
     for (size_t m = 0; m < d->n_missions; m++) {
