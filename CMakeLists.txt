@@ -246,6 +246,8 @@ if(ARW_BUILD_TESTS)
            ${CMAKE_CURRENT_SOURCE_DIR}/mission_profiles/ship_1hz_72h.csv)
   add_test(NAME test_cli COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/tests/test_cli.sh
            $<TARGET_FILE:arwalloc_cli>)
+  add_test(NAME test_cost_input_cli COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/tests/test_cost_input_cli.sh
+           $<TARGET_FILE:arwalloc_cli>)
   add_test(NAME test_example COMMAND example_predict)
   if(NOT ARW_SANITIZE) # an instrumented library cannot be linked by a plain consumer
     add_test(NAME test_install COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/tests/test_install.sh

@@ -572,12 +572,12 @@ static void bad_grades(void **state)
     cost_error("{\"model\": \"catalog\", \"grades\": [{\"name\": \"A\", "
                "\"arw_deg_per_sqrt_h\": 0, \"cost\": 1}]}",
                ARW_ERR_OUT_OF_RANGE,
-               "c.json: $.grades[0].arw_deg_per_sqrt_h: 0 is out of range (allowed: > 0 "
-               "deg/sqrt(h))");
+               "c.json: $.grades[0].arw_deg_per_sqrt_h: 0 is out of range (allowed: 1e-9 to "
+               "1000 deg/sqrt(h))");
     cost_error("{\"model\": \"catalog\", \"grades\": [{\"name\": \"A\", "
                "\"arw_deg_per_sqrt_h\": 0.1, \"cost\": -1}]}",
                ARW_ERR_OUT_OF_RANGE,
-               "c.json: $.grades[0].cost: -1 is out of range (allowed: >= 0)");
+               "c.json: $.grades[0].cost: -1 is out of range (allowed: 0 to 1e15)");
     cost_error("{\"model\": \"catalog\", \"grades\": [{\"arw_deg_per_sqrt_h\": 0.1, "
                "\"cost\": 1}]}",
                ARW_ERR_INVALID_ARGUMENT,
@@ -585,8 +585,8 @@ static void bad_grades(void **state)
                "63 bytes)");
     cost_error("{\"model\": \"catalog\", \"grades\": [{\"name\": \"A\", \"cost\": 1}]}",
                ARW_ERR_INVALID_ARGUMENT,
-               "c.json: $.grades[0].arw_deg_per_sqrt_h: missing (required: the grade's ARW in "
-               "deg/sqrt(h), > 0)");
+               "c.json: $.grades[0].arw_deg_per_sqrt_h: missing (required: the grade's ARW, "
+               "1e-9 to 1000 deg/sqrt(h))");
     cost_error("{\"model\": \"catalog\", \"grades\": [{\"name\": \"A\", "
                "\"arw_deg_per_sqrt_h\": 0.1, \"cost\": 1}], \"exponent\": 1}",
                ARW_ERR_INVALID_ARGUMENT,
@@ -608,8 +608,8 @@ static void bound_minimum_above_maximum(void **state)
                "\"reference_cost\": 1, \"exponent\": 1, "
                "\"arw_bounds_deg_per_sqrt_h\": [-1, 0.001]}}",
                ARW_ERR_OUT_OF_RANGE,
-               "c.json: $.z.arw_bounds_deg_per_sqrt_h[0]: -1 is out of range (allowed: >= 0 "
-               "deg/sqrt(h))");
+               "c.json: $.z.arw_bounds_deg_per_sqrt_h[0]: -1 is out of range (allowed: 0 for no "
+               "lower bound, or 1e-9 to 1000 deg/sqrt(h))");
     cost_error("{\"model\": \"power\", \"reference_arw_deg_per_sqrt_h\": 0.01, "
                "\"reference_cost\": 1, \"exponent\": 1, \"arw_bounds_deg_per_sqrt_h\": [1]}",
                ARW_ERR_INVALID_ARGUMENT,
@@ -632,18 +632,19 @@ static void bad_power_model(void **state)
                "\"reference_cost\": 1}",
                ARW_ERR_INVALID_ARGUMENT,
                "c.json: $.exponent: missing (required: the exponent p of cost = c_ref (K_ref / "
-               "K)^p, > 0)");
+               "K)^p, 0.01 to 10)");
     cost_error("{\"model\": \"power\", \"reference_arw_deg_per_sqrt_h\": 0.01, "
                "\"reference_cost\": 1, \"exponent\": 0}",
-               ARW_ERR_OUT_OF_RANGE, "c.json: $.exponent: 0 is out of range (allowed: > 0)");
+               ARW_ERR_OUT_OF_RANGE, "c.json: $.exponent: 0 is out of range (allowed: 0.01 to 10)");
     cost_error("{\"model\": \"power\", \"reference_arw_deg_per_sqrt_h\": -0.01, "
                "\"reference_cost\": 1, \"exponent\": 1}",
                ARW_ERR_OUT_OF_RANGE,
-               "c.json: $.reference_arw_deg_per_sqrt_h: -0.01 is out of range (allowed: > 0 "
-               "deg/sqrt(h))");
+               "c.json: $.reference_arw_deg_per_sqrt_h: -0.01 is out of range (allowed: 1e-9 to "
+               "1000 deg/sqrt(h))");
     cost_error("{\"model\": \"power\", \"reference_arw_deg_per_sqrt_h\": 0.01, "
                "\"reference_cost\": -1, \"exponent\": 1}",
-               ARW_ERR_OUT_OF_RANGE, "c.json: $.reference_cost: -1 is out of range (allowed: >= 0)");
+               ARW_ERR_OUT_OF_RANGE,
+               "c.json: $.reference_cost: -1 is out of range (allowed: 0 to 1e15)");
     cost_error("{\"model\": \"power\", \"reference_arw_deg_per_sqrt_h\": 0.01, "
                "\"reference_cost\": 1, \"exponent\": 1, \"grades\": []}",
                ARW_ERR_INVALID_ARGUMENT,
@@ -680,8 +681,8 @@ static void bad_axes(void **state)
                "axis), got a number");
     snprintf(json, sizeof json, "{%s, \"z\": {\"model\": \"power\"}}", power);
     cost_error(json, ARW_ERR_INVALID_ARGUMENT,
-               "c.json: $.z.reference_arw_deg_per_sqrt_h: missing (required: the reference ARW "
-               "in deg/sqrt(h), > 0)");
+               "c.json: $.z.reference_arw_deg_per_sqrt_h: missing (required: the reference ARW, "
+               "1e-9 to 1000 deg/sqrt(h))");
     snprintf(json, sizeof json, "{%s, \"same_for\": [\"x\"]}", power);
     cost_error(json, ARW_ERR_INVALID_ARGUMENT,
                "c.json: $.same_for: 1 axis (allowed: 2 or 3 of \"x\", \"y\", \"z\")");
@@ -694,6 +695,297 @@ static void bad_axes(void **state)
     snprintf(json, sizeof json, "{%s, \"same_for\": \"xy\"}", power);
     cost_error(json, ARW_ERR_INVALID_ARGUMENT,
                "c.json: $.same_for: expected an array of 2 or 3 axis names, got a string");
+}
+
+/* ---- cost: the documented ranges ---- */
+
+/* A power model with reference_cost, exponent and K_ref as given (JSON
+ * number text). */
+static void power_json(char *out, size_t size, const char *k_ref, const char *c_ref,
+                       const char *p)
+{
+    snprintf(out, size,
+             "{\"model\": \"power\", \"reference_arw_deg_per_sqrt_h\": %s, "
+             "\"reference_cost\": %s, \"exponent\": %s}",
+             k_ref, c_ref, p);
+}
+
+static void reference_cost_above_1e15_is_refused(void **state)
+{
+    (void)state;
+    char json[256];
+    power_json(json, sizeof json, "0.01", "1e308", "1");
+    cost_error(json, ARW_ERR_OUT_OF_RANGE,
+               "c.json: $.reference_cost: 1e+308 is out of range (allowed: 0 to 1e15)");
+    power_json(json, sizeof json, "0.01", "1.000001e15", "1");
+    cost_error(json, ARW_ERR_OUT_OF_RANGE,
+               "c.json: $.reference_cost: 1.000001e+15 is out of range (allowed: 0 to 1e15)");
+    power_json(json, sizeof json, "0.01", "1e15", "1");
+    arw_cost_model *m = cost_ok(json);
+    assert_true(arw_cost_axis(m, 0)->reference_cost == 1e15);
+    arw_cost_destroy(m);
+    power_json(json, sizeof json, "0.01", "0", "1");
+    m = cost_ok(json);
+    assert_true(arw_cost_axis(m, 2)->reference_cost == 0.0);
+    arw_cost_destroy(m);
+}
+
+static void exponent_outside_0_01_to_10_is_refused(void **state)
+{
+    (void)state;
+    static const char *const bad[4] = {"1e300", "10.5", "0.0099", "-1"};
+    static const char *const shown[4] = {"1e+300", "10.5", "0.0099", "-1"};
+    char json[256], want[256];
+    for (int i = 0; i < 4; i++) {
+        power_json(json, sizeof json, "0.01", "1", bad[i]);
+        snprintf(want, sizeof want,
+                 "c.json: $.exponent: %s is out of range (allowed: 0.01 to 10)", shown[i]);
+        cost_error(json, ARW_ERR_OUT_OF_RANGE, want);
+    }
+    static const char *const good[2] = {"10", "0.01"};
+    for (int i = 0; i < 2; i++) {
+        power_json(json, sizeof json, "0.01", "1", good[i]);
+        arw_cost_model *m = cost_ok(json);
+        assert_true(arw_cost_axis(m, 1)->exponent == strtod(good[i], NULL));
+        arw_cost_destroy(m);
+    }
+    /* an axis override: its own path */
+    cost_error("{\"model\": \"power\", \"reference_arw_deg_per_sqrt_h\": 0.01, "
+               "\"reference_cost\": 1, \"exponent\": 1, \"x\": {\"model\": \"power\", "
+               "\"reference_arw_deg_per_sqrt_h\": 0.01, \"reference_cost\": 1, \"exponent\": 11}}",
+               ARW_ERR_OUT_OF_RANGE, "c.json: $.x.exponent: 11 is out of range (allowed: 0.01 to 10)");
+}
+
+static void reference_arw_outside_1e_9_to_1000_is_refused(void **state)
+{
+    (void)state;
+    static const char *const bad[4] = {"1e-10", "1000.5", "0", "1e-320"};
+    static const char *const shown[4] = {"1e-10", "1000.5", "0", "9.99988867182683e-321"};
+    char json[256], want[256];
+    for (int i = 0; i < 4; i++) {
+        power_json(json, sizeof json, bad[i], "1", "1");
+        snprintf(want, sizeof want,
+                 "c.json: $.reference_arw_deg_per_sqrt_h: %s is out of range (allowed: 1e-9 to "
+                 "1000 deg/sqrt(h))",
+                 shown[i]);
+        cost_error(json, ARW_ERR_OUT_OF_RANGE, want);
+    }
+    static const char *const good[2] = {"1e-9", "1000"};
+    for (int i = 0; i < 2; i++) {
+        power_json(json, sizeof json, good[i], "1", "1");
+        arw_cost_model *m = cost_ok(json);
+        assert_close(arw_cost_axis(m, 0)->reference_arw_rad_per_sqrt_s,
+                     strtod(good[i], NULL) * DEG_H, 1e-15, 0, good[i]);
+        arw_cost_destroy(m);
+    }
+}
+
+/* A catalog of one grade "A" with the ARW and cost given (JSON text), and
+ * extra members after the grades (or ""). */
+static void catalog_json(char *out, size_t size, const char *arw, const char *cost,
+                         const char *extra)
+{
+    snprintf(out, size,
+             "{\"model\": \"catalog\", \"grades\": [{\"name\": \"A\", \"arw_deg_per_sqrt_h\": "
+             "%s, \"cost\": %s}]%s}",
+             arw, cost, extra);
+}
+
+static void grade_arw_outside_1e_9_to_1000_is_refused(void **state)
+{
+    (void)state;
+    char json[256];
+    catalog_json(json, sizeof json, "2000", "1", "");
+    cost_error(json, ARW_ERR_OUT_OF_RANGE,
+               "c.json: $.grades[0].arw_deg_per_sqrt_h: 2000 is out of range (allowed: 1e-9 to "
+               "1000 deg/sqrt(h))");
+    catalog_json(json, sizeof json, "9e-10", "1", "");
+    cost_error(json, ARW_ERR_OUT_OF_RANGE,
+               "c.json: $.grades[0].arw_deg_per_sqrt_h: 9e-10 is out of range (allowed: 1e-9 to "
+               "1000 deg/sqrt(h))");
+    static const char *const good[2] = {"1e-9", "1000"};
+    for (int i = 0; i < 2; i++) {
+        catalog_json(json, sizeof json, good[i], "1", "");
+        arw_cost_model *m = cost_ok(json);
+        assert_close(arw_cost_axis(m, 0)->grades[0].arw_rad_per_sqrt_s,
+                     strtod(good[i], NULL) * DEG_H, 1e-15, 0, good[i]);
+        arw_cost_destroy(m);
+    }
+}
+
+static void grade_cost_above_1e15_is_refused(void **state)
+{
+    (void)state;
+    char json[256];
+    catalog_json(json, sizeof json, "0.01", "1e308", "");
+    cost_error(json, ARW_ERR_OUT_OF_RANGE,
+               "c.json: $.grades[0].cost: 1e+308 is out of range (allowed: 0 to 1e15)");
+    cost_error("{\"model\": \"power\", \"reference_arw_deg_per_sqrt_h\": 0.01, "
+               "\"reference_cost\": 1, \"exponent\": 1, \"y\": {\"model\": \"catalog\", "
+               "\"grades\": [{\"name\": \"A\", \"arw_deg_per_sqrt_h\": 0.01, \"cost\": 1}, "
+               "{\"name\": \"B\", \"arw_deg_per_sqrt_h\": 0.02, \"cost\": 2e15}]}}",
+               ARW_ERR_OUT_OF_RANGE,
+               "c.json: $.y.grades[1].cost: 2e+15 is out of range (allowed: 0 to 1e15)");
+    catalog_json(json, sizeof json, "0.01", "1e15", "");
+    arw_cost_model *m = cost_ok(json);
+    assert_true(arw_cost_axis(m, 2)->grades[0].cost == 1e15);
+    arw_cost_destroy(m);
+}
+
+static void bounds_0_0_are_refused_at_the_maximum(void **state)
+{
+    (void)state;
+    static const char *const power = "\"model\": \"power\", \"reference_arw_deg_per_sqrt_h\": "
+                                     "0.01, \"reference_cost\": 1, \"exponent\": 1";
+    char json[512];
+    snprintf(json, sizeof json, "{%s, \"arw_bounds_deg_per_sqrt_h\": [0, 0]}", power);
+    cost_error(json, ARW_ERR_OUT_OF_RANGE,
+               "c.json: $.arw_bounds_deg_per_sqrt_h[1]: 0 is out of range (allowed: 1e-9 to 1000 "
+               "deg/sqrt(h))");
+    snprintf(json, sizeof json, "{%s, \"arw_bounds_deg_per_sqrt_h\": [0.001, 1001]}", power);
+    cost_error(json, ARW_ERR_OUT_OF_RANGE,
+               "c.json: $.arw_bounds_deg_per_sqrt_h[1]: 1001 is out of range (allowed: 1e-9 to "
+               "1000 deg/sqrt(h))");
+    snprintf(json, sizeof json, "{%s, \"z\": {%s, \"arw_bounds_deg_per_sqrt_h\": [5e-10, 1]}}",
+             power, power);
+    cost_error(json, ARW_ERR_OUT_OF_RANGE,
+               "c.json: $.z.arw_bounds_deg_per_sqrt_h[0]: 5e-10 is out of range (allowed: 0 for "
+               "no lower bound, or 1e-9 to 1000 deg/sqrt(h))");
+    snprintf(json, sizeof json, "{%s, \"arw_bounds_deg_per_sqrt_h\": [2000, 3000]}", power);
+    cost_error(json, ARW_ERR_OUT_OF_RANGE,
+               "c.json: $.arw_bounds_deg_per_sqrt_h[0]: 2000 is out of range (allowed: 0 for no "
+               "lower bound, or 1e-9 to 1000 deg/sqrt(h))");
+    /* the limits themselves are allowed */
+    static const char *const good[3] = {"[0, 1e-9]", "[1e-9, 1000]", "[1e-9, 1e-9]"};
+    static const double lo[3] = {0.0, 1e-9, 1e-9}, hi[3] = {1e-9, 1000.0, 1e-9};
+    for (int i = 0; i < 3; i++) {
+        snprintf(json, sizeof json, "{%s, \"arw_bounds_deg_per_sqrt_h\": %s}", power, good[i]);
+        arw_cost_model *m = cost_ok(json);
+        const arw_axis_cost *a = arw_cost_axis(m, 0);
+        assert_close(a->bounds_rad_per_sqrt_s[0], lo[i] * DEG_H, 1e-15, 0, "min");
+        assert_close(a->bounds_rad_per_sqrt_s[1], hi[i] * DEG_H, 1e-15, 0, "max");
+        arw_cost_destroy(m);
+    }
+}
+
+static void tied_axes_with_disjoint_bounds_are_refused(void **state)
+{
+    (void)state;
+    static const char *const power = "\"model\": \"power\", \"reference_arw_deg_per_sqrt_h\": "
+                                     "0.01, \"reference_cost\": 1, \"exponent\": 1";
+    char json[1024];
+    snprintf(json, sizeof json,
+             "{%s, \"x\": {%s, \"arw_bounds_deg_per_sqrt_h\": [0.001, 0.002]}, "
+             "\"y\": {%s, \"arw_bounds_deg_per_sqrt_h\": [0.003, 0.004]}, "
+             "\"same_for\": [\"x\", \"y\"]}",
+             power, power, power);
+    cost_error(json, ARW_ERR_OUT_OF_RANGE,
+               "c.json: $.same_for: the bounds of x [0.001, 0.002] and y [0.003, 0.004] "
+               "deg/sqrt(h) do not overlap (tied axes need a common ARW)");
+    /* the shared bounds against an axis's own; only the pair that is tied */
+    snprintf(json, sizeof json,
+             "{%s, \"arw_bounds_deg_per_sqrt_h\": [0, 0.002], "
+             "\"z\": {%s, \"arw_bounds_deg_per_sqrt_h\": [0.0025, 1]}, "
+             "\"same_for\": [\"z\", \"y\"]}",
+             power, power);
+    cost_error(json, ARW_ERR_OUT_OF_RANGE,
+               "c.json: $.same_for: the bounds of y [0, 0.002] and z [0.0025, 1] deg/sqrt(h) do "
+               "not overlap (tied axes need a common ARW)");
+    /* untied: any bounds; tied bounds that touch: their common ARW */
+    snprintf(json, sizeof json,
+             "{%s, \"arw_bounds_deg_per_sqrt_h\": [0, 0.002], "
+             "\"z\": {%s, \"arw_bounds_deg_per_sqrt_h\": [0.0025, 1]}, "
+             "\"same_for\": [\"x\", \"y\"]}",
+             power, power);
+    arw_cost_destroy(cost_ok(json));
+    snprintf(json, sizeof json,
+             "{%s, \"arw_bounds_deg_per_sqrt_h\": [0, 0.002], "
+             "\"z\": {%s, \"arw_bounds_deg_per_sqrt_h\": [0.002, 1]}, "
+             "\"same_for\": [\"x\", \"y\", \"z\"]}",
+             power, power);
+    arw_cost_destroy(cost_ok(json));
+}
+
+static void catalog_axis_with_no_grade_within_its_bounds_is_refused(void **state)
+{
+    (void)state;
+    static const char *const grades =
+        "\"grades\": [{\"name\": \"FOG-A\", \"arw_deg_per_sqrt_h\": 0.0005, \"cost\": 120000}, "
+        "{\"name\": \"RLG-B\", \"arw_deg_per_sqrt_h\": 0.003, \"cost\": 40000}, "
+        "{\"name\": \"FOG-C\", \"arw_deg_per_sqrt_h\": 0.001, \"cost\": 90000}]";
+    char json[1024];
+    snprintf(json, sizeof json, "{\"model\": \"catalog\", %s, "
+             "\"arw_bounds_deg_per_sqrt_h\": [0.01, 0.1]}", grades);
+    cost_error(json, ARW_ERR_OUT_OF_RANGE,
+               "c.json: $.arw_bounds_deg_per_sqrt_h: the bounds [0.01, 0.1] deg/sqrt(h) exclude "
+               "every grade of $.grades, whose ARW is 0.0005 to 0.003 deg/sqrt(h) (widen the "
+               "bounds to include at least one grade)");
+    /* an axis's own bounds */
+    snprintf(json, sizeof json, "{\"model\": \"catalog\", %s, \"y\": {\"model\": \"catalog\", %s, "
+             "\"arw_bounds_deg_per_sqrt_h\": [0, 0.0004]}}", grades, grades);
+    cost_error(json, ARW_ERR_OUT_OF_RANGE,
+               "c.json: $.y.arw_bounds_deg_per_sqrt_h: the bounds [0, 0.0004] deg/sqrt(h) exclude "
+               "every grade of $.y.grades, whose ARW is 0.0005 to 0.003 deg/sqrt(h) (widen the "
+               "bounds to include at least one grade)");
+    /* the shared bounds against an axis's own grades */
+    snprintf(json, sizeof json,
+             "{\"model\": \"catalog\", %s, \"arw_bounds_deg_per_sqrt_h\": [0.0005, 0.001], "
+             "\"z\": {\"model\": \"catalog\", \"grades\": [{\"name\": \"M\", "
+             "\"arw_deg_per_sqrt_h\": 0.15, \"cost\": 800}]}}",
+             grades);
+    cost_error(json, ARW_ERR_OUT_OF_RANGE,
+               "c.json: $.arw_bounds_deg_per_sqrt_h: the bounds [0.0005, 0.001] deg/sqrt(h) "
+               "exclude every grade of $.z.grades, whose ARW is 0.15 deg/sqrt(h) (widen the "
+               "bounds to include at least one grade)");
+    /* bounds are inclusive: a grade at either end is within */
+    snprintf(json, sizeof json, "{\"model\": \"catalog\", %s, "
+             "\"arw_bounds_deg_per_sqrt_h\": [0.003, 0.01]}", grades);
+    arw_cost_destroy(cost_ok(json));
+    snprintf(json, sizeof json, "{\"model\": \"catalog\", %s, "
+             "\"arw_bounds_deg_per_sqrt_h\": [0.0001, 0.0005]}", grades);
+    arw_cost_destroy(cost_ok(json));
+}
+
+static void tied_catalog_axes_without_a_common_grade_are_refused(void **state)
+{
+    (void)state;
+    static const char *const grades =
+        "\"grades\": [{\"name\": \"A\", \"arw_deg_per_sqrt_h\": 0.001, \"cost\": 3}, "
+        "{\"name\": \"B\", \"arw_deg_per_sqrt_h\": 0.005, \"cost\": 1}]";
+    char json[1024];
+    snprintf(json, sizeof json,
+             "{\"model\": \"catalog\", %s, \"z\": {\"model\": \"catalog\", \"grades\": "
+             "[{\"name\": \"C\", \"arw_deg_per_sqrt_h\": 0.002, \"cost\": 2}]}, "
+             "\"same_for\": [\"z\", \"x\"]}",
+             grades);
+    cost_error(json, ARW_ERR_OUT_OF_RANGE,
+               "c.json: $.same_for: the tied axes x ($.grades) and z ($.z.grades) have no grade of "
+               "the same ARW within their bounds (tied axes need a common ARW: give both a grade "
+               "of equal arw_deg_per_sqrt_h within the bounds)");
+    /* the common ARW 0.005 is outside y's bounds */
+    snprintf(json, sizeof json,
+             "{\"model\": \"catalog\", %s, \"y\": {\"model\": \"catalog\", \"grades\": "
+             "[{\"name\": \"C\", \"arw_deg_per_sqrt_h\": 0.002, \"cost\": 2}, "
+             "{\"name\": \"D\", \"arw_deg_per_sqrt_h\": 0.005, \"cost\": 2}], "
+             "\"arw_bounds_deg_per_sqrt_h\": [0.0015, 0.004]}, "
+             "\"z\": {\"model\": \"catalog\", \"grades\": "
+             "[{\"name\": \"E\", \"arw_deg_per_sqrt_h\": 0.005, \"cost\": 2}]}, "
+             "\"same_for\": [\"x\", \"y\", \"z\"]}",
+             grades);
+    cost_error(json, ARW_ERR_OUT_OF_RANGE,
+               "c.json: $.same_for: the tied axes x ($.grades), y ($.y.grades) and z ($.z.grades) "
+               "have no grade of the same ARW within their bounds (tied axes need a common ARW: "
+               "give each a grade of equal arw_deg_per_sqrt_h within the bounds)");
+    /* a common grade ARW within every bound: accepted */
+    snprintf(json, sizeof json,
+             "{\"model\": \"catalog\", %s, \"y\": {\"model\": \"catalog\", \"grades\": "
+             "[{\"name\": \"C\", \"arw_deg_per_sqrt_h\": 0.002, \"cost\": 2}, "
+             "{\"name\": \"D\", \"arw_deg_per_sqrt_h\": 0.005, \"cost\": 2}]}, "
+             "\"z\": {\"model\": \"catalog\", \"grades\": "
+             "[{\"name\": \"E\", \"arw_deg_per_sqrt_h\": 0.005, \"cost\": 2}]}, "
+             "\"same_for\": [\"x\", \"y\", \"z\"]}",
+             grades);
+    arw_cost_destroy(cost_ok(json));
 }
 
 /* ---- cost: good input ---- */
@@ -772,7 +1064,7 @@ static void catalog_and_all_axes_overridden(void **state)
                 " \"y\": {\"model\": \"power\", \"reference_arw_deg_per_sqrt_h\": 0.02, "
                 "\"reference_cost\": 2, \"exponent\": 1},"
                 " \"z\": {\"model\": \"catalog\", \"grades\": [{\"name\": \"B\", "
-                "\"arw_deg_per_sqrt_h\": 0.04, \"cost\": 7}]},"
+                "\"arw_deg_per_sqrt_h\": 0.01, \"cost\": 7}]}," /* tied to A: the same ARW */
                 " \"arw_bounds_deg_per_sqrt_h\": [0.001, 1], \"same_for\": [\"z\", \"y\", \"x\"]}");
     assert_int_equal(arw_cost_axis(m, 0)->kind, ARW_COST_CATALOG);
     assert_string_equal(arw_cost_axis(m, 0)->grades[0].name, "A");
@@ -878,6 +1170,15 @@ int main(void)
         cmocka_unit_test(bound_minimum_above_maximum),
         cmocka_unit_test(bad_power_model),
         cmocka_unit_test(bad_axes),
+        cmocka_unit_test(reference_cost_above_1e15_is_refused),
+        cmocka_unit_test(exponent_outside_0_01_to_10_is_refused),
+        cmocka_unit_test(reference_arw_outside_1e_9_to_1000_is_refused),
+        cmocka_unit_test(grade_arw_outside_1e_9_to_1000_is_refused),
+        cmocka_unit_test(grade_cost_above_1e15_is_refused),
+        cmocka_unit_test(bounds_0_0_are_refused_at_the_maximum),
+        cmocka_unit_test(tied_axes_with_disjoint_bounds_are_refused),
+        cmocka_unit_test(catalog_axis_with_no_grade_within_its_bounds_is_refused),
+        cmocka_unit_test(tied_catalog_axes_without_a_common_grade_are_refused),
         cmocka_unit_test(power_with_an_axis_override_and_bounds),
         cmocka_unit_test(catalog_and_all_axes_overridden),
         cmocka_unit_test(out_of_memory_is_reported_without_leaks),

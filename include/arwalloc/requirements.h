@@ -126,18 +126,33 @@ typedef enum arw_cost_kind {
     ARW_COST_CATALOG    /* discrete grades */
 } arw_cost_kind;
 
+/* The ranges arw_cost_parse() accepts (as written in the JSON):
+ *   a cost (reference_cost, a grade's cost): 0 to ARW_COST_MAX, in any
+ *     currency unit;
+ *   the exponent p: ARW_COST_EXPONENT_MIN to ARW_COST_EXPONENT_MAX;
+ *   an ARW (reference_arw_deg_per_sqrt_h, a grade's arw_deg_per_sqrt_h, the
+ *     maximum of arw_bounds_deg_per_sqrt_h, and its minimum unless 0, "no
+ *     lower bound"): ARW_COST_ARW_MIN_DEG_PER_SQRT_H to
+ *     ARW_COST_ARW_MAX_DEG_PER_SQRT_H.
+ * Within them every cost the allocator computes is finite. */
+#define ARW_COST_MAX 1e15
+#define ARW_COST_EXPONENT_MIN 0.01
+#define ARW_COST_EXPONENT_MAX 10.0
+#define ARW_COST_ARW_MIN_DEG_PER_SQRT_H 1e-9
+#define ARW_COST_ARW_MAX_DEG_PER_SQRT_H 1000.0
+
 typedef struct arw_grade {
     char name[64];
-    double arw_rad_per_sqrt_s; /* > 0 */
-    double cost;               /* >= 0 */
+    double arw_rad_per_sqrt_s; /* written as 1e-9 to 1000 deg/sqrt(h) */
+    double cost;               /* 0 to ARW_COST_MAX */
 } arw_grade;
 
 /* The cost of one gyro axis. */
 typedef struct arw_axis_cost {
     arw_cost_kind kind;
-    double reference_arw_rad_per_sqrt_s; /* POWER: K_ref > 0 */
-    double reference_cost;               /* POWER: c_ref >= 0 */
-    double exponent;                     /* POWER: p > 0 */
+    double reference_arw_rad_per_sqrt_s; /* POWER: K_ref, written as 1e-9 to 1000 deg/sqrt(h) */
+    double reference_cost;               /* POWER: c_ref, 0 to ARW_COST_MAX */
+    double exponent;                     /* POWER: p, 0.01 to 10 */
     size_t grade_count;                  /* CATALOG: >= 1 */
     const arw_grade *grades;             /* CATALOG: owned by the cost model */
     double bounds_rad_per_sqrt_s[2];     /* allowed ARW [min, max]; 0 and +inf when not given */
@@ -153,7 +168,11 @@ typedef struct arw_cost_model arw_cost_model;
  * with optional per-axis overrides {"x": {...}, "y": {...}, "z": {...}} (each
  * a complete power or catalog object), "arw_bounds_deg_per_sqrt_h": [min,
  * max] (shared, or inside an axis object), and "same_for": ["x", "y"] (or all
- * three): axes that must get the same ARW.  Errors as for requirements. */
+ * three): axes that must get the same ARW.  Values outside the ranges above
+ * are refused, and so, once the whole object is read, are a catalog axis
+ * with no grade within its bounds, tied axes whose bounds do not overlap and
+ * tied catalog axes with no grade ARW in common within their bounds.
+ * Errors as for requirements. */
 ARW_API arw_status arw_cost_parse(const char *json, size_t len, const char *label,
                                   arw_cost_model **out, char *err, size_t err_size);
 ARW_API const arw_axis_cost *arw_cost_axis(const arw_cost_model *c, int axis); /* 0 x, 1 y, 2 z */

@@ -631,7 +631,24 @@ void arw_cost_destroy(arw_cost_model *c)
 
 static const char *const power_keys[3] = {"reference_arw_deg_per_sqrt_h", "reference_cost",
                                           "exponent"};
+static const char *const axis_names[3] = {"x", "y", "z"};
 #define BOUNDS_KEY "arw_bounds_deg_per_sqrt_h"
+
+/* The documented ranges (requirements.h), as messages write them. */
+#define COST_RANGE "0 to 1e15"
+#define EXPONENT_RANGE "0.01 to 10"
+#define ARW_RANGE "1e-9 to 1000 deg/sqrt(h)"
+
+static int cost_in_range(double v)
+{
+    return v >= 0.0 && v <= ARW_COST_MAX;
+}
+
+static int arw_in_range(double v_deg_per_sqrt_h)
+{
+    return v_deg_per_sqrt_h >= ARW_COST_ARW_MIN_DEG_PER_SQRT_H &&
+           v_deg_per_sqrt_h <= ARW_COST_ARW_MAX_DEG_PER_SQRT_H;
+}
 
 /* "arw_bounds_deg_per_sqrt_h": [min, max] -> rad/sqrt(s); absent: *present 0. */
 static arw_status read_bounds(arw__jctx *c, const cJSON *obj, double b[2], int *present)
@@ -657,8 +674,12 @@ static arw_status read_bounds(arw__jctx *c, const cJSON *obj, double b[2], int *
         if (st != ARW_OK)
             return st;
         v[k] = e->valuedouble;
-        if (!(v[k] >= 0.0))
-            return arw__j_fail(c, ARW_ERR_OUT_OF_RANGE, "%s is out of range (allowed: >= 0 deg/sqrt(h))",
+        if (k == 0 && !(v[k] == 0.0 || arw_in_range(v[k])))
+            return arw__j_fail(c, ARW_ERR_OUT_OF_RANGE,
+                        "%s is out of range (allowed: 0 for no lower bound, or " ARW_RANGE ")",
+                        arw__num(v[k]).s);
+        if (k == 1 && !arw_in_range(v[k]))
+            return arw__j_fail(c, ARW_ERR_OUT_OF_RANGE, "%s is out of range (allowed: " ARW_RANGE ")",
                         arw__num(v[k]).s);
         arw__j_path_pop(c, m2);
     }
@@ -673,16 +694,22 @@ static arw_status read_bounds(arw__jctx *c, const cJSON *obj, double b[2], int *
     return ARW_OK;
 }
 
-/* An ARW in deg/sqrt(h) at the current path, > 0 -> rad/sqrt(s). */
-static arw_status positive_arw(arw__jctx *c, double v, double *out)
+/* An ARW in deg/sqrt(h) at the current path, in ARW_RANGE -> rad/sqrt(s). */
+static arw_status arw_value(arw__jctx *c, double v, double *out)
 {
-    if (!(v > 0.0))
-        return arw__j_fail(c, ARW_ERR_OUT_OF_RANGE, "%s is out of range (allowed: > 0 deg/sqrt(h))",
+    if (!arw_in_range(v))
+        return arw__j_fail(c, ARW_ERR_OUT_OF_RANGE, "%s is out of range (allowed: " ARW_RANGE ")",
                     arw__num(v).s);
     *out = v * ARW_DEG_PER_SQRT_H_TO_RAD_PER_SQRT_S;
-    if (!(*out > 0.0))
-        return arw__j_fail(c, ARW_ERR_OUT_OF_RANGE,
-                    "%s is out of range (too small: 0 rad/sqrt(s) as a double)", arw__num(v).s);
+    return ARW_OK;
+}
+
+/* A cost at the current path, in COST_RANGE. */
+static arw_status cost_value(arw__jctx *c, double v)
+{
+    if (!cost_in_range(v))
+        return arw__j_fail(c, ARW_ERR_OUT_OF_RANGE, "%s is out of range (allowed: " COST_RANGE ")",
+                    arw__num(v).s);
     return ARW_OK;
 }
 
@@ -691,27 +718,29 @@ static arw_status read_power(arw__jctx *c, const cJSON *obj, arw_axis_cost *a)
     double v = 0.0;
     int present;
     size_t mark;
-    arw_status st = arw__j_number_member(c, obj, power_keys[0], "the reference ARW in deg/sqrt(h), > 0",
-                                  &v, &present, &mark);
+    arw_status st = arw__j_number_member(c, obj, power_keys[0],
+                                         "the reference ARW, " ARW_RANGE, &v, &present, &mark);
     if (st == ARW_OK)
-        st = positive_arw(c, v, &a->reference_arw_rad_per_sqrt_s);
+        st = arw_value(c, v, &a->reference_arw_rad_per_sqrt_s);
     if (st != ARW_OK)
         return st;
     arw__j_path_pop(c, mark);
-    st = arw__j_number_member(c, obj, power_keys[1], "the cost at the reference ARW, >= 0", &v, &present,
-                       &mark);
+    st = arw__j_number_member(c, obj, power_keys[1], "the cost at the reference ARW, " COST_RANGE,
+                              &v, &present, &mark);
+    if (st == ARW_OK)
+        st = cost_value(c, v);
     if (st != ARW_OK)
         return st;
-    if (!(v >= 0.0))
-        return arw__j_fail(c, ARW_ERR_OUT_OF_RANGE, "%s is out of range (allowed: >= 0)", arw__num(v).s);
     a->reference_cost = v;
     arw__j_path_pop(c, mark);
-    st = arw__j_number_member(c, obj, power_keys[2], "the exponent p of cost = c_ref (K_ref / K)^p, > 0",
-                       &v, &present, &mark);
+    st = arw__j_number_member(c, obj, power_keys[2],
+                              "the exponent p of cost = c_ref (K_ref / K)^p, " EXPONENT_RANGE, &v,
+                              &present, &mark);
     if (st != ARW_OK)
         return st;
-    if (!(v > 0.0))
-        return arw__j_fail(c, ARW_ERR_OUT_OF_RANGE, "%s is out of range (allowed: > 0)", arw__num(v).s);
+    if (!(v >= ARW_COST_EXPONENT_MIN && v <= ARW_COST_EXPONENT_MAX))
+        return arw__j_fail(c, ARW_ERR_OUT_OF_RANGE, "%s is out of range (allowed: " EXPONENT_RANGE ")",
+                    arw__num(v).s);
     a->exponent = v;
     arw__j_path_pop(c, mark);
     a->kind = ARW_COST_POWER;
@@ -760,19 +789,18 @@ static arw_status read_catalog(arw__jctx *c, const cJSON *obj, arw_axis_cost *a,
         double v = 0.0;
         int present;
         size_t m3;
-        st = arw__j_number_member(c, e, "arw_deg_per_sqrt_h", "the grade's ARW in deg/sqrt(h), > 0", &v,
-                           &present, &m3);
+        st = arw__j_number_member(c, e, "arw_deg_per_sqrt_h", "the grade's ARW, " ARW_RANGE, &v,
+                                  &present, &m3);
         if (st == ARW_OK)
-            st = positive_arw(c, v, &g[k].arw_rad_per_sqrt_s);
+            st = arw_value(c, v, &g[k].arw_rad_per_sqrt_s);
         if (st != ARW_OK)
             return st;
         arw__j_path_pop(c, m3);
-        st = arw__j_number_member(c, e, "cost", "the grade's cost, >= 0", &v, &present, &m3);
+        st = arw__j_number_member(c, e, "cost", "the grade's cost, " COST_RANGE, &v, &present, &m3);
+        if (st == ARW_OK)
+            st = cost_value(c, v);
         if (st != ARW_OK)
             return st;
-        if (!(v >= 0.0))
-            return arw__j_fail(c, ARW_ERR_OUT_OF_RANGE, "%s is out of range (allowed: >= 0)",
-                        arw__num(v).s);
         g[k].cost = v;
         arw__j_path_pop(c, m3);
         arw__j_path_pop(c, m2);
@@ -882,6 +910,177 @@ static arw_status read_same_for(arw__jctx *c, const cJSON *obj, int group[3])
     return ARW_OK;
 }
 
+/* ---- consistency of the whole cost object ----
+ *
+ * Decisions compare the converted values (rad/sqrt(s)), as the allocator
+ * does; messages show the values as written, read back from the tree. */
+
+/* The object axis i's bounds come from: its own, else the shared ones; NULL
+ * when neither gives bounds ([0, +inf]). */
+static const cJSON *bounds_owner(const cJSON *root, const cJSON *axis_obj)
+{
+    if (axis_obj && arw__j_member(axis_obj, BOUNDS_KEY))
+        return axis_obj;
+    return arw__j_member(root, BOUNDS_KEY) ? root : NULL;
+}
+
+/* "$.KEY" (owner is root) or "$.x.KEY" as text, and the context's path set
+ * to it when c is not NULL. */
+static void owner_path(arw__jctx *c, char *out, size_t size, const cJSON *root,
+                       const cJSON *owner, int axis, const char *key)
+{
+    int own = owner != root;
+    (void)snprintf(out, size, "$.%s%s%s", own ? axis_names[axis] : "", own ? "." : "", key);
+    if (c) {
+        arw__j_path_set_root(c);
+        if (own)
+            arw__j_path_key(c, axis_names[axis]);
+        arw__j_path_key(c, key);
+    }
+}
+
+/* The bounds [min, max] of owner as written, deg/sqrt(h). */
+static void written_bounds(const cJSON *owner, double out[2])
+{
+    const cJSON *arr = owner ? arw__j_member(owner, BOUNDS_KEY) : NULL;
+    out[0] = 0.0;
+    out[1] = INFINITY;
+    if (arr && arr->child && arr->child->next) {
+        out[0] = arr->child->valuedouble;
+        out[1] = arr->child->next->valuedouble;
+    }
+}
+
+/* Grade k of an axis within that axis's bounds. */
+static int grade_allowed(const arw_axis_cost *a, size_t k)
+{
+    double v = a->grades[k].arw_rad_per_sqrt_s;
+    return v >= a->bounds_rad_per_sqrt_s[0] && v <= a->bounds_rad_per_sqrt_s[1];
+}
+
+/* A catalog axis needs a grade within its bounds. */
+static arw_status check_grades_in_bounds(arw__jctx *c, const cJSON *root, const cJSON *const ax[3],
+                                         const arw_cost_model *m)
+{
+    for (int i = 0; i < 3; i++) {
+        const arw_axis_cost *a = &m->axis[i];
+        if (a->kind != ARW_COST_CATALOG)
+            continue;
+        int any = 0;
+        size_t lo = 0, hi = 0; /* the grades of least and largest ARW */
+        for (size_t k = 0; k < a->grade_count; k++) {
+            any |= grade_allowed(a, k);
+            if (a->grades[k].arw_rad_per_sqrt_s < a->grades[lo].arw_rad_per_sqrt_s)
+                lo = k;
+            if (a->grades[k].arw_rad_per_sqrt_s > a->grades[hi].arw_rad_per_sqrt_s)
+                hi = k;
+        }
+        if (any)
+            continue;
+        const cJSON *gowner = ax[i] ? ax[i] : root;
+        const cJSON *garr = arw__j_member(gowner, "grades");
+        double glo = 0.0, ghi = 0.0, b[2];
+        size_t k = 0;
+        for (const cJSON *e = garr->child; e; e = e->next, k++) {
+            double v = arw__j_member(e, "arw_deg_per_sqrt_h")->valuedouble;
+            if (k == lo)
+                glo = v;
+            if (k == hi)
+                ghi = v;
+        }
+        char gpath[32], bpath[64], range[72];
+        owner_path(NULL, gpath, sizeof gpath, root, gowner, i, "grades");
+        const cJSON *bowner = bounds_owner(root, ax[i]);
+        written_bounds(bowner, b);
+        owner_path(c, bpath, sizeof bpath, root, bowner, i, BOUNDS_KEY);
+        if (lo == hi || glo == ghi)
+            (void)snprintf(range, sizeof range, "%s", arw__num(glo).s);
+        else
+            (void)snprintf(range, sizeof range, "%s to %s", arw__num(glo).s, arw__num(ghi).s);
+        return arw__j_fail(c, ARW_ERR_OUT_OF_RANGE,
+                           "the bounds [%s, %s] deg/sqrt(h) exclude every grade of %s, whose ARW "
+                           "is %s deg/sqrt(h) (widen the bounds to include at least one grade)",
+                           arw__num(b[0]).s, arw__num(b[1]).s, gpath, range);
+    }
+    return ARW_OK;
+}
+
+/* Tied axes need bounds that overlap. */
+static arw_status check_tied_bounds(arw__jctx *c, const cJSON *root, const cJSON *const ax[3],
+                                    const arw_cost_model *m)
+{
+    for (int i = 0; i < 3; i++)
+        for (int j = i + 1; j < 3; j++) {
+            if (m->group[i] != m->group[j])
+                continue;
+            const double *bi = m->axis[i].bounds_rad_per_sqrt_s;
+            const double *bj = m->axis[j].bounds_rad_per_sqrt_s;
+            if (fmax(bi[0], bj[0]) <= fmin(bi[1], bj[1]))
+                continue;
+            double wi[2], wj[2];
+            written_bounds(bounds_owner(root, ax[i]), wi);
+            written_bounds(bounds_owner(root, ax[j]), wj);
+            arw__j_path_set_root(c);
+            arw__j_path_key(c, "same_for");
+            return arw__j_fail(c, ARW_ERR_OUT_OF_RANGE,
+                               "the bounds of %s [%s, %s] and %s [%s, %s] deg/sqrt(h) do not "
+                               "overlap (tied axes need a common ARW)",
+                               axis_names[i], arw__num(wi[0]).s, arw__num(wi[1]).s, axis_names[j],
+                               arw__num(wj[0]).s, arw__num(wj[1]).s);
+        }
+    return ARW_OK;
+}
+
+/* Tied catalog axes need a grade ARW they all offer within their bounds
+ * (exactly equal, as the allocator requires). */
+static arw_status check_tied_grades(arw__jctx *c, const cJSON *root, const cJSON *const ax[3],
+                                    const arw_cost_model *m)
+{
+    for (int g = 0; g < 3; g++) {
+        int axes[3], n = 0;
+        for (int i = 0; i < 3; i++)
+            if (m->group[i] == g && m->axis[i].kind == ARW_COST_CATALOG)
+                axes[n++] = i;
+        if (n < 2)
+            continue;
+        const arw_axis_cost *first = &m->axis[axes[0]];
+        int common = 0;
+        for (size_t k = 0; k < first->grade_count && !common; k++) {
+            if (!grade_allowed(first, k))
+                continue;
+            double v = first->grades[k].arw_rad_per_sqrt_s;
+            common = 1;
+            for (int q = 1; q < n && common; q++) {
+                const arw_axis_cost *a = &m->axis[axes[q]];
+                int found = 0;
+                for (size_t l = 0; l < a->grade_count && !found; l++)
+                    found = a->grades[l].arw_rad_per_sqrt_s == v && grade_allowed(a, l);
+                common = found;
+            }
+        }
+        if (common)
+            continue;
+        char list[160], gpath[32];
+        size_t len = 0;
+        for (int q = 0; q < n; q++) {
+            owner_path(NULL, gpath, sizeof gpath, root, ax[axes[q]] ? ax[axes[q]] : root, axes[q],
+                       "grades");
+            int w = snprintf(list + len, sizeof list - len, "%s%s (%s)",
+                             q == 0 ? "" : q == n - 1 ? " and " : ", ", axis_names[axes[q]], gpath);
+            if (w > 0 && (size_t)w < sizeof list - len)
+                len += (size_t)w;
+        }
+        arw__j_path_set_root(c);
+        arw__j_path_key(c, "same_for");
+        return arw__j_fail(c, ARW_ERR_OUT_OF_RANGE,
+                           "the tied axes %s have no grade of the same ARW within their bounds "
+                           "(tied axes need a common ARW: give %s a grade of equal "
+                           "arw_deg_per_sqrt_h within the bounds)",
+                           list, n == 2 ? "both" : "each");
+    }
+    return ARW_OK;
+}
+
 static arw_status build_cost(arw__jctx *c, const cJSON *root, arw_cost_model *m)
 {
     static const char *const keys[] = {"model",  "reference_arw_deg_per_sqrt_h", "reference_cost",
@@ -889,7 +1088,6 @@ static arw_status build_cost(arw__jctx *c, const cJSON *root, arw_cost_model *m)
                                        "same_for"};
     static const char *const axis_keys[] = {"model",  "reference_arw_deg_per_sqrt_h",
                                             "reference_cost", "exponent", "grades", BOUNDS_KEY};
-    static const char *const axis_names[3] = {"x", "y", "z"};
     arw_status st = arw__j_expect_type(c, root, cJSON_IsObject(root), "an object (the cost model)");
     if (st == ARW_OK)
         st = arw__j_check_keys(c, root, keys, sizeof keys / sizeof keys[0]);
@@ -960,7 +1158,12 @@ static arw_status build_cost(arw__jctx *c, const cJSON *root, arw_cost_model *m)
             return st;
         arw__j_path_pop(c, mark);
     }
-    return ARW_OK;
+    st = check_grades_in_bounds(c, root, ax, m);
+    if (st == ARW_OK)
+        st = check_tied_bounds(c, root, ax, m);
+    if (st == ARW_OK)
+        st = check_tied_grades(c, root, ax, m);
+    return st;
 }
 
 arw_status arw_cost_parse(const char *json, size_t len, const char *label, arw_cost_model **out,
