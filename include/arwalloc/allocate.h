@@ -2,18 +2,19 @@
  * arwalloc/allocate.h - per-axis gyro ARW at least cost (power-law or catalog costs).
  *
  * An opaque handle: create, add missions, set the cost, run, read, destroy.
- * The problem is solved in w_g = ln(K_g^2 / U0) for each group of tied axes:
- * the power cost sum c_ref (K_ref / K)^p is convex there, and so is every
- * sigma and DRMS constraint (a sum of exponentials in w), so the optimum is
- * global.  A CEP constraint is handled the same way, but CEP^2 is not convex
- * in the covariance: for CEP limits the result is a local optimum (the tests
- * compare it with a grid search).
+ * Power-law costs: the problem is solved as a geometric program in
+ * w_g = ln(K_g^2 / U0) for each group of tied axes, minimising ln(cost)
+ * subject to ln(value^2 / limit^2) <= 0: both are log-sum-exp functions of w
+ * for sigma, probability and DRMS limits, so the problem is convex and the
+ * optimum global, and neither depends on the cost's scale.  A CEP limit is
+ * handled the same way, but need not be convex: for CEP limits the result is
+ * a local optimum.  Every answer is certified (arw_allocator_optimality).
  *
- * Requirements over a window are met at the window's true maximum: the
- * constraints start with the window's ends and a point every Schuler
- * period, and after each solve the worst time of every window
- * (arw_requirement_worst: a fine search of the whole window) joins them
- * until none is violated.
+ * Requirements over a window are met at the window's true maximum: at
+ * constant attitude at its end (every variance grows with time); otherwise
+ * the constraints start with the window's ends and a point every Schuler
+ * period, and after each solve every local maximum of each window above its
+ * limit (a fine search of the whole window) joins them until none is.
  *
  * The allocator keeps pointers to the requirement sets and the cost model
  * it is given (they must outlive it); it keeps a copy of each history
@@ -33,7 +34,9 @@
 extern "C" {
 #endif
 
-/* ARW bounds used for an axis whose cost model gives none, deg/sqrt(h). */
+/* ARW bounds used for an axis whose cost model gives none, deg/sqrt(h);
+ * a given maximum below the default minimum (or minimum above the default
+ * maximum) takes the default's place. */
 #define ARW_ALLOC_DEFAULT_MIN_DEG_PER_SQRT_H 1e-6
 #define ARW_ALLOC_DEFAULT_MAX_DEG_PER_SQRT_H 10.0
 

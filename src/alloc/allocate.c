@@ -31,6 +31,7 @@
 
 #include "alloc/allocate_internal.h"
 #include "alloc/evaluate_internal.h"
+#include "mission/history_internal.h"
 #include "arwalloc/statistics.h"
 #include "model/model_internal.h"
 
@@ -51,6 +52,10 @@ typedef struct {
      * and each window's sensitivities at its grid times (NULL otherwise) */
     arw__history_eval *ev;
     double (**grid)[ARW_MOMENT_COUNT][3];
+    /* a history of a few held attitudes (else n_held = 0): the closed
+     * sensitivities by superposition of constant-attitude ones */
+    size_t n_held;
+    arw__piece *held;
 } mission;
 
 /* One constraint: requirement r of mission m at time t, with the
@@ -95,10 +100,15 @@ struct arw_allocator {
      * (-inf for a free axis) and exponents */
     double ob[3], op[3];
     int oom;
+    /* the last evaluate_all(): its ARW, results and the point set it saw */
+    double eval_k[3], eval_excess, eval_wexcess;
+    unsigned long pts_version, eval_version;
     char attempt_note[128];
     arw_alloc_optimality opt;
     char errmsg[512];
 };
+
+static arw__piece *held_pieces(const arw_attitude_history *h, size_t *n);
 
 static arw_status fail(arw_allocator *a, arw_status st, const char *fmt, ...)
 {
@@ -134,6 +144,7 @@ void arw_allocator_destroy(arw_allocator *a)
     for (size_t i = 0; i < a->n_missions; i++) {
         mission_drop_caches(&a->missions[i]);
         arw_history_destroy(a->missions[i].h);
+        free(a->missions[i].held);
     }
     free(a->missions);
     free(a->results);
@@ -163,11 +174,14 @@ arw_status arw_allocator_add_mission(arw_allocator *a, const arw_earth *earth, d
         return fail(a, st, "%s", err);
     m.h = arw_history_copy(h);
     m.constant = arw_history_is_constant(h, m.c_bn);
+    if (!m.constant)
+        m.held = held_pieces(h, &m.n_held); /* NULL: the checkpointed pass */
     for (size_t i = 0; i < a->n_missions; i++) /* the array may move */
         mission_drop_caches(&a->missions[i]);
     mission *grown = realloc(a->missions, (a->n_missions + 1) * sizeof *grown);
     if (!m.h || !grown) {
         arw_history_destroy(m.h);
+        free(m.held);
         if (grown)
             a->missions = grown;
         return fail(a, ARW_ERR_NO_MEMORY, "out of memory adding a mission");
@@ -196,12 +210,84 @@ arw_status arw_allocator_set_cost(arw_allocator *a, const arw_cost_model *cost)
 
 /* ---- sensitivities at the constraint points ---- */
 
+/* The held pieces of h when it has at most MAX_HELD of them and nothing
+ * else (else *n = 0 and NULL). */
+#define MAX_HELD 64
+static arw__piece *held_pieces(const arw_attitude_history *h, size_t *n)
+{
+    arw__piece p[MAX_HELD];
+    size_t k = 0, hint = 0;
+    double t = 0.0, d = arw_history_duration_s(h);
+    *n = 0;
+    while (t < d) {
+        if (k == MAX_HELD)
+            return NULL;
+        arw__history_piece_at(h, t, &hint, &p[k]);
+        if (!p[k].held || !(p[k].t1 > t))
+            return NULL;
+        p[k].t0 = t;
+        p[k].t1 = fmin(p[k].t1, d);
+        t = p[k++].t1;
+    }
+    arw__piece *out = malloc((k ? k : 1) * sizeof *out);
+    if (out) {
+        memcpy(out, p, k * sizeof *out);
+        *n = k;
+    }
+    return out;
+}
+
+/* Superposition (variances are linear in the noise intensity Q(tau)):
+ *   var(t) = int_0^t F(t - tau) Q(tau) F(t - tau)' dtau
+ *          = sum_k V_k(t - a_k) - V_k(t - min(b_k, t))   over pieces a_k < t,
+ * V_k(s) the constant-attitude variance at s with piece k's attitude, so
+ * each time costs two closed evaluations per piece before it. */
+static arw_status held_sensitivities(const mission *ms, const double *t, size_t n,
+                                     double (*s)[ARW_MOMENT_COUNT][3])
+{
+    double *tt = malloc((2 * n + 1) * sizeof *tt);
+    size_t *who = malloc((2 * n + 1) * sizeof *who);
+    double (*sk)[ARW_MOMENT_COUNT][3] = malloc((2 * n + 1) * sizeof *sk);
+    arw_status st = (!tt || !who || !sk) ? ARW_ERR_NO_MEMORY : ARW_OK;
+    if (st == ARW_OK)
+        memset(s, 0, n * sizeof *s);
+    for (size_t k = 0; st == ARW_OK && k < ms->n_held; k++) {
+        const arw__piece *p = &ms->held[k];
+        size_t q = 0;
+        for (size_t i = 0; i < n; i++)
+            if (t[i] > p->t0) {
+                tt[q] = t[i] - p->t0;
+                who[q++] = i;
+                if (t[i] > p->t1) {
+                    tt[q] = t[i] - p->t1;
+                    who[q++] = n + i; /* subtracted */
+                }
+            }
+        if (q == 0)
+            continue;
+        st = arw_model_sensitivity(&ms->closed, (double (*)[3])p->c_bn, tt, q, sk);
+        for (size_t j = 0; st == ARW_OK && j < q; j++) {
+            size_t i = who[j] % n;
+            double sign = who[j] >= n ? -1.0 : 1.0;
+            for (int o = 0; o < ARW_MOMENT_COUNT; o++)
+                for (int a = 0; a < 3; a++)
+                    s[i][o][a] += sign * sk[j][o][a];
+        }
+    }
+    free(tt);
+    free(who);
+    free(sk);
+    return st;
+}
+
 static arw_status mission_sensitivities(const mission *ms, int exact, const double *t, size_t n,
                                         double (*s)[ARW_MOMENT_COUNT][3])
 {
     const arw_model *m = exact ? &ms->exact : &ms->closed;
     if (ms->constant)
         return arw_model_sensitivity(m, (double (*)[3])ms->c_bn, t, n, s);
+    if (!exact && ms->n_held > 0)
+        return held_sensitivities(ms, t, n, s);
     if (!exact && ms->ev)
         return arw__history_eval_sensitivity(ms->ev, t, n, s);
     return arw_model_sensitivity_history(m, ms->h, t, n, s);
@@ -215,7 +301,7 @@ static arw_status build_caches(arw_allocator *a)
     for (size_t i = 0; i < a->n_missions; i++) {
         mission *ms = &a->missions[i];
         arw_status st = ARW_OK;
-        if (!ms->ev && !ms->constant)
+        if (!ms->ev && !ms->constant && ms->n_held == 0)
             st = arw__history_eval_create(&ms->closed, ms->h, &ms->ev);
         if (st != ARW_OK)
             return st;
@@ -288,6 +374,7 @@ static arw_status add_point(arw_allocator *a, size_t m, size_t r, double t)
         a->pts = p;
         a->cap_pts = cap;
     }
+    a->pts_version++;
     a->pts[a->n_pts].m = m;
     a->pts[a->n_pts].r = r;
     a->pts[a->n_pts].t = t;
@@ -635,6 +722,13 @@ static arw_status requirement_worst(arw_allocator *a, size_t m, size_t r, const 
 static arw_status evaluate_all(arw_allocator *a, const double k[3], int add, double *excess,
                                double *window_excess)
 {
+    if (!add && a->worst_valid && a->eval_version == a->pts_version &&
+        memcmp(k, a->eval_k, sizeof a->eval_k) == 0) { /* the same evaluation again */
+        *excess = a->eval_excess;
+        *window_excess = a->eval_wexcess;
+        a->worst_scale = 1.0;
+        return ARW_OK;
+    }
     *excess = -INFINITY;
     *window_excess = -INFINITY;
     size_t from = a->n_pts, n = 0;
@@ -686,6 +780,7 @@ static arw_status evaluate_all(arw_allocator *a, const double k[3], int add, dou
                         gone++;
                 }
                 a->n_pts = keep;
+                a->pts_version++;
                 from -= gone;
                 for (size_t q = 0; q < np; q++) {
                     st = add_point(a, m, r, peak_t[q]);
@@ -695,9 +790,16 @@ static arw_status evaluate_all(arw_allocator *a, const double k[3], int add, dou
             }
         }
     }
-    a->worst_valid = 1;
     a->worst_scale = 1.0;
-    return a->n_pts > from ? fill_points(a, from) : ARW_OK;
+    arw_status st = a->n_pts > from ? fill_points(a, from) : ARW_OK;
+    if (st == ARW_OK) {
+        a->worst_valid = 1;
+        memcpy(a->eval_k, k, sizeof a->eval_k);
+        a->eval_excess = *excess;
+        a->eval_wexcess = *window_excess;
+        a->eval_version = a->pts_version;
+    }
+    return st;
 }
 
 /* ---- the certificate ---- */
@@ -1080,6 +1182,7 @@ static arw_status results(arw_allocator *a, const double k[3], const double kbes
 static arw_status seed_points(arw_allocator *a)
 {
     a->n_pts = 0;
+    a->pts_version++;
     arw_status st = ARW_OK;
     for (size_t m = 0; st == ARW_OK && m < a->n_missions; m++)
         for (size_t r = 0; st == ARW_OK && r < arw_requirements_count(a->missions[m].reqs); r++) {
@@ -1296,7 +1399,7 @@ static arw_status polish(arw_allocator *a, double *w, const double *lambda_pt)
     double v[3];
     memcpy(v, w, sizeof v);
     double first = INFINITY, last = INFINITY;
-    for (int it = 0; it < 30; it++) {
+    for (int it = 0; it < 60; it++) {
         double gf[3], H[9], M[NNLS_MAX][NNLS_MAX], rhs[NNLS_MAX], d[NNLS_MAX];
         objective_full(a, v, gf, H);
         double gl[3], J[3][3], Gv[3];
@@ -1324,7 +1427,7 @@ static arw_status polish(arw_allocator *a, double *w, const double *lambda_pt)
         if (it == 0)
             first = res;
         last = res;
-        if (!isfinite(res) || res <= 1e-15)
+        if (!isfinite(res) || res <= 1e-14)
             break;
         int sz = nf + na;
         for (int p = 0; p < sz; p++)
@@ -1341,15 +1444,40 @@ static arw_status polish(arw_allocator *a, double *w, const double *lambda_pt)
             rhs[nf + q] = -Gv[q];
         if (small_solve(sz, M, rhs, d) != 0)
             break;
+        /* a flat cost (small exponents) can leave the optimiser far from
+         * the optimum along the limits: steps are capped at 0.5 in ln u */
         double big = 0.0;
-        for (int p = 0; p < nf; p++) {
+        for (int p = 0; p < nf; p++)
             big = fmax(big, fabs(d[p]));
-            v[fr[p]] = fmin(a->hi[fr[p]], fmax(a->lo[fr[p]], v[fr[p]] + d[p]));
+        if (!isfinite(big))
+            return ARW_OK;
+        double scale = big > 0.5 ? 0.5 / big : 1.0;
+        int keep = 0;
+        for (int p = 0; p < nf; p++) {
+            double x = v[fr[p]] + scale * d[p];
+            v[fr[p]] = fmin(a->hi[fr[p]], fmax(a->lo[fr[p]], x));
+            if (x > a->lo[fr[p]] && x < a->hi[fr[p]])
+                fr[keep++] = fr[p];
+            /* else: at its bound from now on */
         }
         for (int q = 0; q < na; q++)
-            lam[q] += d[nf + q];
-        if (!(big <= 1e-3)) /* far from where it started: not the same active set */
-            return ARW_OK;
+            lam[q] += scale * d[nf + q];
+        if (keep < nf) {
+            nf = keep;
+            while (na > nf) { /* no more limits held than free variables */
+                int lo = 0;
+                for (int q = 1; q < na; q++)
+                    if (lam[q] < lam[lo])
+                        lo = q;
+                act[lo] = act[na - 1];
+                lam[lo] = lam[na - 1];
+                na--;
+            }
+            first = INFINITY; /* a new system */
+            if (nf == 0)
+                break;
+            continue;
+        }
         if (big <= 1e-16)
             break;
     }
@@ -1437,10 +1565,11 @@ static arw_status run_power(arw_allocator *a)
     for (int i = 0; i < 3; i++) {
         const arw_axis_cost *c = arw_cost_axis(a->cost, i);
         double kmin = c->bounds_rad_per_sqrt_s[0], kmax = c->bounds_rad_per_sqrt_s[1];
+        /* the defaults give way to a bound beyond them */
         if (!(kmin > 0.0))
-            kmin = ARW_ALLOC_DEFAULT_MIN_DEG_PER_SQRT_H * ARW_DEG_PER_SQRT_H_TO_RAD_PER_SQRT_S;
+            kmin = fmin(ARW_ALLOC_DEFAULT_MIN_DEG_PER_SQRT_H * ARW_DEG_PER_SQRT_H_TO_RAD_PER_SQRT_S, kmax);
         if (!isfinite(kmax))
-            kmax = ARW_ALLOC_DEFAULT_MAX_DEG_PER_SQRT_H * ARW_DEG_PER_SQRT_H_TO_RAD_PER_SQRT_S;
+            kmax = fmax(ARW_ALLOC_DEFAULT_MAX_DEG_PER_SQRT_H * ARW_DEG_PER_SQRT_H_TO_RAD_PER_SQRT_S, kmin);
         if (!(kmin <= kmax))
             return fail(a, ARW_ERR_OUT_OF_RANGE,
                         "the %c gyro's ARW bounds allow nothing: [%.6g, %.6g] deg/sqrt(h)", "xyz"[i],

@@ -105,7 +105,7 @@ static arw_status values_at(const arw_requirement *r, arw_sensitivity_fn fn, voi
     return st;
 }
 
-#define REFINE_POINTS 39
+#define REFINE_POINTS 9
 #define MAX_CANDIDATES 4096
 
 size_t arw__window_grid(const arw_requirement *r, double *t)
