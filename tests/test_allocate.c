@@ -414,6 +414,164 @@ static void a_catalog_gives_the_cheapest_feasible_combination(void **state)
     case_free(&ac);
 }
 
+
+/* ---- the cases that returned wrong answers labelled feasible (one
+ * regression test each) ---- */
+
+/* Allocates and returns the allocator (kept in ac) for a constant attitude
+ * of heading/pitch/roll over hours; checks that it certified. */
+static void case_attitude(alloc_case *ac, const char *req_json, const char *cost_json, double lat_deg,
+                          double heading_deg, double pitch_deg, double roll_deg, double hours)
+{
+    arw_attitude_history *h = NULL;
+    assert_int_equal(arw_history_constant(heading_deg * D2R, pitch_deg * D2R, roll_deg * D2R,
+                                          hours * 3600.0, &h), ARW_OK);
+    case_run(ac, req_json, cost_json, lat_deg, h);
+    arw_alloc_optimality opt;
+    assert_int_equal(arw_allocator_optimality(ac->a, &opt), ARW_OK);
+    assert_true(opt.certified);
+    assert_true(opt.max_violation <= 1e-12);
+}
+
+static double grid_cost(const char *req_at_json, const char *cost_json, double lat_deg,
+                        double heading_deg, double pitch_deg, double roll_deg, double kg[3])
+{
+    arw_requirement_set *rs = reqs_of(req_at_json);
+    arw_cost_model *c = cost_of(cost_json);
+    arw_model m;
+    arw_model_init(&m, ARW_MODEL_CLOSED, NULL, lat_deg * D2R);
+    double cbn[3][3];
+    arw_attitude_dcm(heading_deg * D2R, pitch_deg * D2R, roll_deg * D2R, cbn);
+    double f = grid_search(&m, cbn, rs, c, kg);
+    arw_requirements_destroy(rs);
+    arw_cost_destroy(c);
+    return f;
+}
+
+#define DEFAULT_REQS(WHEN)                                                                           \
+    "[{\"quantity\": \"position_horizontal\", \"statistic\": \"cep\", \"limit_nmi\": 0.5, " WHEN "}," \
+    " {\"quantity\": \"velocity_horizontal\", \"statistic\": \"drms\", \"limit_mps\": 1.0, " WHEN "}," \
+    " {\"quantity\": \"heading\", \"limit_deg\": 0.01, \"at_h\": [10]}]"
+
+/* docs/requirements.md's power cost on the default mission gave 0.0005 on
+ * every axis (its lower bound), cost 268,328, nothing binding. */
+static void the_documented_cost_on_the_default_mission_finds_the_least_cost(void **state)
+{
+    (void)state;
+    const char *cost = "{\"model\": \"power\", \"reference_arw_deg_per_sqrt_h\": 0.01, "
+                       "\"reference_cost\": 1000, \"exponent\": 1.5, \"arw_bounds_deg_per_sqrt_h\": [0.0005, 0.1]}";
+    const char *unbounded = "{\"model\": \"power\", \"reference_arw_deg_per_sqrt_h\": 0.01, "
+                            "\"reference_cost\": 1000, \"exponent\": 1.5}";
+    double kg[3];
+    /* at constant attitude a window's worst time is its end */
+    double fg = grid_cost(DEFAULT_REQS("\"at_h\": [10]"), cost, 39.9121, 0, 0, 0, kg);
+    for (int bounded = 0; bounded < 2; bounded++) {
+        alloc_case ac;
+        case_attitude(&ac, DEFAULT_REQS("\"window_h\": [0, 10]"), bounded ? cost : unbounded, 39.9121, 0, 0,
+                      0, 10);
+        double f = arw_allocator_cost(ac.a);
+        printf("documented cost: allocated %.10g, grid %.10g\n", f, fg);
+        assert_true(f <= fg * (1.0 + 1e-9));
+        assert_close(f, fg, 1e-3, 0, "cost vs grid search");
+        arw_alloc_requirement o;
+        arw_allocator_requirement(ac.a, 0, &o);
+        assert_true(o.binding);
+        case_free(&ac);
+    }
+}
+
+#define CASE3_REQS(T)                                                                           \
+    "[{\"quantity\": \"tilt_east\", \"statistic\": \"3sigma\", \"limit_arcsec\": 93.7, \"at_h\": [" T "]}," \
+    " {\"quantity\": \"heading\", \"limit_arcmin\": 3.29, \"at_h\": [" T "]},"                       \
+    " {\"quantity\": \"position_east\", \"limit_km\": 3.8, \"at_h\": [" T "]}]"
+
+/* A cost scale far from 1 left every axis at the default lower bound
+ * (1e-6 deg/sqrt(h)): cost 5.9e7 against a least cost of 1.40. */
+static void a_small_reference_arw_does_not_stick_at_the_lower_bound(void **state)
+{
+    (void)state;
+    const char *cost = "{\"model\": \"power\", \"reference_arw_deg_per_sqrt_h\": 0.00032, "
+                       "\"reference_cost\": 73.3, \"exponent\": 2.16}";
+    alloc_case ac;
+    case_attitude(&ac, CASE3_REQS("3, 9, 18"), cost, 40.6, 244, 4.4, -5.0, 18);
+    double kg[3];
+    double fg = grid_cost(CASE3_REQS("3, 9, 18"), cost, 40.6, 244, 4.4, -5.0, kg);
+    double f = arw_allocator_cost(ac.a);
+    printf("small reference ARW: allocated %.10g, grid %.10g\n", f, fg);
+    assert_true(f <= fg * (1.0 + 1e-9));
+    assert_close(f, fg, 1e-3, 0, "cost vs grid search");
+    arw_alloc_optimality opt;
+    arw_allocator_optimality(ac.a, &opt);
+    assert_int_equal(opt.guarantee, ARW_ALLOC_GLOBAL);
+    assert_true(opt.duality_gap <= ARW_ALLOC_GAP_TOL);
+    assert_true(opt.kkt_residual <= ARW_ALLOC_KKT_TOL);
+    case_free(&ac);
+}
+
+/* Every cost multiplied by 10^k gives the same ARW. */
+static void the_cost_scale_does_not_change_the_arw(void **state)
+{
+    (void)state;
+    double k0[3] = {0, 0, 0};
+    for (int e = -6; e <= 12; e += 3) {
+        char cost[256];
+        snprintf(cost, sizeof cost,
+                 "{\"model\": \"power\", \"reference_arw_deg_per_sqrt_h\": 0.00032, \"reference_cost\": %.17g, "
+                 "\"exponent\": 2.16, \"z\": {\"model\": \"power\", \"reference_arw_deg_per_sqrt_h\": 0.003, "
+                 "\"reference_cost\": %.17g, \"exponent\": 0.7}}",
+                 73.3 * pow(10.0, e), 5.0 * pow(10.0, e));
+        if (e > 3) /* beyond the allowed costs: refused by the parser */
+            continue;
+        alloc_case ac;
+        case_attitude(&ac, CASE3_REQS("3, 9, 18"), cost, 40.6, 244, 4.4, -5.0, 18);
+        double k[3];
+        arw_allocator_arw(ac.a, k);
+        if (e == -6)
+            memcpy(k0, k, sizeof k);
+        for (int i = 0; i < 3; i++)
+            assert_close(k[i], k0[i], 1e-9, 0, "ARW at another cost scale");
+        case_free(&ac);
+    }
+}
+
+/* A catalog with bounds named grade A, which the bounds exclude, as the
+ * best gyros allowed, and showed positive margins for an infeasible run. */
+static void a_catalog_with_bounds_considers_only_the_grades_inside(void **state)
+{
+    (void)state;
+    alloc_case ac;
+    arw_attitude_history *h = NULL;
+    assert_int_equal(arw_history_constant(0, 0, 0, 10 * 3600.0, &h), ARW_OK);
+    case_run(&ac, DEFAULT_REQS("\"window_h\": [0, 10]"),
+             "{\"model\": \"catalog\", \"grades\": [{\"name\": \"B\", \"arw_deg_per_sqrt_h\": 0.004, \"cost\": 1},"
+             " {\"name\": \"A\", \"arw_deg_per_sqrt_h\": 0.001, \"cost\": 10}],"
+             " \"arw_bounds_deg_per_sqrt_h\": [0.002, 0.02]}",
+             39.9121, h);
+    assert_false(arw_allocator_feasible(ac.a));
+    double k[3];
+    arw_allocator_arw(ac.a, k);
+    arw_model m;
+    arw_model_init(&m, ARW_MODEL_CLOSED, NULL, 39.9121 * D2R);
+    double c[3][3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}}, t = 36000.0, s[1][ARW_MOMENT_COUNT][3];
+    arw_model_sensitivity(&m, c, &t, 1, s);
+    int failing = 0;
+    for (size_t r = 0; r < arw_allocator_requirement_count(ac.a); r++) {
+        arw_alloc_requirement o;
+        arw_allocator_requirement(ac.a, r, &o);
+        double v;
+        arw_requirement_value(arw_requirements_get(ac.rs, r), s[0], k, &v);
+        assert_close(o.best_si, v, 1e-9, 0, "best value at grade B");
+        failing += o.best_si > o.limit_si;
+    }
+    for (int i = 0; i < 3; i++)
+        assert_close(k[i], 0.004 * KU, 1e-15, 0, "the best grade allowed");
+    assert_true(failing > 0);
+    arw_alloc_optimality opt;
+    arw_allocator_optimality(ac.a, &opt);
+    assert_int_equal(opt.guarantee, ARW_ALLOC_INFEASIBLE);
+    case_free(&ac);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -425,6 +583,10 @@ int main(void)
         cmocka_unit_test(a_window_is_met_at_its_true_maximum),
         cmocka_unit_test(cost_per_percent_matches_a_tighter_limit),
         cmocka_unit_test(a_catalog_gives_the_cheapest_feasible_combination),
+        cmocka_unit_test(the_documented_cost_on_the_default_mission_finds_the_least_cost),
+        cmocka_unit_test(a_small_reference_arw_does_not_stick_at_the_lower_bound),
+        cmocka_unit_test(the_cost_scale_does_not_change_the_arw),
+        cmocka_unit_test(a_catalog_with_bounds_considers_only_the_grades_inside),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
