@@ -1636,7 +1636,7 @@ static arw_status run_power(arw_allocator *a)
     if (!a->lambda)
         return fail(a, ARW_ERR_NO_MEMORY, "out of memory for the multipliers");
     double best_w[3], best_cost = INFINITY, best_kkt = NAN, best_gap = NAN;
-    int certified = 0, n_attempts = 0;
+    int certified = 0, have_ok = 0, n_attempts = 0;
     if (all_fixed) { /* one point: the best gyros allowed */
         st = onto_limits(a, w, &excess);
         if (st != ARW_OK)
@@ -1662,7 +1662,9 @@ static arw_status run_power(arw_allocator *a)
     } plan[] = {
         {NLOPT_LD_SLSQP, 0, 0, "SLSQP"},
         {NLOPT_LD_SLSQP, 0, 1, "SLSQP restarted"},
+        {NLOPT_LD_SLSQP, 0, 1, "SLSQP restarted twice"},
         {NLOPT_LD_CCSAQ, 1, 0, "CCSA and SLSQP"},
+        {NLOPT_LD_SLSQP, 0, 1, "CCSA and SLSQP restarted"},
         {NLOPT_LD_CCSAQ, 0, 0, "CCSA"},
     };
     char tried[160] = "";
@@ -1702,20 +1704,26 @@ static arw_status run_power(arw_allocator *a)
         if (st != ARW_OK)
             return fail(a, st, "checking optimality: %s", arw_status_to_string(st));
         double cost = cost_of_w(a, w);
+        /* certified: within the tolerances; the search stops at once only
+         * when the point is at round-off (then it does not depend on the
+         * path, or on the cost's scale), else the next method may do better */
         int ok = kkt <= ARW_ALLOC_KKT_TOL && (!convex || gap <= ARW_ALLOC_GAP_TOL);
-        if (ok || cost < best_cost) {
+        int sharp = ok && kkt <= 1e-10 && (!convex || gap <= 1e-10);
+        int better = ok ? (!have_ok || (convex ? gap < best_gap : kkt < best_kkt)) : (!have_ok && cost < best_cost);
+        if (better) {
             memcpy(best_w, w, sizeof w);
             best_cost = cost;
             best_kkt = kkt;
             best_gap = gap;
-        }
-        if (ok) {
-            certified = 1;
             snprintf(a->opt.method, sizeof a->opt.method,
                      "%s (NLopt) on the geometric program in ln K^2, Newton-polished; %s",
                      plan[p].name, convex ? "KKT and dual bound" : "KKT");
         }
+        have_ok = have_ok || ok;
+        if (sharp)
+            break;
     }
+    certified = certified || have_ok;
     if (!certified) {
         if (!isfinite(best_cost))
             return fail(a, ARW_ERR_NUMERICAL,
