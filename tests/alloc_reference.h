@@ -22,19 +22,26 @@
  * Windows are sampled: every step_s (the mission's), the window's ends, the
  * listed kink times of the attitude (segment switches, where the sigma
  * curves have corners), and then, around every sampled local maximum within
- * 1 % of the window's largest sample, two levels of 41-point resampling
- * (brackets of 2 steps, then of 2/20 of a step) and a parabola through the
- * best three points.  The solver works on the sampled set (a relaxation:
- * its optimum is a lower bound, cost_lb) with the refined peak times added
- * to it in rounds until the refined maxima are met to 1e-12; cost_ub is the
- * cost of that point scaled down (K / max ratio) to meet the refined maxima.
+ * 1 % of the window's largest sample (at most 8 per window), two levels of
+ * resampling with 20 points on each side (brackets of one step either
+ * side, then of 1/21 of that) and a parabola through the best three points.
+ * The solver works on the sampled set (a relaxation: its optimum is a lower
+ * bound, cost_lb) with the refined peak times added to it in rounds until
+ * the refined maxima are met to 1e-12 (or the point moves by less than
+ * 1e-3 in x); cost_ub is the cost of that point scaled down (K / max ratio)
+ * to meet the refined maxima.  CEP values at many samples are screened by
+ * r(P) = sqrt(l1) rho(l2 / l1) with rho increasing and tabulated, which
+ * brackets the radius without computing it.
  *
- * Solver: a log-barrier interior-point method (damped Newton, analytic
- * derivatives for the convex constraints, central differences for CEP, a
- * shifted Hessian where it is not positive definite), t up to m / 1e-12,
- * on a working set of constraint times grown by a cutting-plane loop over
- * every sample (the most violated time of each requirement joins the set
- * until none is violated by more than 1e-13).
+ * Solver: a log-barrier interior-point method (damped Newton on the
+ * Jacobi-scaled Hessian, analytic derivatives for the convex constraints,
+ * central differences along e_i - e_j for CEP (homogeneity gives the rest),
+ * a shifted Hessian where it is not positive definite), t up to m / 1e-12
+ * (m / 1e-10 with CEP limits), on a working set of constraint times grown
+ * by a cutting-plane loop over every sample (the most violated time of each
+ * requirement joins the set until none is violated by more than 1e-13).
+ * ref_extent solves min / max x_g subject to the same constraints and
+ * cost <= cost_lb (1 + delta) by the same method.
  */
 #ifndef ARW_ALLOC_REFERENCE_H
 #define ARW_ALLOC_REFERENCE_H

@@ -33,18 +33,21 @@
  *             maxima (cost_ub / cost_lb - 1 is printed: the sampling's
  *             share of the tolerance, typically < 1e-9).
  *   arw       convex: every axis within 1e-4 (relative) of the reference
- *             where the optimum is unique: where the set of feasible
- *             points within 1e-9 (ARW_ALLOC_GAP_TOL) of the least cost is
- *             narrower than 1e-4 on that axis (ref_extent; computed only
- *             when the ARW differ).
+ *             where the optimum is unique at the resolution of the
+ *             allocator's cost: where the set of feasible points within
+ *             max(1e-10, cost / cost_lb - 1) of the least cost is narrower
+ *             than 1e-4 on that axis (ref_extent; computed only when the
+ *             ARW differ).  Elsewhere the ARW is not determined by the cost
+ *             to 1e-4 (an axis whose cost is negligible, a flat optimum).
  *   cert      arw_allocator_optimality(): certified, guarantee GLOBAL
  *             (convex) / LOCAL (CEP) / EXHAUSTIVE (catalog) / INFEASIBLE,
  *             kkt_residual <= ARW_ALLOC_KKT_TOL, duality_gap <=
  *             ARW_ALLOC_GAP_TOL (convex; NaN for CEP), kkt_residual NaN
  *             (catalog, infeasible), max_violation <= 0 (> 0 when infeasible).
- *   scale     every reference_cost times 10^k (k in -6..6, k != 0): the same
- *             ARW to 1e-9 on every axis where the optimum is unique (as for
- *             'arw'), the cost times 10^k to 1e-9.
+ *   scale     every reference_cost times 10^k (k in -6..6, k != 0, costs
+ *             kept <= 1e15): the same ARW to 1e-9 on every axis where the
+ *             optimum is unique (as for 'arw', with the worse of the two
+ *             runs' costs), the cost times 10^k to 1e-9.
  *   cep_neigh CEP: no feasible point in a neighbourhood is cheaper: random
  *             perturbations of ln K (1e-4..1e-2), each scaled onto the
  *             boundary (every statistic is homogeneous in K), cost >=
@@ -111,7 +114,7 @@
 #define TOL_NEIGH 1e-7
 #define TOL_BEST 1e-6
 #define TOL_AMBIG 1e-7
-#define UNIQUE_DELTA 1e-9
+#define UNIQUE_DELTA 1e-10 /* the least resolution of 'unique' (the reference's is 1e-12) */
 
 /* ---- PRNG: splitmix64 seeding xoshiro256** ---- */
 
@@ -439,9 +442,11 @@ static void report(gstats *g, double seconds)
         printf("   max cost_ub/cost_lb - 1 %.3g, max |cost/ref - 1| %.3g, max arw diff %.3g\n",
                g->max_sampling_gap, g->max_cost_err, g->max_arw_err);
     printf("   coverage: %ld missions (%ld varying), %ld requirements (%ld windows); %ld problems with tied "
-           "axes, %ld with bounds; optimum at a minimum bound on %ld axes, at a maximum on %ld\n",
-           g->missions, g->varying_missions, g->requirements, g->windows, g->tied, g->bounded, g->at_min,
-           g->at_max);
+           "axes, %ld with bounds\n",
+           g->missions, g->varying_missions, g->requirements, g->windows, g->tied, g->bounded);
+    if (g->at_min || g->at_max)
+        printf("   the reference's optimum at a minimum bound on %ld axes, at a maximum on %ld\n", g->at_min,
+               g->at_max);
     if (g->local_cheaper)
         printf("   CEP: %ld problems where the reference from the best gyros found a cheaper local "
                "optimum (informative)\n", g->local_cheaper);
@@ -1074,18 +1079,25 @@ static void check_point(gstats *g, problem *pb, const alloc_out *o)
     free(when);
 }
 
-/* Is axis i's optimum unique (the near-optimal set narrower than TOL_ARW)?
+/* Is axis i's optimum unique at the resolution of the allocator's cost:
+ * is the set of feasible points that cost at most the least cost times
+ * 1 + delta narrower than TOL_ARW on that axis?  delta: the allocator's
+ * own excess over the reference's least cost, at least UNIQUE_DELTA (a
+ * point of that cost lies in the set, so its ARW can be anywhere in it).
  * -1 when the extent could not be computed. */
 typedef struct {
     int done, ok;
+    double delta;
     double klo[3], khi[3];
 } extent;
 
-static int axis_unique(problem *pb, const ref_solution *rs, extent *e, int i)
+static int axis_unique(problem *pb, const ref_solution *rs, extent *e, int i, double excess)
 {
-    if (!e->done) {
+    double delta = fmax(UNIQUE_DELTA, excess);
+    if (!e->done || delta > e->delta) {
         e->done = 1;
-        e->ok = ref_extent(pb->ref, rs, UNIQUE_DELTA, e->klo, e->khi) == 0;
+        e->delta = delta;
+        e->ok = ref_extent(pb->ref, rs, delta, e->klo, e->khi) == 0;
         if (!e->ok && verbose >= 2)
             printf("  extent failed: %s\n", ref_errmsg(pb->ref));
     }
@@ -1201,16 +1213,22 @@ static void scale_check(gstats *g, problem *pb, rng *r, const alloc_out *o, cons
               "costs x 1e%d: run %s, feasible %d: %s", k, arw_status_to_string(o2.st), o2.feasible, o2.msg)) {
         for (int i = 0; i < 3; i++) {
             double d = arw_rel_diff(o2.k[i], o->k[i]);
-            if (d <= TOL_SCALE)
+            if (d <= TOL_SCALE) {
+                g->checks[P_SCALE]++;
                 continue;
-            int u = axis_unique(pb, rs, e, i);
-            if (u == 0) {
+            }
+            double ex = fmax(o->cost / rs->cost_lb - 1.0, o2.cost / f / rs->cost_lb - 1.0);
+            int u = axis_unique(pb, rs, e, i, ex);
+            if (u < 0)
+                g->ref_failures++;
+            if (u <= 0) {
                 g->nonunique_axes++;
                 continue;
             }
             check(g, P_SCALE, pb, 0, d,
-                  "costs x 1e%d: axis %d ARW %.17g, unscaled %.17g deg/sqrt(h) (rel diff %.3g > %.0e%s)",
-                  k, i, o2.k[i] / KU, o->k[i] / KU, d, TOL_SCALE, u < 0 ? "; uniqueness unknown" : "");
+                  "costs x 1e%d: axis %d ARW %.17g, unscaled %.17g deg/sqrt(h) (rel diff %.3g > %.0e; the "
+                  "optimum is unique: near-optimal set %.17g..%.17g)",
+                  k, i, o2.k[i] / KU, o->k[i] / KU, d, TOL_SCALE, e->klo[i] / KU, e->khi[i] / KU);
         }
         double dc = arw_rel_diff(o2.cost / f, o->cost);
         check(g, P_SCALE, pb, dc <= TOL_SCALE, dc, "costs x 1e%d: cost / 1e%d = %.17g, unscaled %.17g", k,
@@ -1219,7 +1237,6 @@ static void scale_check(gstats *g, problem *pb, rng *r, const alloc_out *o, cons
     free_out(&o2);
     arw_cost_destroy(c2);
     free(b.s);
-    (void)rs;
 }
 
 /* CEP: local optimality by perturbation, and the local reference. */
@@ -1428,7 +1445,7 @@ static void power_problem(const power_group *pg, gstats *g, int index)
             g->checks[P_ARW]++;
             continue;
         }
-        int u = axis_unique(pb, &rs, &e, i);
+        int u = axis_unique(pb, &rs, &e, i, o.cost / rs.cost_lb - 1.0);
         if (u < 0)
             g->ref_failures++;
         if (u <= 0) {
