@@ -224,10 +224,6 @@ if(ARW_BUILD_TESTS)
   if(ARW_SANITIZE)
     target_compile_definitions(test_allocate_property PRIVATE ARW_TEST_REDUCED)
   endif()
-  # not yet in the default run: one degenerate multi-mission case (power_multi
-  # 18) still gives ARW that differ by 1.1e-9 between cost scales (allowed
-  # 1e-9); run it with ctest -R test_allocate_property after enabling
-  set_tests_properties(test_allocate_property PROPERTIES DISABLED TRUE)
   arw_add_test(test_requirements)
   if(CMAKE_C_COMPILER_ID MATCHES "GNU|Clang" AND NOT APPLE)
     target_compile_definitions(test_requirements PRIVATE ARW_TEST_WRAP_MALLOC)

@@ -55,7 +55,7 @@ def allocate(args, what, cost_model=None):
     check(opt["certified"] is True, what + ": certified")
     check(opt["max_violation"] <= 1e-12, what + ": every limit met (max_violation %g)" % opt["max_violation"])
     if opt["guarantee"] == "global":
-        check(opt["duality_gap"] <= 1e-7 and opt["kkt_residual"] <= 1e-6,
+        check(opt["duality_gap"] <= 1e-9 and opt["kkt_residual"] <= 1e-6,
               what + ": global certificate %r" % opt)
     elif opt["guarantee"] == "local":
         check(opt["kkt_residual"] <= 1e-6, what + ": local certificate %r" % opt)

@@ -119,7 +119,7 @@ ARW_API arw_status arw_allocator_alternative(const arw_allocator *a, size_t k, s
  * method certifies it returns ARW_ERR_NUMERICAL, and the message says what
  * was tried. */
 #define ARW_ALLOC_KKT_TOL 1e-6
-#define ARW_ALLOC_GAP_TOL 1e-7
+#define ARW_ALLOC_GAP_TOL 1e-9
 
 typedef enum arw_alloc_guarantee {
     ARW_ALLOC_GLOBAL = 0,     /* power law, convex: KKT and the dual bound */

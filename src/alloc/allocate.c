@@ -764,6 +764,21 @@ static arw_status evaluate_all(arw_allocator *a, const double k[3], int add, dou
             *excess = fmax(*excess, ex);
             if (searched)
                 *window_excess = fmax(*window_excess, ex);
+            /* two brackets can close on the same peak: keep it once */
+            size_t nu = 0;
+            for (size_t q = 0; q < np; q++) {
+                size_t u = 0;
+                while (u < nu && !(fabs(peak_t[u] - peak_t[q]) < 1.0))
+                    u++;
+                if (u == nu) {
+                    peak_t[nu] = peak_t[q];
+                    peak_v[nu++] = peak_v[q];
+                } else if (peak_v[q] > peak_v[u]) {
+                    peak_t[u] = peak_t[q];
+                    peak_v[u] = peak_v[q];
+                }
+            }
+            np = nu;
             if (np > 0) {
                 /* a new peak replaces the points of the same window near it
                  * (the peak of the last round moved a little): the points
@@ -1380,6 +1395,29 @@ static arw_status polish(arw_allocator *a, double *w, const double *lambda_pt)
     for (size_t k = 0; k < a->n_pts; k++) { /* the largest multipliers, at most nf */
         if (!(lambda_pt[k] > 0.0))
             continue;
+        /* a limit whose gradient is that of one already held is the same
+         * equation (the same time twice): its multiplier joins that one's */
+        double gk[3], g;
+        arw_status sp = constraint_full(a, &a->pts[k], w, &g, gk, NULL);
+        if (sp != ARW_OK)
+            return sp;
+        int dup = -1;
+        for (int q = 0; q < na && dup < 0; q++) {
+            double gq[3], d = 0.0, nq = 0.0;
+            sp = constraint_full(a, &a->pts[act[q]], w, &g, gq, NULL);
+            if (sp != ARW_OK)
+                return sp;
+            for (int j = 0; j < n; j++) {
+                d += (gk[j] - gq[j]) * (gk[j] - gq[j]);
+                nq += gq[j] * gq[j];
+            }
+            if (d <= 1e-24 * nq)
+                dup = q;
+        }
+        if (dup >= 0) {
+            lam[dup] += lambda_pt[k];
+            continue;
+        }
         if (na < nf) {
             act[na] = k;
             lam[na++] = lambda_pt[k];
