@@ -572,6 +572,42 @@ static void a_catalog_with_bounds_considers_only_the_grades_inside(void **state)
     case_free(&ac);
 }
 
+/* When nothing certifies, the run fails with one line and reports nothing. */
+static void an_uncertified_point_is_never_reported(void **state)
+{
+    (void)state;
+    arw_requirement_set *rs = reqs_of(CASE3_REQS("3, 9, 18"));
+    arw_cost_model *cost = cost_of("{\"model\": \"power\", \"reference_arw_deg_per_sqrt_h\": 0.00032, "
+                                   "\"reference_cost\": 73.3, \"exponent\": 2.16}");
+    arw_attitude_history *h = NULL;
+    assert_int_equal(arw_history_constant(244 * D2R, 4.4 * D2R, -5.0 * D2R, 18 * 3600.0, &h), ARW_OK);
+    arw_allocator *a = arw_allocator_create();
+    assert_non_null(a);
+    assert_int_equal(arw_allocator_add_mission(a, NULL, 40.6 * D2R, h, rs), ARW_OK);
+    assert_int_equal(arw_allocator_set_cost(a, cost), ARW_OK);
+    arw__allocator_refuse_certificates(a, 1);
+    assert_int_equal(arw_allocator_run(a), ARW_ERR_NUMERICAL);
+    const char *msg = arw_allocator_errmsg(a);
+    printf("%s\n", msg);
+    assert_non_null(strstr(msg, "no allocation could be certified as the least cost"));
+    assert_non_null(strstr(msg, "nothing is reported as an optimum"));
+    assert_null(strchr(msg, '\n'));
+    double k[3];
+    arw_alloc_optimality opt;
+    assert_int_equal(arw_allocator_arw(a, k), ARW_ERR_STATE);
+    assert_int_equal(arw_allocator_optimality(a, &opt), ARW_ERR_STATE);
+    assert_int_equal(arw_allocator_requirement_count(a), 0);
+    assert_true(isnan(arw_allocator_cost(a)));
+    arw__allocator_refuse_certificates(a, 0); /* and the same handle certifies again */
+    assert_int_equal(arw_allocator_run(a), ARW_OK);
+    assert_int_equal(arw_allocator_optimality(a, &opt), ARW_OK);
+    assert_true(opt.certified);
+    arw_allocator_destroy(a);
+    arw_history_destroy(h);
+    arw_requirements_destroy(rs);
+    arw_cost_destroy(cost);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -587,6 +623,7 @@ int main(void)
         cmocka_unit_test(a_small_reference_arw_does_not_stick_at_the_lower_bound),
         cmocka_unit_test(the_cost_scale_does_not_change_the_arw),
         cmocka_unit_test(a_catalog_with_bounds_considers_only_the_grades_inside),
+        cmocka_unit_test(an_uncertified_point_is_never_reported),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -96,6 +96,7 @@ struct arw_allocator {
     size_t alt_grade[ARW_ALLOC_MAX_ALTERNATIVES][3];
     double alt_cost[ARW_ALLOC_MAX_ALTERNATIVES];
     double postcheck_tol; /* relative; 0: POSTCHECK_TOL */
+    int refuse_certificates; /* tests: no point certifies */
     /* the geometric program: objective terms ln c_i (K_ref,i^2 / U0)^(p_i/2)
      * (-inf for a free axis) and exponents */
     double ob[3], op[3];
@@ -1705,7 +1706,6 @@ static arw_status run_power(arw_allocator *a)
         {NLOPT_LD_SLSQP, 0, 1, "CCSA and SLSQP restarted"},
         {NLOPT_LD_CCSAQ, 0, 0, "CCSA"},
     };
-    char tried[160] = "";
     for (size_t p = 0; !certified && p < sizeof plan / sizeof plan[0]; p++) {
         if (plan[p].warm)
             memcpy(w, isfinite(best_cost) ? best_w : start, sizeof w);
@@ -1713,8 +1713,6 @@ static arw_status run_power(arw_allocator *a)
             memcpy(w, start, sizeof w);
         a->attempt_note[0] = '\0';
         n_attempts++;
-        size_t len = strlen(tried);
-        snprintf(tried + len, sizeof tried - len, "%s%s", len ? "; " : "", plan[p].name);
         if (attempt(a, plan[p].alg, plan[p].polish, w, &st) != 0) {
             if (st != ARW_OK)
                 return fail(a, st, "evaluating the requirements: %s", arw_status_to_string(st));
@@ -1745,7 +1743,8 @@ static arw_status run_power(arw_allocator *a)
         /* certified: within the tolerances; the search stops at once only
          * when the point is at round-off (then it does not depend on the
          * path, or on the cost's scale), else the next method may do better */
-        int ok = kkt <= ARW_ALLOC_KKT_TOL && (!convex || gap <= ARW_ALLOC_GAP_TOL);
+        double tol_scale = a->refuse_certificates ? -1.0 : 1.0;
+        int ok = kkt <= tol_scale * ARW_ALLOC_KKT_TOL && (!convex || gap <= tol_scale * ARW_ALLOC_GAP_TOL);
         int sharp = ok && kkt <= 1e-10 && (!convex || gap <= 1e-10);
         int better = ok ? (!have_ok || (convex ? gap < best_gap : kkt < best_kkt)) : (!have_ok && cost < best_cost);
         if (better) {
@@ -1765,16 +1764,20 @@ static arw_status run_power(arw_allocator *a)
     if (!certified) {
         if (!isfinite(best_cost))
             return fail(a, ARW_ERR_NUMERICAL,
-                        "no allocation could be certified: no method reached a point that meets "
-                        "every limit (tried %s%s%s); relax limits or bounds that are many orders "
-                        "of magnitude apart",
-                        tried, a->attempt_note[0] ? ": " : "", a->attempt_note);
+                        "no allocation could be certified: %d solver starts found no point that "
+                        "meets every limit%s%s; nothing is reported as an optimum (limits or "
+                        "bounds many orders of magnitude apart can cause this)",
+                        n_attempts, a->attempt_note[0] ? ": " : "", a->attempt_note);
+        char gap_text[96] = "";
+        if (convex)
+            snprintf(gap_text, sizeof gap_text, " and is proved within %.2g of the least cost (needed %.0g)",
+                     best_gap, ARW_ALLOC_GAP_TOL);
         return fail(a, ARW_ERR_NUMERICAL,
                     "no allocation could be certified as the least cost: the best found (cost %.6g) "
-                    "fails the optimality check (KKT residual %.2g, allowed %.0g; cost gap %.2g, "
-                    "allowed %.0g) after %d attempts (%s); nothing is reported as an optimum",
-                    best_cost, best_kkt, ARW_ALLOC_KKT_TOL, best_gap, ARW_ALLOC_GAP_TOL, n_attempts,
-                    tried);
+                    "meets the optimality conditions to %.2g (needed %.0g)%s after %d solver starts; "
+                    "nothing is reported as an optimum (limits or bounds many orders of magnitude "
+                    "apart can cause this)",
+                    best_cost, best_kkt, ARW_ALLOC_KKT_TOL, gap_text, n_attempts);
     }
     memcpy(w, best_w, sizeof w);
     st = onto_limits(a, w, &excess); /* the worst values at the answer */
@@ -1920,6 +1923,12 @@ arw_status arw_allocator_requirement(const arw_allocator *a, size_t k, arw_alloc
         return ARW_ERR_OUT_OF_RANGE;
     *out = a->results[k];
     return ARW_OK;
+}
+
+void arw__allocator_refuse_certificates(arw_allocator *a, int refuse)
+{
+    if (a)
+        a->refuse_certificates = refuse;
 }
 
 void arw__allocator_set_postcheck_tol(arw_allocator *a, double rel_tol)

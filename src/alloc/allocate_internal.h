@@ -12,4 +12,8 @@
  * path. */
 void arw__allocator_set_postcheck_tol(arw_allocator *a, double rel_tol);
 
+/* Nonzero: no point passes the optimality check (a power-law run then fails
+ * as one that no method certifies), which exercises that path. */
+void arw__allocator_refuse_certificates(arw_allocator *a, int refuse);
+
 #endif

@@ -303,6 +303,9 @@ static void allocate_case(const arw_sweep *sw, const base_mission *b, arw_sweep_
         st = arw_allocator_requirement(a, j, &out[j]);
     if (st == ARW_OK)
         st = arw_allocator_arw(a, c->arw_rad_per_sqrt_s);
+    arw_alloc_optimality opt;
+    if (st == ARW_OK && (arw_allocator_optimality(a, &opt) != ARW_OK || !opt.certified))
+        st = ARW_ERR_NUMERICAL; /* never reported as an optimum */
     if (st != ARW_OK) {
         c->outcome = ARW_SWEEP_ERROR;
         c->status = st;
