@@ -120,5 +120,64 @@ with tempfile.TemporaryDirectory() as d:
         json.dump(default_cost, open(c, "w"))
         allocate([path, "--requirements", p, "--cost", c], "bundled %s" % name, default_cost)
 
+
+
+def cep(pee, pnn, pen, prob=0.5):
+    """The radius of probability prob of a 2-D Gaussian (periodic trapezoid in
+    the angle, bisection in the radius): independent of the library."""
+    tr, det = pee + pnn, pee * pnn - pen * pen
+    if tr == 0:
+        return 0.0
+    d = math.sqrt(max(tr * tr / 4 - det, 0.0))
+    l1, l2 = tr / 2 + d, max(tr / 2 - d, 1e-300)
+    th = [2 * math.pi * (j + 0.5) / 64 for j in range(64)]
+    a = [math.cos(t) ** 2 / l1 + math.sin(t) ** 2 / l2 for t in th]
+
+    def p(r):
+        return sum((1 - math.exp(-r * r * x / 2)) / x for x in a) / 64 / math.sqrt(l1 * l2)
+
+    lo, hi = 0.0, 10 * math.sqrt(tr)
+    for _ in range(80):
+        mid = 0.5 * (lo + hi)
+        lo, hi = (mid, hi) if p(mid) < prob else (lo, mid)
+    return 0.5 * (lo + hi)
+
+
+# a long patrol: 720 h, a heading change every 6 h, window limits on heading,
+# tilt and CEP; then the window maxima checked on an independent dense
+# prediction at the allocated ARW (every 2 min)
+with tempfile.TemporaryDirectory() as d:
+    prof = {"name": "patrol720", "latitude_deg": 45, "duration_h": 720,
+            "attitude": {"segments": [{"start_h": 6 * i, "heading_deg": (97 * i) % 360} for i in range(120)]},
+            "requirements": [
+                {"id": "hdg", "quantity": "heading", "limit_deg": 0.05, "window_h": [1, 720]},
+                {"id": "tilt", "quantity": "tilt_east", "limit_arcsec": 20, "window_h": [1, 720]},
+                {"id": "cep", "quantity": "position_horizontal", "statistic": "cep", "limit_nmi": 30,
+                 "window_h": [0, 720]}],
+            "cost": {"model": "power", "reference_arw_deg_per_sqrt_h": 0.01, "reference_cost": 1000,
+                     "exponent": 1.5}}
+    path = os.path.join(d, "patrol720.json")
+    json.dump(prof, open(path, "w"))
+    res = allocate([path], "720-h patrol with windows", prof["cost"])
+    if res is not None:
+        k = res["arw_deg_per_sqrt_h"]
+        r = subprocess.run([arw, "predict", path, "--arw", "%.17g,%.17g,%.17g" % (k["x"], k["y"], k["z"]),
+                            "--step-min", "2", "--format", "json"], capture_output=True, text=True)
+        check(r.returncode == 0, "720-h predict: " + r.stderr)
+        pr = json.loads(r.stdout)
+        t = pr["times_h"]
+        sig = pr["sigma"]
+        hdg = max(v for ti, v in zip(t, sig["heading_deg"]) if ti >= 1)
+        tilt = max(v for ti, v in zip(t, sig["tilt_east_deg"]) if ti >= 1) * 3600
+        check(hdg <= 0.05 * (1 + 1e-6), "720 h: heading %.9g deg within 0.05" % hdg)
+        check(tilt <= 20 * (1 + 1e-6), "720 h: tilt %.9g arcsec within 20" % tilt)
+        cov = pr["covariance"]["position_en_m2"]
+        worst = 0.0
+        for i in range(0, len(t), 30):  # hourly
+            worst = max(worst, cep(sig["position_east_m"][i] ** 2, sig["position_north_m"][i] ** 2, cov[i]))
+        check(worst <= 30 * 1852 * (1 + 1e-6), "720 h: CEP %.9g m within 30 nmi" % worst)
+        binding = max(hdg / 0.05, tilt / 20, worst / (30 * 1852))
+        check(binding >= 1 - 1e-4, "720 h: a limit binds (largest ratio %.9g)" % binding)
+
 print("%d passed, %d failed" % (passed, failed))
 sys.exit(1 if failed else 0)
