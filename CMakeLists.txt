@@ -8,7 +8,9 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
 endif()
 
-option(ARW_WERROR "Treat warnings as errors" ON)
+# warnings are errors in CI only: a user's, a packager's or a newer
+# compiler's build must not fail on a new warning
+option(ARW_WERROR "Treat warnings as errors" OFF)
 option(ARW_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(ARW_BUILD_TESTS "Build the test suite" ON)
 
@@ -286,6 +288,15 @@ install(TARGETS arwalloc EXPORT arwallocTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(TARGETS arwalloc_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY include/arwalloc DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+# a relocatable arwalloc.pc: the prefix is found from the file's own place
+# (${pcfiledir}), so an install with --prefix P works wherever P is
+if(IS_ABSOLUTE "${CMAKE_INSTALL_LIBDIR}")
+  set(ARW_PC_PREFIX "${CMAKE_INSTALL_PREFIX}")
+else()
+  file(RELATIVE_PATH ARW_PC_UP "/prefix/${CMAKE_INSTALL_LIBDIR}/pkgconfig" "/prefix")
+  string(REGEX REPLACE "/$" "" ARW_PC_UP "${ARW_PC_UP}")
+  set(ARW_PC_PREFIX "\${pcfiledir}/${ARW_PC_UP}")
+endif()
 configure_file(cmake/arwalloc.pc.in ${CMAKE_BINARY_DIR}/arwalloc.pc @ONLY)
 install(FILES ${CMAKE_BINARY_DIR}/arwalloc.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
 include(CMakePackageConfigHelpers)

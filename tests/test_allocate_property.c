@@ -89,6 +89,7 @@
  * 'cost_lb'/'cost_ub'.  The CEP group's reference solves use the samples
  * and the peaks refined at the allocator's point (a local optimum, 1e-5).
  */
+#define _POSIX_C_SOURCE 199309L /* clock_gettime */
 #include <math.h>
 #include <stdarg.h>
 #include <stdint.h>
@@ -748,7 +749,7 @@ static void make_power_cost(rng *r, problem *pb)
     make_ties(r, c);
     int g[3];
     tie_groups(c, g);
-    double kd[3];
+    double kd[3] = {0, 0, 0}; /* g[i] <= i: set before use */
     for (int i = 0; i < 3; i++)
         kd[i] = g[i] == i ? logu(r, 1e-4, 0.3) : kd[g[i]];
     for (int i = 0; i < 3; i++)

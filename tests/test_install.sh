@@ -14,7 +14,8 @@ pc=$(find "$tmp/prefix" -name arwalloc.pc)
 test -n "$pc"
 # pkg-config consumer
 PKG_CONFIG_PATH=$(dirname "$pc") ; export PKG_CONFIG_PATH
-sed -i "s|^prefix=.*|prefix=$tmp/prefix|" "$pc"
+# relocatable: installed elsewhere than the configured prefix, as it is
+grep -q "^prefix=\${pcfiledir}" "$pc"
 cc -std=c11 -Wall -Wextra -Werror "$src/examples/predict_example.c" \
    $(pkg-config --cflags --libs arwalloc) -lm -o "$tmp/ex_pc"
 LD_LIBRARY_PATH=$(dirname "$(find "$tmp/prefix" -name 'libarwalloc.so*' | head -n 1)") "$tmp/ex_pc" >/dev/null

@@ -106,17 +106,17 @@ void arw__j_path_set_root(arw__jctx *c)
 
 static void path_append(arw__jctx *c, const char *text)
 {
-    size_t n = strlen(text);
-    if (c->path_len + n >= sizeof c->path) { /* keep what fits, marked as cut */
-        n = sizeof c->path - 1 - c->path_len;
-        memcpy(c->path + c->path_len, text, n);
-        c->path_len += n;
-        if (c->path_len >= 3)
-            memcpy(c->path + c->path_len - 3, "...", 3);
-    } else {
-        memcpy(c->path + c->path_len, text, n);
-        c->path_len += n;
-    }
+    /* keep what fits, marked as cut (one bounded copy: strnlen never reads
+     * past the room, whatever the text) */
+    size_t room = sizeof c->path - 1 - c->path_len;
+    size_t n = strnlen(text, room + 1);
+    int cut = n > room;
+    if (cut)
+        n = room;
+    memcpy(c->path + c->path_len, text, n);
+    c->path_len += n;
+    if (cut && c->path_len >= 3)
+        memcpy(c->path + c->path_len - 3, "...", 3);
     c->path[c->path_len] = '\0';
 }
 
