@@ -492,11 +492,52 @@ BAD_TEXT(sample_with_3_numbers, HEAD "\"attitude\": {\"samples\": [[0, 0, 0, 0],
          "roll_deg], got 3")
 BAD_TEXT(sample_with_a_string, HEAD "\"attitude\": {\"samples\": [[0, \"0\", 0, 0], [1, 0, 0, 0]]}}",
          ARW_ERR_INVALID_ARGUMENT, "p.json: $.attitude.samples[0][1]: expected a number, got a string")
-BAD_TEXT(sample_at_the_end,
-         HEAD "\"attitude\": {\"samples\": [[0, 0, 0, 0], [1800, 0, 0, 0], [3600, 0, 0, 0]]}}",
+BAD_TEXT(sample_after_the_end,
+         HEAD "\"attitude\": {\"samples\": [[0, 0, 0, 0], [1800, 0, 0, 0], [3600.5, 0, 0, 0]]}}",
          ARW_ERR_OUT_OF_RANGE,
-         "p.json: $.attitude.samples[2][0]: 3600 s is not before the end of the 3600 s mission "
-         "(sample times must be below the duration)")
+         "p.json: $.attitude.samples[2][0]: 3600.5 s is after the end of the 3600 s mission "
+         "(sample times must be at most the duration; a sample at the end holds for no time)")
+
+/* A log that includes its last instant: the sample at the end holds for no
+ * time, so the history is the one without it (the sample at 1800 s holds to
+ * the end). */
+static void sample_at_the_end_holds_for_no_time(void **state)
+{
+    (void)state;
+    arw_mission *with = parse_ok(HEAD "\"attitude\": {\"samples\": [[0, 0, 0, 0], [1800, 30, 0, 0], "
+                                      "[3600, 90, 0, 0]]}}");
+    arw_mission *seg = parse_ok(HEAD "\"attitude\": {\"segments\": [{\"start_h\": 0}, "
+                                     "{\"start_h\": 0.5, \"heading_deg\": 30}]}}");
+    for (double t = 0.0; t <= 3600.0; t += 450.0) {
+        double a[3][3], b[3][3];
+        assert_int_equal(arw_history_dcm(arw_mission_history(with), t, a), ARW_OK);
+        assert_int_equal(arw_history_dcm(arw_mission_history(seg), t, b), ARW_OK);
+        assert_memory_equal(a, b, sizeof a);
+    }
+    arw_mission_destroy(with);
+    arw_mission_destroy(seg);
+}
+
+/* Samples at k * T / N whose sum falls short of T by round-off cover it. */
+static void samples_short_by_round_off_cover_the_duration(void **state)
+{
+    (void)state;
+    /* 36 h in 500 steps of 259.2 s: 499 * 259.2 + 259.2 < 129600 in doubles */
+    enum { N = 500 };
+    static arw_attitude_sample s[N];
+    for (int k = 0; k < N; k++)
+        s[k] = (arw_attitude_sample){k * 259.2, 0.001 * k, 0, 0};
+    double end = s[N - 1].time_s + (s[N - 1].time_s - s[N - 2].time_s);
+    assert_true(end < 129600.0); /* the case this test is about */
+    arw_attitude_history *h = NULL;
+    char err[256] = "";
+    assert_int_equal(arw_history_from_samples(s, N, 129600.0, &h, err, sizeof err), ARW_OK);
+    assert_true(arw_history_duration_s(h) == 129600.0);
+    arw_history_destroy(h);
+    /* a real gap is still refused */
+    assert_int_equal(arw_history_from_samples(s, N, 129600.0 + 1e-3, &h, err, sizeof err),
+                     ARW_ERR_OUT_OF_RANGE);
+}
 BAD_TEXT(sample_pitch_beyond_90, HEAD "\"attitude\": {\"samples\": [[0, 0, -91, 0], [1800, 0, 0, 0]]}}",
          ARW_ERR_OUT_OF_RANGE,
          "p.json: $.attitude.samples[0][2]: -91 is out of range (allowed: -90 to 90 deg)")
@@ -727,9 +768,10 @@ static void csv_number_rules(void **state)
                "a.csv:3: pitch_deg: 90.5 is out of range (allowed: -90 to 90 deg)", 0);
     expect_csv(H "\n5,0,0,0\n6,0,0,0\n", 20, ARW_ERR_OUT_OF_RANGE,
                "a.csv:2: time_s: first sample at 5 s (the history must start at time 0)", 0);
-    expect_csv(H "\n0,0,0,0\n1,0,0,0\n2,0,0,0\n", 2, ARW_ERR_OUT_OF_RANGE,
-               "a.csv:4: time_s: 2 s is not before the end of the 2 s mission (sample times must "
-               "be below the duration)",
+    expect_csv(H "\n0,0,0,0\n1,0,0,0\n2,0,0,0\n", 2, ARW_OK, "", 3); /* the end sample */
+    expect_csv(H "\n0,0,0,0\n1,0,0,0\n2,0,0,0\n3,0,0,0\n", 2, ARW_ERR_OUT_OF_RANGE,
+               "a.csv:5: time_s: 3 s is after the end of the 2 s mission (sample times must be "
+               "at most the duration; a sample at the end holds for no time)",
                0);
 }
 
@@ -1171,7 +1213,9 @@ int main(int argc, char **argv)
         cmocka_unit_test(segment_unknown_member),
         cmocka_unit_test(sample_with_3_numbers),
         cmocka_unit_test(sample_with_a_string),
-        cmocka_unit_test(sample_at_the_end),
+        cmocka_unit_test(sample_after_the_end),
+        cmocka_unit_test(sample_at_the_end_holds_for_no_time),
+        cmocka_unit_test(samples_short_by_round_off_cover_the_duration),
         cmocka_unit_test(sample_pitch_beyond_90),
         cmocka_unit_test(no_samples),
         cmocka_unit_test(samples_csv_empty_path),

@@ -69,9 +69,14 @@ typedef struct arw_rotation {
 
 typedef struct arw_attitude_history arw_attitude_history;
 
+#define ARW_HISTORY_END_TOL 1e-12
+
 /* Segments: seg[0].time_s must be 0, start times strictly increasing and
- * below duration_s.  Samples: the same, and the history must cover
- * duration_s (see above).  Angles finite.  On error *out is NULL, and
+ * below duration_s.  Samples: the same, except that the last may be at
+ * duration_s exactly (a log that includes its last instant: that sample
+ * holds for no time), and the history must cover duration_s (see above),
+ * where a coverage short of it by at most ARW_HISTORY_END_TOL relative (the
+ * round-off of times k * T / N) counts as full.  Angles finite.  On error *out is NULL, and
  * err (if not NULL) holds one line naming the offending entry. */
 ARW_API arw_status arw_history_from_segments(const arw_attitude_sample *seg, size_t n,
                                              double duration_s, arw_attitude_history **out,

@@ -62,11 +62,11 @@ arw_status arw__sample_rules_check(arw__sample_rules *r, const arw__sample_where
                      where, arw__num(time_s).s, arw__num(r->last_s).s);
         return ARW_ERR_OUT_OF_RANGE;
     }
-    if (!(time_s < r->duration_s)) {
+    if (!(time_s <= r->duration_s)) {
         where_text(w, 0, where, sizeof where);
         arw__set_err(err, err_size,
-                     "%s: %s s is not before the end of the %s s mission (sample times must be "
-                     "below the duration)",
+                     "%s: %s s is after the end of the %s s mission (sample times must be at most "
+                     "the duration; a sample at the end holds for no time)",
                      where, arw__num(time_s).s, arw__num(r->duration_s).s);
         return ARW_ERR_OUT_OF_RANGE;
     }
@@ -92,9 +92,10 @@ arw_status arw__sample_rules_end(const arw__sample_rules *r, const char *prefix,
                      prefix, r->count, r->count == 1 ? "" : "s");
         return ARW_ERR_INVALID_ARGUMENT;
     }
-    /* the same expression as arw_history_from_samples */
+    /* the same rule as arw_history_from_samples: a sample at the end holds
+     * for no time, and a coverage short of the end by round-off is full */
     double end_s = r->last_s + (r->last_s - r->prev_s);
-    if (!(end_s >= r->duration_s)) {
+    if (!(r->last_s >= r->duration_s) && !(end_s >= r->duration_s * (1.0 - ARW_HISTORY_END_TOL))) {
         arw__set_err(err, err_size,
                      "%s: covers %s s of a %s s mission (the last sample, at %s s, holds for the "
                      "%s s before it; the history must cover the duration)",

@@ -151,8 +151,14 @@ arw_status arw_history_from_samples(const arw_attitude_sample *s, size_t n, doub
         arw__set_err(err, err_size, "at least 2 samples are needed (a sample holds until the next)");
         return ARW_ERR_INVALID_ARGUMENT;
     }
-    /* the last sample holds for the interval before it */
+    /* the last sample holds for the interval before it; a sample at the
+     * end (a log that includes its last instant) holds for no time, and a
+     * coverage short of the end by round-off (times k * T / N) is full */
+    if (s[n - 1].time_s == duration_s && s[n - 2].time_s < duration_s)
+        return build_held(s, n - 1, duration_s, duration_s, "sample", out, err, err_size);
     double end = s[n - 1].time_s + (s[n - 1].time_s - s[n - 2].time_s);
+    if (end < duration_s && end >= duration_s * (1.0 - ARW_HISTORY_END_TOL))
+        end = duration_s;
     return build_held(s, n, end, duration_s, "sample", out, err, err_size);
 }
 
