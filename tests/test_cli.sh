@@ -552,8 +552,9 @@ abad "missing requirements file" 2 "--requirements: cannot open 'nope.json': No 
 abad "two limits" 2 "$T/in/two_limits.json: \$[0]: two limits, limit_deg and limit_arcmin (give exactly one)" \
     --requirements "$T/in/two_limits.json"
 
-abad "profile without requirements" 2 "$PROFILES/paper.json: no requirements (give them in the profile's \"requirements\" or with --requirements FILE)" \
-    "$PROFILES/paper.json"
+echo '{"latitude_deg": 39.9121, "duration_h": 10}' >"$T/in/bare.json"
+abad "profile without requirements" 2 "$T/in/bare.json: no requirements (give them in the profile's \"requirements\" or with --requirements FILE)" \
+    "$T/in/bare.json"
 abad "format" 2 "--format: unknown format 'csv' (allowed: table, json)" --format csv
 
 # the default mission: feasible, and the JSON has the documented keys

@@ -76,6 +76,8 @@ static void print_usage(FILE *f)
           STR(DEFAULT_ARW_DEG_PER_SQRT_H) " deg/sqrt(h)\n"
           "on every axis, level, heading 0, 0 to " STR(DEFAULT_DURATION_H) " h every "
           STR(DEFAULT_STEP_MIN) " min, closed model).\n"
+          "The model is a vehicle at rest at the profile's latitude that follows its\n"
+          "attitude history (a patrol's course changes, not its track).\n"
           "\n"
           "Options (each also as --option=value):\n"
           "  --latitude-deg L        latitude, -89 to 89 deg (default " STR(DEFAULT_LATITUDE_DEG) ")\n"
