@@ -231,8 +231,8 @@ BAD_FILE(one_sample_is_not_enough, "bad_single_sample.json", ARW_ERR_INVALID_ARG
          "@/bad_single_sample.json: $.attitude.samples: 1 sample (at least 2 are needed: the "
          "last sample holds for the interval before it)")
 BAD_FILE(two_attitude_forms_are_rejected, "bad_two_forms.json", ARW_ERR_INVALID_ARGUMENT,
-         "@/bad_two_forms.json: $.attitude: give exactly one of segments, samples, samples_csv, "
-         "rotation (found segments and rotation)")
+         "@/bad_two_forms.json: $.attitude: give exactly one of segments, pattern, samples, "
+         "samples_csv, rotation (found segments and rotation)")
 BAD_FILE(csv_times_must_increase, "bad_csv_order.json", ARW_ERR_OUT_OF_RANGE,
          "@/bad_csv_order.csv:4: time_s: 1100 s is not after the previous sample at 1200 s "
          "(times must increase)")
@@ -460,12 +460,12 @@ BAD_TEXT(requirements_must_be_an_array, HEAD "\"requirements\": {}}", ARW_ERR_IN
 BAD_TEXT(cost_must_be_an_object, HEAD "\"cost\": [1]}", ARW_ERR_INVALID_ARGUMENT,
          "p.json: $.cost: expected an object, got an array")
 BAD_TEXT(attitude_with_no_form, HEAD "\"attitude\": {}}", ARW_ERR_INVALID_ARGUMENT,
-         "p.json: $.attitude: give exactly one of segments, samples, samples_csv, rotation (found "
+         "p.json: $.attitude: give exactly one of segments, pattern, samples, samples_csv, rotation (found "
          "none)")
 BAD_TEXT(attitude_with_three_forms,
          HEAD "\"attitude\": {\"segments\": [], \"samples\": [], \"samples_csv\": \"a\"}}",
          ARW_ERR_INVALID_ARGUMENT,
-         "p.json: $.attitude: give exactly one of segments, samples, samples_csv, rotation (found "
+         "p.json: $.attitude: give exactly one of segments, pattern, samples, samples_csv, rotation (found "
          "segments, samples and samples_csv)")
 BAD_TEXT(no_segments, HEAD "\"attitude\": {\"segments\": []}}", ARW_ERR_INVALID_ARGUMENT,
          "p.json: $.attitude.segments: empty (give at least 1 segment; the first starts at 0 h)")
@@ -492,6 +492,71 @@ BAD_TEXT(sample_with_3_numbers, HEAD "\"attitude\": {\"samples\": [[0, 0, 0, 0],
          "roll_deg], got 3")
 BAD_TEXT(sample_with_a_string, HEAD "\"attitude\": {\"samples\": [[0, \"0\", 0, 0], [1, 0, 0, 0]]}}",
          ARW_ERR_INVALID_ARGUMENT, "p.json: $.attitude.samples[0][1]: expected a number, got a string")
+BAD_TEXT(pattern_without_period, HEAD "\"attitude\": {\"pattern\": {\"legs\": [{\"start_h\": 0}]}}}",
+         ARW_ERR_INVALID_ARGUMENT,
+         "p.json: $.attitude.pattern.period_h: missing (required: the period after which the legs "
+         "repeat, in h)")
+BAD_TEXT(pattern_period_zero,
+         HEAD "\"attitude\": {\"pattern\": {\"period_h\": 0, \"legs\": [{\"start_h\": 0}]}}}",
+         ARW_ERR_OUT_OF_RANGE, "p.json: $.attitude.pattern.period_h: 0 is out of range (allowed: > 0 h)")
+BAD_TEXT(pattern_leg_beyond_the_period,
+         HEAD "\"attitude\": {\"pattern\": {\"period_h\": 0.5, \"legs\": [{\"start_h\": 0}, "
+              "{\"start_h\": 0.5, \"heading_deg\": 90}]}}}",
+         ARW_ERR_OUT_OF_RANGE,
+         "p.json: $.attitude.pattern.legs[1].start_h: 0.5 is not within the 0.5 h period (allowed: "
+         "0 <= start_h < period_h)")
+BAD_TEXT(pattern_first_leg_late,
+         HEAD "\"attitude\": {\"pattern\": {\"period_h\": 0.5, \"legs\": [{\"start_h\": 0.1}]}}}",
+         ARW_ERR_OUT_OF_RANGE,
+         "p.json: $.attitude.pattern.legs[0].start_h: first leg starts at 0.1 h (a period starts with "
+         "its first leg, at 0)")
+BAD_TEXT(pattern_too_many_segments,
+         "{\"latitude_deg\": 10, \"duration_h\": 1000, \"attitude\": {\"pattern\": {\"period_h\": 0.001, "
+         "\"legs\": [{\"start_h\": 0}, {\"start_h\": 0.0005, \"heading_deg\": 1}]}}}",
+         ARW_ERR_OUT_OF_RANGE,
+         "p.json: $.attitude.pattern.legs: 2 legs every 0.001 h make 2000000 segments over the 1000 h "
+         "mission (allowed: at most 1000000; lengthen period_h)")
+
+/* A repeated pattern is the same history as its segments written out: a
+ * 30-day patrol with a heading change every 6 h in four lines. */
+static void a_pattern_repeats_its_legs_to_the_end(void **state)
+{
+    (void)state;
+    arw_mission *pat = parse_ok("{\"latitude_deg\": 40, \"duration_h\": 720, \"attitude\": {\"pattern\": "
+                                "{\"period_h\": 12, \"legs\": [{\"start_h\": 0, \"heading_deg\": 45, "
+                                "\"roll_deg\": 1}, {\"start_h\": 6, \"heading_deg\": 225, \"pitch_deg\": -0.5}]}}}");
+    char text[16384];
+    size_t len = (size_t)snprintf(text, sizeof text,
+                                  "{\"latitude_deg\": 40, \"duration_h\": 720, \"attitude\": {\"segments\": [");
+    for (int k = 0; k < 120; k++)
+        len += (size_t)snprintf(text + len, sizeof text - len,
+                                "%s{\"start_h\": %d, \"heading_deg\": %d, \"pitch_deg\": %s, \"roll_deg\": %s}",
+                                k ? ", " : "", 6 * k, k % 2 ? 225 : 45, k % 2 ? "-0.5" : "0",
+                                k % 2 ? "0" : "1");
+    snprintf(text + len, sizeof text - len, "]}}");
+    arw_mission *seg = parse_ok(text);
+    for (double t = 0.0; t <= 720.0 * 3600.0; t += 1234.5) {
+        double a[3][3], b[3][3];
+        assert_int_equal(arw_history_dcm(arw_mission_history(pat), t, a), ARW_OK);
+        assert_int_equal(arw_history_dcm(arw_mission_history(seg), t, b), ARW_OK);
+        assert_memory_equal(a, b, sizeof a);
+    }
+    /* a period that does not divide the mission: the last period is cut */
+    arw_mission *cut = parse_ok("{\"latitude_deg\": 40, \"duration_h\": 10, \"attitude\": {\"pattern\": "
+                                "{\"period_h\": 4, \"legs\": [{\"start_h\": 0}, {\"start_h\": 3, "
+                                "\"heading_deg\": 90}]}}}");
+    double c9[3][3], c11[3][3], c36[3][3];
+    assert_int_equal(arw_history_dcm(arw_mission_history(cut), 9.5 * 3600.0, c9), ARW_OK);
+    assert_int_equal(arw_history_dcm(arw_mission_history(cut), 3.5 * 3600.0, c36), ARW_OK);
+    assert_int_equal(arw_history_dcm(arw_mission_history(cut), 8.5 * 3600.0, c11), ARW_OK);
+    assert_true(fabs(c9[0][0] - 1.0) < 1e-15);  /* 9.5 h: the third period's first leg */
+    assert_true(fabs(c36[0][0]) < 1e-15);       /* 3.5 h: heading 90 */
+    assert_true(fabs(c11[0][0] - 1.0) < 1e-15); /* 8.5 h: first leg again */
+    arw_mission_destroy(pat);
+    arw_mission_destroy(seg);
+    arw_mission_destroy(cut);
+}
+
 BAD_TEXT(sample_after_the_end,
          HEAD "\"attitude\": {\"samples\": [[0, 0, 0, 0], [1800, 0, 0, 0], [3600.5, 0, 0, 0]]}}",
          ARW_ERR_OUT_OF_RANGE,
@@ -1214,6 +1279,12 @@ int main(int argc, char **argv)
         cmocka_unit_test(sample_with_3_numbers),
         cmocka_unit_test(sample_with_a_string),
         cmocka_unit_test(sample_after_the_end),
+        cmocka_unit_test(pattern_without_period),
+        cmocka_unit_test(pattern_period_zero),
+        cmocka_unit_test(pattern_leg_beyond_the_period),
+        cmocka_unit_test(pattern_first_leg_late),
+        cmocka_unit_test(pattern_too_many_segments),
+        cmocka_unit_test(a_pattern_repeats_its_legs_to_the_end),
         cmocka_unit_test(sample_at_the_end_holds_for_no_time),
         cmocka_unit_test(samples_short_by_round_off_cover_the_duration),
         cmocka_unit_test(sample_pitch_beyond_90),

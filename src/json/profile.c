@@ -763,11 +763,127 @@ static arw_status read_rotation(arw__jctx *c, const cJSON *obj, double duration_
     return st;
 }
 
+/* "pattern": {"period_h": P, "legs": [{"start_h", "heading_deg", ...}, ...]}:
+ * the legs (starts within [0, P), the first at 0) repeat every P h from 0 to
+ * the end of the mission, as held segments. */
+#define PATTERN_MAX_SEGMENTS 1000000
+static arw_status read_pattern(arw__jctx *c, const cJSON *obj, double duration_s,
+                               arw_attitude_history **h)
+{
+    static const char *const keys[] = {"period_h", "legs"};
+    static const char *const leg_keys[] = {"start_h", "heading_deg", "pitch_deg", "roll_deg"};
+    arw_status st = arw__j_expect_type(c, obj, cJSON_IsObject(obj),
+                                       "an object {\"period_h\": P, \"legs\": [...]}");
+    if (st == ARW_OK)
+        st = arw__j_check_keys(c, obj, keys, 2);
+    if (st != ARW_OK)
+        return st;
+    double period_h = 0.0;
+    int present;
+    size_t m1;
+    st = arw__j_number_member(c, obj, "period_h", "the period after which the legs repeat, in h",
+                              &period_h, &present, &m1);
+    if (st != ARW_OK)
+        return st;
+    double period_s = period_h * ARW_HOUR_S;
+    if (!(period_s > 0.0) || !isfinite(period_s))
+        return arw__j_fail(c, ARW_ERR_OUT_OF_RANGE, "%s is out of range (allowed: > 0 h)",
+                           arw__num(period_h).s);
+    arw__j_path_pop(c, m1);
+    size_t m2 = arw__j_path_key(c, "legs");
+    const cJSON *arr = arw__j_member(obj, "legs");
+    if (!arr)
+        return arw__j_fail(c, ARW_ERR_INVALID_ARGUMENT,
+                           "missing (required: the legs of one period, [{\"start_h\": 0, ...}, ...])");
+    st = arw__j_expect_type(c, arr, cJSON_IsArray(arr), "an array of legs");
+    if (st != ARW_OK)
+        return st;
+    size_t n = arw__j_child_count(arr);
+    if (n == 0)
+        return arw__j_fail(c, ARW_ERR_INVALID_ARGUMENT, "empty (give at least 1 leg; the first starts at 0 h)");
+    double periods = ceil(duration_s / period_s);
+    if (!(periods * (double)n <= PATTERN_MAX_SEGMENTS))
+        return arw__j_fail(c, ARW_ERR_OUT_OF_RANGE,
+                           "%zu legs every %s h make %.0f segments over the %s h mission (allowed: "
+                           "at most %d; lengthen period_h)",
+                           n, arw__num(period_h).s, periods * (double)n,
+                           arw__num(duration_s / ARW_HOUR_S).s, PATTERN_MAX_SEGMENTS);
+    arw_attitude_sample *leg = malloc(n * sizeof *leg);
+    arw_attitude_sample *seg = NULL;
+    if (!leg)
+        return arw__j_fail(c, ARW_ERR_NO_MEMORY, "out of memory (%zu legs)", n);
+    size_t k = 0;
+    for (const cJSON *e = arr->child; e; e = e->next, k++) {
+        size_t mark = arw__j_path_index(c, k);
+        st = arw__j_expect_type(c, e, cJSON_IsObject(e), "an object {\"start_h\": ...}");
+        if (st == ARW_OK)
+            st = arw__j_check_keys(c, e, leg_keys, 4);
+        if (st != ARW_OK)
+            goto cleanup;
+        double start_h = 0.0;
+        size_t m3;
+        st = arw__j_number_member(c, e, "start_h", "leg start time in h within the period; the first at 0",
+                                  &start_h, &present, &m3);
+        if (st != ARW_OK)
+            goto cleanup;
+        double t = start_h * ARW_HOUR_S;
+        if (k == 0 && start_h != 0.0) {
+            st = arw__j_fail(c, ARW_ERR_OUT_OF_RANGE,
+                             "first leg starts at %s h (a period starts with its first leg, at 0)",
+                             arw__num(start_h).s);
+            goto cleanup;
+        }
+        if (k > 0 && !(t > leg[k - 1].time_s)) {
+            st = arw__j_fail(c, ARW_ERR_OUT_OF_RANGE,
+                             "%s is not after the previous start %s h (start times must increase)",
+                             arw__num(start_h).s, arw__num(leg[k - 1].time_s / ARW_HOUR_S).s);
+            goto cleanup;
+        }
+        if (!(t < period_s)) {
+            st = arw__j_fail(c, ARW_ERR_OUT_OF_RANGE,
+                             "%s is not within the %s h period (allowed: 0 <= start_h < period_h)",
+                             arw__num(start_h).s, arw__num(period_h).s);
+            goto cleanup;
+        }
+        arw__j_path_pop(c, m3);
+        leg[k].time_s = t;
+        st = angles_member(c, e, &leg[k].heading_rad, &leg[k].pitch_rad, &leg[k].roll_rad);
+        if (st != ARW_OK)
+            goto cleanup;
+        arw__j_path_pop(c, mark);
+    }
+    arw__j_path_pop(c, m2);
+    size_t total = (size_t)periods * n, ns = 0;
+    seg = malloc(total * sizeof *seg);
+    if (!seg) {
+        st = arw__j_fail(c, ARW_ERR_NO_MEMORY, "out of memory (%zu segments)", total);
+        goto cleanup;
+    }
+    for (size_t p = 0; p < (size_t)periods; p++)
+        for (size_t j = 0; j < n; j++) {
+            double t = (double)p * period_s + leg[j].time_s; /* exact multiples, no drift */
+            if (!(t < duration_s))
+                break;
+            seg[ns] = leg[j];
+            seg[ns++].time_s = t;
+        }
+    {
+        char msg[256] = "";
+        st = arw_history_from_segments(seg, ns, duration_s, h, msg, sizeof msg);
+        if (st != ARW_OK)
+            st = constructor_failed(c, st, msg);
+    }
+cleanup:
+    free(leg);
+    free(seg);
+    return st;
+}
+
 static arw_status read_attitude(arw__jctx *c, const cJSON *root, double duration_s,
                                 arw_attitude_history **h, char **csv_path,
                                 char csv_sha256[ARW_SHA256_HEX_SIZE])
 {
-    static const char *const forms[] = {"segments", "samples", "samples_csv", "rotation"};
+    static const char *const forms[] = {"segments", "pattern", "samples", "samples_csv", "rotation"};
     const cJSON *obj = arw__j_member(root, "attitude");
     if (!obj) {
         arw_status st = arw_history_constant(0.0, 0.0, 0.0, duration_s, h);
@@ -776,13 +892,13 @@ static arw_status read_attitude(arw__jctx *c, const cJSON *root, double duration
     size_t mark = arw__j_path_key(c, "attitude");
     arw_status st = arw__j_expect_type(c, obj, cJSON_IsObject(obj), "an object");
     if (st == ARW_OK)
-        st = arw__j_check_keys(c, obj, forms, 4);
+        st = arw__j_check_keys(c, obj, forms, 5);
     if (st != ARW_OK)
         return st;
-    const char *found[4];
+    const char *found[5];
     size_t nfound = 0;
     int which = -1;
-    for (int i = 0; i < 4; i++)
+    for (int i = 0; i < 5; i++)
         if (arw__j_member(obj, forms[i])) {
             found[nfound++] = forms[i];
             which = i;
@@ -797,7 +913,7 @@ static arw_status read_attitude(arw__jctx *c, const cJSON *root, double duration
                                         found[i]);
         }
         return arw__j_fail(c, ARW_ERR_INVALID_ARGUMENT,
-                    "give exactly one of segments, samples, samples_csv, rotation (found %s)",
+                    "give exactly one of segments, pattern, samples, samples_csv, rotation (found %s)",
                     list);
     }
     const cJSON *form = arw__j_member(obj, forms[which]);
@@ -807,9 +923,12 @@ static arw_status read_attitude(arw__jctx *c, const cJSON *root, double duration
         st = read_segments(c, form, duration_s, h);
         break;
     case 1:
-        st = read_samples(c, form, duration_s, h);
+        st = read_pattern(c, form, duration_s, h);
         break;
     case 2:
+        st = read_samples(c, form, duration_s, h);
+        break;
+    case 3:
         st = read_samples_csv(c, form, duration_s, h, csv_path, csv_sha256);
         break;
     default:
