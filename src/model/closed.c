@@ -4,7 +4,7 @@
  * Departure from the paper: Eq. 14 lists eleven of the twenty-one weight
  * functions, with the approximate frequencies omega_s +- omega_f.  Here every
  * output responds to every axis, with the exact modal frequencies of A
- * (DESIGN.md fact 2):
+ * (docs/derivations.md, section 3):
  *   0,  +-j Omega,  +-j (W - wf),  +-j (W + wf),   W = sqrt(ws^2 + wf^2),
  * so the characteristic polynomial is lambda (lambda^2 + Omega^2) Q4(lambda)
  * with Q4(lambda) = (lambda^2 + ws^2)^2 + 4 wf^2 lambda^2.

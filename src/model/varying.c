@@ -1,7 +1,7 @@
 /*
  * varying.c - Eq. 13 with the time-varying noise intensity of Eq. 16,
  *   Q(tau) = C_b^n(tau) diag(K^2) C_b^n(tau)',
- * in one pass over the attitude history (DESIGN.md fact 7).
+ * in one pass over the attitude history (docs/derivations.md, section 6).
  *
  * Write the state covariance as
  *   P(t) = integral_0^t Phi(t - tau) B Q(tau) B' Phi(t - tau)' dtau

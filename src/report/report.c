@@ -4,7 +4,7 @@
  * For each mission: a CLOSED and an EXACT model at its latitude, and the
  * sensitivities S_mi(t) on a uniform grid (one history pass, Eq. 13 with
  * Eq. 16's time-varying Q).  The variance of every output is linear in
- * u_i = K_i^2, var_m = sum_i u_i S_mi (DESIGN fact 1), so each gyro's share
+ * u_i = K_i^2, var_m = sum_i u_i S_mi (docs/derivations.md, section 2), so each gyro's share
  * is u_i S_mi / var_m.  The 10 %-worse values are recomputed with
  * arw_requirement_worst (a new search of the times or window), and also
  * estimated from the shares.
