@@ -226,6 +226,20 @@ assert c[0]["status"] != "error" and c[1]["status"] == "error"
 assert c[1]["error"].startswith("rotation on: the base attitude varies"), c[1]["error"]
 ' "$T/out"
 
+# ranges: START:STEP:END is the list it stands for, byte for byte, mixed
+# with values too; the end is itself, not its round-off (0.1 * 3)
+fresh_dir
+run sweep --latitude-deg 0:20:60 --duration-h 1,4:2:8 --arw 0.003,0.003,0.003 --format csv
+cp "$T/out" "$T/range.csv"
+run sweep --latitude-deg 0,20,40,60 --duration-h 1,4,6,8 --arw 0.003,0.003,0.003 --format csv
+if cmp -s "$T/out" "$T/range.csv"; then pass; else fail "a range equals its list" "$(diff "$T/out" "$T/range.csv" | head -3)"; fi
+run sweep --latitude-deg 0:0.1:0.3 --arw 0.003,0.003,0.003 --format json
+py "range values are exact multiples, ending at the end" '
+import json, sys
+c = json.load(open(sys.argv[1]))["cases"]
+assert [x["latitude_deg"] for x in c] == [0, 0.1, 0.2, 0.3], [x["latitude_deg"] for x in c]
+' "$T/out"
+
 # help: stdout, exit 0
 fresh_dir
 run sweep --help
@@ -265,6 +279,18 @@ bad_run() {
 }
 bad "latitude out of range" "--latitude-deg: 95 is out of range (allowed: distinct latitudes, -89 to 89 deg)" \
     --latitude-deg 10,95
+bad "range step 0" "--latitude-deg: '0:0:10': the step 0 is not > 0 (allowed: START:STEP:END with STEP > 0)" \
+    --latitude-deg 0:0:10
+bad "range backwards" "--latitude-deg: '10:5:0': the start is above the end (allowed: START:STEP:END with START <= END)" \
+    --latitude-deg 10:5:0
+bad "range of two parts" "--latitude-deg: '0:5' is not a range (allowed: START:STEP:END, or distinct latitudes, -89 to 89 deg)" \
+    --latitude-deg 0:5
+bad "range too long" "--duration-h: '1:1e-4:10' gives more than 10000 values (allowed: at most 10000 in all)" \
+    --duration-h 1:1e-4:10
+bad "range end out of range" "--latitude-deg: 95 is out of range (allowed: distinct latitudes, -89 to 89 deg)" \
+    --latitude-deg 0:5:95
+bad "range repeats a value" "--latitude-deg: 20 is given twice (allowed: distinct latitudes, -89 to 89 deg)" \
+    --latitude-deg 20,0:10:30
 bad "empty list" "--latitude-deg: expected one or more comma-separated values L1,L2,... in deg, got none" \
     --latitude-deg ""
 bad "empty value" "--duration-h: empty value in '1,,2' (allowed: distinct durations, 0 < duration <= 100000 h)" \

@@ -208,6 +208,112 @@ cli_exit cli_parse_number(const cli_option_spec *spec, const char *text, cli_ran
     return check_number(spec, text, strlen(text), range, out, err);
 }
 
+cli_exit cli_parse_grid_list(const cli_option_spec *spec, const char *text, cli_range range,
+                             const char *what, double **list, size_t *n, cli_error *err)
+{
+    char q[CLI_QUOTE_SIZE];
+    *list = NULL;
+    *n = 0;
+    if (text[0] == '\0') {
+        cli_error_set(err, "%s: expected one or more comma-separated values %s, got none", spec->name,
+                      what);
+        return CLI_EXIT_USAGE;
+    }
+    static const cli_range any = {-HUGE_VAL, HUGE_VAL, false};
+    char q2[CLI_QUOTE_SIZE];
+    double *values = NULL;
+    size_t count = 0, cap = 0;
+    cli_exit status = CLI_EXIT_OK;
+    for (const char *item = text; status == CLI_EXIT_OK;) {
+        size_t len = strcspn(item, ",");
+        const char *c1 = memchr(item, ':', len);
+        double a = 0.0, step = 0.0, b = 0.0;
+        size_t m = 1;
+        if (len == 0) {
+            cli_error_set(err, "%s: empty value in '%s' (allowed: %s)", spec->name,
+                          cli_quote(q, text, strlen(text)), spec->allowed);
+            status = CLI_EXIT_USAGE;
+        } else if (!c1) {
+            status = check_number(spec, item, len, range, &a, err);
+        } else {
+            const char *c2 = memchr(c1 + 1, ':', len - (size_t)(c1 + 1 - item));
+            const char *c3 = c2 ? memchr(c2 + 1, ':', len - (size_t)(c2 + 1 - item)) : NULL;
+            if (!c2 || c3) {
+                cli_error_set(err, "%s: '%s' is not a range (allowed: START:STEP:END, or %s)",
+                              spec->name, cli_quote(q, item, len), spec->allowed);
+                status = CLI_EXIT_USAGE;
+            }
+            if (status == CLI_EXIT_OK)
+                status = check_number(spec, item, (size_t)(c1 - item), range, &a, err);
+            if (status == CLI_EXIT_OK) {
+                cli_option_spec step_spec = *spec;
+                step_spec.allowed = "START:STEP:END with STEP > 0";
+                status = check_number(&step_spec, c1 + 1, (size_t)(c2 - c1 - 1), any, &step, err);
+                if (status == CLI_EXIT_OK && !(step > 0.0)) {
+                    cli_error_set(err, "%s: '%s': the step %s is not > 0 (allowed: START:STEP:END "
+                                       "with STEP > 0)",
+                                  spec->name, cli_quote(q, item, len),
+                                  cli_quote(q2, c1 + 1, (size_t)(c2 - c1 - 1)));
+                    status = CLI_EXIT_USAGE;
+                }
+            }
+            if (status == CLI_EXIT_OK)
+                status = check_number(spec, c2 + 1, len - (size_t)(c2 + 1 - item), range, &b, err);
+            if (status == CLI_EXIT_OK && !(a <= b)) {
+                cli_error_set(err, "%s: '%s': the start is above the end (allowed: START:STEP:END "
+                                   "with START <= END)",
+                              spec->name, cli_quote(q, item, len));
+                status = CLI_EXIT_USAGE;
+            }
+            if (status == CLI_EXIT_OK) {
+                double span = (b - a) / step;
+                if (!(span < (double)CLI_GRID_MAX_VALUES)) {
+                    cli_error_set(err, "%s: '%s' gives more than %d values (allowed: at most %d in all)",
+                                  spec->name, cli_quote(q, item, len), CLI_GRID_MAX_VALUES,
+                                  CLI_GRID_MAX_VALUES);
+                    status = CLI_EXIT_USAGE;
+                } else {
+                    m = (size_t)floor(span + 1e-9) + 1;
+                }
+            }
+        }
+        if (status == CLI_EXIT_OK && count + m > CLI_GRID_MAX_VALUES) {
+            cli_error_set(err, "%s: more than %d values (allowed: at most %d in all)", spec->name,
+                          CLI_GRID_MAX_VALUES, CLI_GRID_MAX_VALUES);
+            status = CLI_EXIT_USAGE;
+        }
+        if (status == CLI_EXIT_OK && count + m > cap) {
+            size_t nc = cap ? 2 * cap : 16;
+            while (nc < count + m)
+                nc *= 2;
+            double *grown = realloc(values, nc * sizeof *grown);
+            if (!grown) {
+                cli_error_set(err, "%s: out of memory (%zu values)", spec->name, nc);
+                status = CLI_EXIT_FAILURE;
+            } else {
+                values = grown;
+                cap = nc;
+            }
+        }
+        for (size_t k = 0; status == CLI_EXIT_OK && k < m; k++) {
+            double x = c1 ? a + (double)k * step : a;
+            if (c1 && k + 1 == m && fabs(x - b) <= 1e-9 * step)
+                x = b; /* the end itself, not its round-off */
+            values[count++] = x == 0.0 ? 0.0 : x;
+        }
+        if (item[len] == '\0')
+            break;
+        item += len + 1;
+    }
+    if (status != CLI_EXIT_OK) {
+        free(values);
+        return status;
+    }
+    *list = values;
+    *n = count;
+    return CLI_EXIT_OK;
+}
+
 cli_exit cli_parse_number_list(const cli_option_spec *spec, const char *text, cli_range range,
                                size_t expected, const char *what, double *fixed,
                                double **list, size_t *n, cli_error *err)

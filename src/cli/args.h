@@ -121,6 +121,15 @@ cli_exit cli_parse_number_list(const cli_option_spec *spec, const char *text, cl
                                size_t expected, const char *what, double *fixed,
                                double **list, size_t *n, cli_error *err);
 
+/* As cli_parse_number_list with expected == 0, where an item may also be a
+ * range START:STEP:END (STEP > 0, START <= END): START, START + STEP, ...,
+ * each value START + k STEP (no accumulated round-off), up to END (END
+ * itself when it is within 1e-9 STEP of a multiple); at most
+ * CLI_GRID_MAX_VALUES values in all.  "0,10:10:30" is 0, 10, 20, 30. */
+#define CLI_GRID_MAX_VALUES 10000
+cli_exit cli_parse_grid_list(const cli_option_spec *spec, const char *text, cli_range range,
+                             const char *what, double **list, size_t *n, cli_error *err);
+
 /* ---- report format ---- */
 
 typedef enum cli_format { CLI_FORMAT_TABLE, CLI_FORMAT_CSV, CLI_FORMAT_JSON } cli_format;

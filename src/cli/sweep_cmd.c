@@ -100,7 +100,8 @@ static void print_usage(FILE *f)
           "with the given gyros.  Cases run in parallel; the output does not depend on\n"
           "the number of threads.\n"
           "\n"
-          "Grid (comma-separated, distinct values; each replaces the base's value):\n"
+          "Grid (comma-separated, distinct values, or ranges START:STEP:END such as\n"
+          "0:10:80, mixed with values as in 0,5:5:20; each replaces the base's value):\n"
           "  --latitude-deg L1,L2,...     latitudes, -89 to 89 deg\n"
           "  --duration-h D1,D2,...       durations, h.  A held attitude is cut at the new\n"
           "                               end, or its last attitude holds on.  Requirement\n"
@@ -218,8 +219,7 @@ static cli_exit take_option(void *ctx, int opt, const char *value, cli_error *er
         static const char *const what[3] = {"L1,L2,... in deg", "D1,D2,... in h",
                                             "H1,H2,... in deg"};
         int g = opt == OPT_LATITUDE ? G_LATITUDE : opt == OPT_DURATION ? G_DURATION : G_HEADING;
-        st = cli_parse_number_list(spec, value, ranges[g], 0, what[g], NULL, &o->grid[g],
-                                   &o->n_grid[g], err);
+        st = cli_parse_grid_list(spec, value, ranges[g], what[g], &o->grid[g], &o->n_grid[g], err);
         if (st == CLI_EXIT_OK)
             st = check_distinct(spec, o->grid[g], o->n_grid[g], err);
         return st;
