@@ -52,9 +52,9 @@ bad "--threads 2000" \
     --threads 2000
 bad "--imu-rate-hz 0.5" "--imu-rate-hz: 0.5 is out of range (allowed: 1 to 10000 Hz)" \
     --imu-rate-hz 0.5
-bad "--plot-dir missing" \
-    "--plot-dir: 'nonexistent' is not a directory (allowed: an existing directory)" \
-    --plot-dir nonexistent
+bad "--plot-dir in a missing directory" \
+    "--plot-dir: 'nonexistent/plots' is not a directory (allowed: a directory, or a new one in an existing directory)" \
+    --plot-dir nonexistent/plots
 bad "--paper with --arw" "--paper conflicts with --arw (the paper's case is fixed)" \
     --paper --arw 1,1,1
 bad "--paper with --model" "--paper conflicts with --model (the paper's case is fixed)" \
@@ -243,6 +243,11 @@ for n in names:
 # --force replaces them
 run "$W" validate --runs 4 --duration-h 0.5 --plot-dir plots --force
 if [ "$status" -eq 0 ]; then pass; else fail "plots --force: status $status" "$(cat "$T/err")"; fi
+# a new directory is made, as --out and --report make theirs
+run "$W" validate --runs 4 --duration-h 0.5 --plot-dir new_plots
+if [ "$status" -eq 0 ] && [ "$(ls "$W/new_plots" | wc -l)" -eq 9 ] &&
+    cmp -s "$W/new_plots/validate_heading_deg.svg" "$W/plots/validate_heading_deg.svg"; then pass; else
+    fail "plots into a new directory: status $status" "$(cat "$T/err")"; fi
 
 # ---- the paper's case (few runs, a slow IMU: only the shape of the output) ----
 

@@ -17,6 +17,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <errno.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -64,7 +65,8 @@ static const cli_option_spec specs[OPT_COUNT] = {
     [OPT_THREADS] = {"--threads", NULL, true, "a whole number from 0 (automatic) to 1024"},
     [OPT_IMU_RATE] = {"--imu-rate-hz", NULL, true, "1 to 10000 Hz"},
     [OPT_PAPER] = {"--paper", NULL, false, NULL},
-    [OPT_PLOT_DIR] = {"--plot-dir", NULL, true, "an existing directory"},
+    [OPT_PLOT_DIR] = {"--plot-dir", NULL, true,
+                      "a directory, or a new one in an existing directory"},
     [OPT_FORMAT] = {"--format", NULL, true, "table, csv, json"},
     [OPT_OUTPUT] = {"-o", "--output", true, "a file name"},
     [OPT_FORCE] = {"--force", NULL, false, NULL},
@@ -90,6 +92,7 @@ typedef struct validate_options {
     cli_format format;
     const char *output_path;
     const char *plot_dir;
+    bool plot_dir_new; /* to be made when the plots are written */
     bool force;
 } validate_options;
 
@@ -128,7 +131,7 @@ static void print_usage(FILE *f)
           STR(PAPER_HOURS) " h, L = 39.9121 deg,\n"
           "                          against the complete (closed) and the paper's model\n"
           "                          (the three cases use seeds S, S+1, S+2)\n"
-          "  --plot-dir DIR          write SVG plots into DIR (one per output;\n"
+          "  --plot-dir DIR          write SVG plots into DIR, made if new (one per output;\n"
           "                          fig1_east_position.svg, ... with --paper)\n"
           "  --format F              table (default; sigma ratios), csv or json\n"
           "  -o, --output FILE       write the report to FILE (atomically)\n"
@@ -177,13 +180,32 @@ static cli_exit take_option(void *ctx, int opt, const char *value, cli_error *er
         o->paper = true;
         return CLI_EXIT_OK;
     case OPT_PLOT_DIR: {
+        /* an existing directory, or a new one (made when the plots are
+         * written) whose parent exists */
         struct stat st;
-        if (value[0] == '\0' || stat(value, &st) != 0 || !S_ISDIR(st.st_mode)) {
+        int exists = value[0] != '\0' && stat(value, &st) == 0;
+        int ok = exists ? S_ISDIR(st.st_mode) : value[0] != '\0' && errno == ENOENT;
+        if (ok && !exists) {
+            char *parent = strdup(value);
+            if (!parent) {
+                cli_error_set(err, "out of memory");
+                return CLI_EXIT_FAILURE;
+            }
+            size_t len = strlen(parent);
+            while (len > 1 && parent[len - 1] == '/')
+                parent[--len] = '\0';
+            char *slash = strrchr(parent, '/');
+            const char *up = !slash ? "." : slash == parent ? "/" : (*slash = '\0', parent);
+            ok = stat(up, &st) == 0 && S_ISDIR(st.st_mode);
+            free(parent);
+        }
+        if (!ok) {
             cli_error_set(err, "%s: '%s' is not a directory (allowed: %s)", spec->name,
                           cli_quote(q, value, strlen(value)), spec->allowed);
             return CLI_EXIT_USAGE;
         }
         o->plot_dir = value;
+        o->plot_dir_new = !exists;
         return CLI_EXIT_OK;
     }
     case OPT_FORMAT:
@@ -905,6 +927,13 @@ cli_exit cli_validate(int argc, char **argv)
             write_paper_table(out.stream, &opt, res);
         else
             write_table(out.stream, &opt, &res[0]);
+    }
+    if (status == CLI_EXIT_OK && opt.plot_dir && opt.plot_dir_new && mkdir(opt.plot_dir, 0777) != 0 &&
+        errno != EEXIST) {
+        char q[CLI_QUOTE_SIZE];
+        cli_error_set(&err, "--plot-dir: cannot create '%s': %s",
+                      cli_quote(q, opt.plot_dir, strlen(opt.plot_dir)), strerror(errno));
+        status = CLI_EXIT_FAILURE;
     }
     if (status == CLI_EXIT_OK && opt.plot_dir)
         status = opt.paper ? write_paper_plots(&opt, res, &err) : write_plots(&opt, &res[0], &err);
