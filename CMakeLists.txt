@@ -254,6 +254,8 @@ if(ARW_BUILD_TESTS)
            ${CMAKE_CURRENT_SOURCE_DIR}/mission_profiles/ship_1hz_72h.csv)
   add_test(NAME test_cli COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/tests/test_cli.sh
            $<TARGET_FILE:arwalloc_cli>)
+  add_test(NAME test_manpage COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/tests/test_manpage.py
+           $<TARGET_FILE:arwalloc_cli> ${CMAKE_CURRENT_SOURCE_DIR})
   add_test(NAME test_allocate_examples COMMAND python3
            ${CMAKE_CURRENT_SOURCE_DIR}/tests/test_allocate_examples.py $<TARGET_FILE:arwalloc_cli>
            ${CMAKE_CURRENT_SOURCE_DIR})
@@ -309,6 +311,13 @@ write_basic_package_version_file(${CMAKE_BINARY_DIR}/arwallocConfigVersion.cmake
   COMPATIBILITY SameMajorVersion)
 install(FILES ${CMAKE_BINARY_DIR}/arwallocConfig.cmake ${CMAKE_BINARY_DIR}/arwallocConfigVersion.cmake
         DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/arwalloc)
+# the man page, bash completion, bundled profiles with their schema, and docs
+install(FILES docs/arwalloc.1 DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
+install(FILES completions/arwalloc.bash DESTINATION ${CMAKE_INSTALL_DATADIR}/bash-completion/completions
+        RENAME arwalloc)
+install(DIRECTORY mission_profiles DESTINATION ${CMAKE_INSTALL_DATADIR}/arwalloc)
+install(DIRECTORY docs/ DESTINATION ${CMAKE_INSTALL_DOCDIR} FILES_MATCHING PATTERN "*.md" PATTERN "*.svg")
+install(FILES README.md DESTINATION ${CMAKE_INSTALL_DOCDIR})
 
 # ---- reports: SHA-256 and report content (library), writers and tests ----
 if(ARW_BUILD_TESTS)

@@ -31,6 +31,16 @@ CM
 cmake -S "$tmp/consumer" -B "$tmp/consumer/build" -DCMAKE_PREFIX_PATH="$tmp/prefix" >/dev/null
 cmake --build "$tmp/consumer/build" >/dev/null
 "$tmp/consumer/build/ex" >/dev/null
+# the man page, completion, profiles (they load from there) and docs
+test -f "$tmp/prefix/share/man/man1/arwalloc.1"
+test -f "$tmp/prefix/share/bash-completion/completions/arwalloc"
+test -f "$tmp/prefix/share/arwalloc/mission_profiles/schema.json"
+test -f "$tmp/prefix/share/doc/arwalloc/derivations.md"
+test -f "$tmp/prefix/share/doc/arwalloc/README.md"
+for p in "$tmp"/prefix/share/arwalloc/mission_profiles/*.json; do
+    case $p in */schema.json) continue ;; esac
+    "$tmp/prefix/bin/arwalloc" allocate "$p" >/dev/null || [ $? -eq 3 ]
+done
 # installed headers expose no internal header
 ! grep -rq model_internal "$tmp/prefix/include"
 echo "install test: 1 passed, 0 failed"
