@@ -238,12 +238,16 @@ static void case_message(arw_sweep_case *c, const char *fmt, ...)
 typedef struct sens_ctx {
     const arw_model *model;
     const arw_attitude_history *history;
+    int constant; /* the history holds one attitude, c_bn: no pass over it */
+    double c_bn[3][3];
 } sens_ctx;
 
 static arw_status history_sensitivity(void *ctx, const double *times_s, size_t n,
                                       double (*s)[ARW_MOMENT_COUNT][3])
 {
-    const sens_ctx *c = ctx;
+    sens_ctx *c = ctx;
+    if (c->constant)
+        return arw_model_sensitivity(c->model, c->c_bn, times_s, n, s);
     return arw_model_sensitivity_history(c->model, c->history, times_s, n, s);
 }
 
@@ -259,12 +263,21 @@ static void predict_case(const arw_sweep *sw, const base_mission *b, arw_sweep_c
         case_message(c, "the model: %s", arw_status_to_string(st));
         return;
     }
-    sens_ctx ctx = {&m, h};
+    sens_ctx ctx = {&m, h, 0, {{0}}};
+    ctx.constant = arw_history_is_constant(h, ctx.c_bn);
     int met = 1;
     for (size_t j = 0; j < c->requirement_count; j++) {
         const arw_requirement *r = arw_requirements_get(reqs, j);
         double v = 0.0, t = 0.0;
-        st = arw_requirement_worst(r, history_sensitivity, &ctx, sw->gyros_rad_per_sqrt_s, &v, &t);
+        if (ctx.constant && r->window) { /* every variance grows with time: the end */
+            double sk[1][ARW_MOMENT_COUNT][3];
+            t = r->window_s[1];
+            st = arw_model_sensitivity(&m, ctx.c_bn, &t, 1, sk);
+            if (st == ARW_OK)
+                st = arw_requirement_value(r, sk[0], sw->gyros_rad_per_sqrt_s, &v);
+        } else {
+            st = arw_requirement_worst(r, history_sensitivity, &ctx, sw->gyros_rad_per_sqrt_s, &v, &t);
+        }
         if (st != ARW_OK) {
             c->outcome = ARW_SWEEP_ERROR;
             c->status = st;
