@@ -110,6 +110,24 @@ if python3 "$PREDICT" "$BIN" "$W/two" 0 "$P/patrol_72h.json" >"$T/pyout" 2>&1; t
     fail "patrol against predict" "$(tail -3 "$T/pyout")"; fi
 if python3 "$PREDICT" "$BIN" "$W/two" 1 "$P/equator.json" >"$T/pyout" 2>&1; then pass; else
     fail "equator against predict" "$(tail -3 "$T/pyout")"; fi
+# the attitude plot draws heading as a compass reads it: the patrol's legs at
+# 275, 300 and 350 deg show there (read back through the y-axis ticks, whose
+# labels sit 4 px below their lines), every point within 0 to 360
+if python3 - "$W/two/report.html" "$P/patrol_72h.json" >"$T/pyout" 2>&1 <<'PY'; then pass; else
+import json, re, sys
+svg = re.findall(r"<svg.*?</svg>", open(sys.argv[1]).read(), re.S)[0]
+ticks = [(float(y) - 4.0, float(v)) for y, v in re.findall(r'<text x="66.00" y="([0-9.]+)" text-anchor="end">(-?[0-9.]+)</text>', svg)]
+(y0, v0), (y1, v1) = ticks[0], ticks[-1]
+path = re.search(r'stroke="#0072B2"[^>]* d="([^"]*)"', svg).group(1)
+ys = [float(y) for y in re.findall(r"[ML][0-9.]+ ([0-9.]+)", path)]
+vals = [v0 + (y - y0) * (v1 - v0) / (y1 - y0) for y in ys]
+assert min(vals) >= -1.0 and max(vals) <= 361.0, (min(vals), max(vals))
+want = {s.get("heading_deg", 0) % 360 for s in json.load(open(sys.argv[2]))["attitude"]["segments"]}
+for h in (275, 300, 350):
+    if h in want:
+        assert any(abs(v - h) < 2.0 for v in vals), (h, sorted(set(round(v) for v in vals)))
+PY
+    fail "attitude plot heading 0 to 360" "$(tail -3 "$T/pyout")"; fi
 
 # ---- infeasible: exit 3, and a report that says so ----
 cat >"$W/tight.json" <<'J'

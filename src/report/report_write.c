@@ -209,7 +209,9 @@ static char *attitude_plot(const arw__report_doc *d, size_t m)
         arw_report_point p;
         arw_report_curve_point(d->content, m, k, &p);
         v[k] = p.time_s / ARW_HOUR_S;
-        v[n + k] = p.heading_rad / ARW_DEG_TO_RAD;
+        /* heading as a compass reads it, 0 to 360 deg (270, not -90) */
+        double hdg = fmod(p.heading_rad / ARW_DEG_TO_RAD, 360.0);
+        v[n + k] = hdg < 0.0 ? hdg + 360.0 : hdg;
         v[2 * n + k] = p.pitch_rad / ARW_DEG_TO_RAD;
         v[3 * n + k] = p.roll_rad / ARW_DEG_TO_RAD;
     }
@@ -220,7 +222,7 @@ static char *attitude_plot(const arw__report_doc *d, size_t m)
     };
     char title[200];
     snprintf(title, sizeof title, "Attitude history: %s", d->missions[m].label);
-    arw__svg_plot p = {title, "time (h)", "angle (deg)", 700, 300, s, 3, NULL, 0, false, false};
+    arw__svg_plot p = {title, "time (h)", "angle (deg; heading 0 to 360)", 700, 300, s, 3, NULL, 0, false, false};
     char *svg = arw__svg_render_plot(&p);
     free(v);
     return svg;
