@@ -398,4 +398,33 @@ for ax in "xyz":
     assert titles[:len(want)] == want, (ax, titles, want)
 ' "$W/heat"
 
+# the cost and the requirement with the least margin as heatmaps too, titled
+# with the mission; a map spanning more than a factor of 10 has a log colour
+# scale (its colour-bar labels a geometric, not arithmetic, progression)
+run sweep --latitude-deg 0:20:80 --duration-h 5,10,24,72 --out heat2
+check_status "cost and binding heatmaps" 0 && py "cost and binding heatmaps: cells are the table" '
+import csv, json, math, sys, xml.etree.ElementTree as ET
+d = sys.argv[1]
+ns = "{http://www.w3.org/2000/svg}"
+rows = list(csv.DictReader(open(d + "/sweep.csv")))
+ids = [r["id"] for r in json.load(open(d + "/sweep.json"))["cases"][0]["requirements"]]
+def cells(name):
+    root = ET.parse(d + "/" + name).getroot()
+    title = [t.text for t in root.iter(ns + "text")][0]
+    vals = [r.find(ns + "title").text for r in root.iter(ns + "rect") if r.find(ns + "title") is not None]
+    bar = [float(t.text) for t in root.iter(ns + "text") if t.get("x") == "650.00"]
+    return title, vals, bar
+order = sorted(rows, key=lambda r: (float(r["duration_h"]), float(r["latitude_deg"])))
+title, vals, bar = cells("cost_latitude_deg_duration_h.svg")
+assert title == "least cost: default mission", title
+assert vals == ["%.3g" % float(r["cost"]) for r in order], vals
+costs = [float(r["cost"]) for r in rows]
+assert max(costs) > 10 * min(costs)
+ratios = [bar[i + 1] / bar[i] for i in range(len(bar) - 1)]
+assert max(ratios) / min(ratios) < 1.05, bar     # geometric: a log scale
+title, vals, bar = cells("binding_latitude_deg_duration_h.svg")
+assert title.startswith("the requirement with the least margin"), title
+assert vals == ["%d" % (ids.index(r["worst_requirement"]) + 1) for r in order], (vals, ids)
+' "$W/heat2"
+
 finish

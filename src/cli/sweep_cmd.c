@@ -754,27 +754,58 @@ static cli_exit make_charts(const sweep_options *o, const results *r, chart *cha
             xs[i] = o->grid[px][ox[i]];
         for (size_t i = 0; i < ny; i++)
             ys[i] = o->grid[py][oy[i]];
-        size_t maps = o->predict ? 1 : 3;
+        /* allocation: the ARW of each axis, the cost, and which requirement
+         * binds (its number in the base's list); predict: the margin */
+        size_t maps = o->predict ? 1 : 5;
+        const char *mission = base_label(o, 0);
+        size_t id0 = r->id_offset[0], nreq = arw_requirements_count(base_reqs(o, 0));
         for (size_t s = 0; s < maps && st == CLI_EXIT_OK; s++) {
+            double lo = INFINITY, hi = 0.0;
             for (size_t iy = 0; iy < ny; iy++)
                 for (size_t ix = 0; ix < nx; ix++) {
                     size_t idx[G_COUNT] = {0, 0, 0, 0};
                     idx[px] = ox[ix];
                     idx[py] = oy[iy];
                     size_t k = case_index(o, 0, idx);
-                    z[iy * nx + ix] = o->predict ? r->min_margin[k] : plotted(o, r, k, s);
+                    double v;
+                    if (o->predict)
+                        v = r->min_margin[k];
+                    else if (s < 3)
+                        v = plotted(o, r, k, s);
+                    else if (s == 3)
+                        v = r->cases[k].error ? NAN : r->cases[k].cost;
+                    else
+                        v = r->cases[k].error || !r->worst_id[k]
+                                ? NAN
+                                : (double)((size_t)(r->worst_id[k] - r->ids[id0]) / sizeof r->ids[0] + 1);
+                    z[iy * nx + ix] = v;
+                    if (v > 0.0 && isfinite(v)) {
+                        lo = fmin(lo, v);
+                        hi = fmax(hi, v);
+                    }
                 }
-            char title[128], zl[64];
+            char title[160], zl[160];
             if (o->predict) {
-                snprintf(title, sizeof title, "smallest requirement margin");
+                snprintf(title, sizeof title, "smallest requirement margin: %s", mission);
                 snprintf(zl, sizeof zl, "margin (%%)");
-            } else {
-                snprintf(title, sizeof title, "required %c-gyro ARW", "xyz"[s]);
+            } else if (s < 3) {
+                snprintf(title, sizeof title, "required %c-gyro ARW: %s", "xyz"[s], mission);
                 snprintf(zl, sizeof zl, "ARW %c (deg/sqrt(h))", "xyz"[s]);
+            } else if (s == 3) {
+                snprintf(title, sizeof title, "least cost: %s", mission);
+                snprintf(zl, sizeof zl, "cost");
+            } else {
+                snprintf(title, sizeof title, "the requirement with the least margin: %s", mission);
+                int len = snprintf(zl, sizeof zl, "requirement:");
+                for (size_t j = 0; j < nreq && len > 0 && (size_t)len < sizeof zl; j++)
+                    len += snprintf(zl + len, sizeof zl - (size_t)len, "%s %zu %s", j ? "," : "",
+                                    j + 1, r->ids[id0 + j]);
             }
+            /* a log colour scale when the map spans more than a factor of 10 */
+            bool log_z = !o->predict && s < 4 && hi > 10.0 * lo;
             arw__svg_heatmap hm = {.title = title, .x_label = grid_label[px],
                                    .y_label = grid_label[py], .z_label = zl, .x = xs, .nx = nx,
-                                   .y = ys, .ny = ny, .z = z};
+                                   .y = ys, .ny = ny, .z = z, .log_z = log_z};
             charts[*n_charts].svg = arw__svg_render_heatmap(&hm);
             if (!charts[*n_charts].svg) {
                 st = CLI_EXIT_FAILURE;
@@ -783,9 +814,12 @@ static cli_exit make_charts(const sweep_options *o, const results *r, chart *cha
             if (o->predict)
                 snprintf(charts[*n_charts].name, sizeof charts[0].name, "margin_%s_%s.svg",
                          grid_key[px], grid_key[py]);
-            else
+            else if (s < 3)
                 snprintf(charts[*n_charts].name, sizeof charts[0].name, "arw_%c_%s_%s.svg",
                          "xyz"[s], grid_key[px], grid_key[py]);
+            else
+                snprintf(charts[*n_charts].name, sizeof charts[0].name, "%s_%s_%s.svg",
+                         s == 3 ? "cost" : "binding", grid_key[px], grid_key[py]);
             (*n_charts)++;
         }
     heat_done:
