@@ -37,6 +37,12 @@ endif()
 
 # ---- flags ----
 set(ARW_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion)
+# no fused multiply-add contraction: the same numbers from every compiler and
+# -march (GCC already keeps to this under -std=c11; clang does not), so that
+# the accuracy tables in docs/ hold as measured
+if(CMAKE_C_COMPILER_ID MATCHES "GNU|Clang")
+  add_compile_options(-ffp-contract=off)
+endif()
 if(ARW_WERROR)
   list(APPEND ARW_WARNINGS -Werror)
 endif()

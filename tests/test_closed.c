@@ -1,23 +1,49 @@
 /* test_closed.c - the CLOSED model against the independent EXACT model
- * (Van Loan matrix exponential of Eq. 8). */
+ * (Van Loan matrix exponential of Eq. 8).
+ *
+ * Tolerances.  The two models share nothing but the matrix A, so their
+ * difference is round-off.  Each test prints the worst difference it saw
+ * next to its tolerance; the tolerances are about ten times the worst
+ * measured (values at each below: GCC 12 -O2, GCC -O0 with the sanitizers,
+ * clang 14 -O2, -O3 and -O0 with the sanitizers all give the same numbers;
+ * clang with FMA, -march=native, gives the second where it differs), far
+ * below the 1e-6 the project requires. */
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
 
 #include "arwalloc/arwalloc.h"
+#include "measured.h"
 #include "testutil.h"
 
-static const double lats_deg[] = {0.0, 1e-6, 10.0, 39.9121, 60.0, 80.0, -45.0};
+static const double lats_deg[] = {0.0, 1e-6, 10.0, 39.9121, 60.0, 80.0, -45.0, 89.0};
 static const double times_s[] = {1.0,    10.0,    100.0,   800.0,   810.0,    3600.0,
                                  5.0e4,  86400.0, 2.592e5, 6.048e5, 2.592e6};
 #define NT (sizeof times_s / sizeof times_s[0])
 
-static double worst_rel;
+/* closed vs exact sigma, relative; measured 3.8e-13 (FMA 2.1e-13), at 30 days */
+#define TOL_SIGMA 4e-12
+/* east-north covariances, relative to sqrt(var_E var_N); measured 2.9e-13
+ * (FMA 1.1e-13) */
+#define TOL_COV 3e-12
+/* every gamma[m][a][b], relative to sqrt of the largest variances of its
+ * two outputs; measured 5.2e-13 (FMA 3.8e-13) */
+#define TOL_MOMENTS 6e-12
+/* exact model chained over a 1-min grid vs one step from 0; measured
+ * 9.1e-14 (FMA 9.8e-14) */
+#define TOL_CHAIN 1e-12
+/* another planet: sigma measured 2.0e-14, covariance 4.2e-14 (FMA 1.9e-14,
+ * 2.3e-14) */
+#define TOL_MARS 3e-13
+#define TOL_MARS_COV 5e-13
 
-/* Compare every sigma (and the east-north correlation) of two sensitivity
- * sets at given ARW. */
+static double worst_rel; /* over the whole suite, printed at the end */
+
+/* Compare every sigma (and the east-north covariances) of two sensitivity
+ * sets at given ARW, recording the worst differences. */
 static void compare(double sc[ARW_MOMENT_COUNT][3], double se[ARW_MOMENT_COUNT][3],
-                    const double k[3], double tol, const char *label, double t)
+                    const double k[3], double tol_sigma, double tol_cov, const char *label,
+                    double t, arw_worst *ws, arw_worst *wc)
 {
     double vc[ARW_MOMENT_COUNT], ve[ARW_MOMENT_COUNT];
     for (int m = 0; m < ARW_MOMENT_COUNT; m++) {
@@ -32,9 +58,10 @@ static void compare(double sc[ARW_MOMENT_COUNT][3], double se[ARW_MOMENT_COUNT][
         snprintf(what, sizeof what, "%s sigma %s at t=%g s", label, arw_output_key((arw_output)o), t);
         double sc_o = sqrt(vc[o]), se_o = sqrt(ve[o]);
         double rel = arw_rel_diff(sc_o, se_o);
-        if (rel > worst_rel)
+        if (!(rel <= worst_rel))
             worst_rel = rel;
-        assert_close(sc_o, se_o, tol, 0.0, what);
+        arw_worst_track(ws, rel, what);
+        assert_close(sc_o, se_o, tol_sigma, 0.0, what);
     }
     /* covariances, relative to the geometric mean of the two variances */
     const int cov[2][3] = {{ARW_MOMENT_POSITION_EN, ARW_OUT_POSITION_EAST, ARW_OUT_POSITION_NORTH},
@@ -43,7 +70,8 @@ static void compare(double sc[ARW_MOMENT_COUNT][3], double se[ARW_MOMENT_COUNT][
         char what[160];
         snprintf(what, sizeof what, "%s covariance %d at t=%g s", label, c, t);
         double scale = sqrt(ve[cov[c][1]] * ve[cov[c][2]]);
-        assert_close(vc[cov[c][0]], ve[cov[c][0]], 0.0, 2.0 * tol * scale, what);
+        arw_worst_track(wc, fabs(vc[cov[c][0]] - ve[cov[c][0]]) / scale, what);
+        assert_close(vc[cov[c][0]], ve[cov[c][0]], 0.0, tol_cov * scale, what);
     }
 }
 
@@ -51,6 +79,7 @@ static void run_case(double heading_deg, double pitch_deg, double roll_deg, cons
                      const char *label)
 {
     double c[3][3];
+    arw_worst ws = {0.0, ""}, wc = {0.0, ""};
     assert_int_equal(arw_attitude_dcm(heading_deg * ARW_DEG_TO_RAD, pitch_deg * ARW_DEG_TO_RAD,
                                       roll_deg * ARW_DEG_TO_RAD, c),
                      ARW_OK);
@@ -66,9 +95,14 @@ static void run_case(double heading_deg, double pitch_deg, double roll_deg, cons
         for (size_t i = 0; i < NT; i++) {
             char lab[96];
             snprintf(lab, sizeof lab, "%s L=%g", label, lats_deg[l]);
-            compare(sc[i], se[i], k, 1e-9, lab, times_s[i]);
+            compare(sc[i], se[i], k, TOL_SIGMA, TOL_COV, lab, times_s[i], &ws, &wc);
         }
     }
+    char rep[96];
+    snprintf(rep, sizeof rep, "closed vs exact, %s: sigma", label);
+    arw_worst_report(&ws, rep, TOL_SIGMA);
+    snprintf(rep, sizeof rep, "closed vs exact, %s: covariance", label);
+    arw_worst_report(&wc, rep, TOL_COV);
 }
 
 static void closed_equals_exact_with_equal_gyros_level(void **state)
@@ -91,6 +125,7 @@ static void closed_moments_equal_exact_moments(void **state)
     (void)state;
     /* the general-Q path: every gamma[m][a][b] */
     const double t[] = {30.0, 900.0, 7200.0, 2.592e5};
+    arw_worst w = {0.0, ""};
     for (size_t l = 0; l < sizeof lats_deg / sizeof lats_deg[0]; l++) {
         arw_model mc, me;
         arw_model_init(&mc, ARW_MODEL_CLOSED, NULL, lats_deg[l] * ARW_DEG_TO_RAD);
@@ -111,11 +146,14 @@ static void closed_moments_equal_exact_moments(void **state)
                         double v1 = fmax(fmax(ge[k].gamma[o1][0][0], ge[k].gamma[o1][1][1]), ge[k].gamma[o1][2][2]);
                         double v2 = fmax(fmax(ge[k].gamma[o2][0][0], ge[k].gamma[o2][1][1]), ge[k].gamma[o2][2][2]);
                         double scale = sqrt(v1 * v2);
+                        double d = fabs(gc[k].gamma[m][a][b] - ge[k].gamma[m][a][b]);
+                        arw_worst_track(&w, d / scale, what);
                         assert_close(gc[k].gamma[m][a][b], ge[k].gamma[m][a][b], 0.0,
-                                     2e-6 * scale, what);
+                                     TOL_MOMENTS * scale, what);
                     }
             }
     }
+    arw_worst_report(&w, "closed vs exact moments gamma[m][a][b]", TOL_MOMENTS);
 }
 
 static void exact_chained_grid_equals_single_steps(void **state)
@@ -130,13 +168,20 @@ static void exact_chained_grid_equals_single_steps(void **state)
     double c[3][3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
     assert_int_equal(arw_model_sensitivity(&me, c, grid, 721, sg), ARW_OK);
     const int pick[] = {1, 13, 300, 720};
+    arw_worst w = {0.0, ""};
     for (int p = 0; p < 4; p++) {
         double s1[1][ARW_MOMENT_COUNT][3];
         arw_model_sensitivity(&me, c, &grid[pick[p]], 1, s1);
         for (int m = 0; m < ARW_OUTPUT_COUNT; m++)
-            for (int i = 0; i < 3; i++)
-                assert_close(sg[pick[p]][m][i], s1[0][m][i], 1e-9, 1e-300, "chained exact");
+            for (int i = 0; i < 3; i++) {
+                char what[96];
+                snprintf(what, sizeof what, "chained exact %s axis %d at t=%g s",
+                         arw_output_key((arw_output)m), i, grid[pick[p]]);
+                arw_worst_track(&w, arw_rel_diff(sg[pick[p]][m][i], s1[0][m][i]), what);
+                assert_close(sg[pick[p]][m][i], s1[0][m][i], TOL_CHAIN, 1e-300, what);
+            }
     }
+    arw_worst_report(&w, "exact chained grid vs single steps", TOL_CHAIN);
 }
 
 static void unsorted_times_give_the_same_answers(void **state)
@@ -144,17 +189,27 @@ static void unsorted_times_give_the_same_answers(void **state)
     (void)state;
     const double t[3] = {7200.0, 60.0, 3600.0}, ts[3] = {60.0, 3600.0, 7200.0};
     double c[3][3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+    arw_worst w = {0.0, ""};
     for (int kind = 0; kind < 3; kind++) {
         arw_model m;
-        arw_model_init(&m, (arw_model_kind)kind, NULL, 0.5);
+        assert_int_equal(arw_model_init(&m, (arw_model_kind)kind, NULL, 0.5), ARW_OK);
         double s[3][ARW_MOMENT_COUNT][3], s2[3][ARW_MOMENT_COUNT][3];
         assert_int_equal(arw_model_sensitivity(&m, c, t, 3, s), ARW_OK);
         assert_int_equal(arw_model_sensitivity(&m, c, ts, 3, s2), ARW_OK);
         const int map[3] = {2, 0, 1};
         for (int k = 0; k < 3; k++)
             for (int mm = 0; mm < ARW_OUTPUT_COUNT; mm++)
-                assert_close(s[k][mm][1], s2[map[k]][mm][1], 1e-12, 1e-300, "order");
+                for (int ax = 0; ax < 3; ax++) {
+                    char what[96];
+                    snprintf(what, sizeof what, "%s model %s axis %d at t=%g s",
+                             arw_model_kind_name((arw_model_kind)kind),
+                             arw_output_key((arw_output)mm), ax, t[k]);
+                    arw_worst_track(&w, arw_rel_diff(s[k][mm][ax], s2[map[k]][mm][ax]), what);
+                    assert_close(s[k][mm][ax], s2[map[k]][mm][ax], 0.0, 0.0, what);
+                }
     }
+    print_message("unsorted vs sorted times: worst relative difference %.2e (asserted: equal)\n",
+                  w.err);
 }
 
 static void model_init_rejects_bad_latitude_and_earth(void **state)
@@ -189,10 +244,13 @@ static void overridden_earth_parameters_are_used(void **state)
     assert_int_equal(arw_model_init(&me, ARW_MODEL_EXACT, &e, 0.6), ARW_OK);
     double t[2] = {3600.0, 36000.0}, sc[2][ARW_MOMENT_COUNT][3], se[2][ARW_MOMENT_COUNT][3];
     double c[3][3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}}, k[3] = {1, 1, 1};
-    arw_model_sensitivity(&mc, c, t, 2, sc);
-    arw_model_sensitivity(&me, c, t, 2, se);
+    assert_int_equal(arw_model_sensitivity(&mc, c, t, 2, sc), ARW_OK);
+    assert_int_equal(arw_model_sensitivity(&me, c, t, 2, se), ARW_OK);
+    arw_worst ws = {0.0, ""}, wc = {0.0, ""};
     for (int i = 0; i < 2; i++)
-        compare(sc[i], se[i], k, 1e-6, "mars", t[i]);
+        compare(sc[i], se[i], k, TOL_MARS, TOL_MARS_COV, "mars", t[i], &ws, &wc);
+    arw_worst_report(&ws, "closed vs exact on another planet: sigma", TOL_MARS);
+    arw_worst_report(&wc, "closed vs exact on another planet: covariance", TOL_MARS_COV);
     /* and they differ from Earth's */
     arw_model earth;
     arw_model_init(&earth, ARW_MODEL_CLOSED, NULL, 0.6);

@@ -1,10 +1,23 @@
 /* test_conventions.c - units, the attitude convention, linearity in K^2, and
  * short-time limits that follow from Eq. 5-8 by hand. */
 #include <math.h>
+#include <stdio.h>
 #include <string.h>
 
 #include "arwalloc/arwalloc.h"
+#include "measured.h"
 #include "testutil.h"
+
+/* Tolerances: about ten times the worst measured; each test prints its
+ * worst.  Measured (GCC 12 -O2, GCC -O0 with the sanitizers, clang 14 -O2,
+ * -O3 and -O0 with the sanitizers alike; with FMA in parentheses): */
+#define TOL_ANGLE_DEG 4e-14 /* angles recovered from the DCM, deg: 3.6e-15 */
+#define TOL_REBUILT 2e-15   /* DCM rebuilt from the angles at pitch 90: 1.1e-16 */
+#define TOL_SWAP 6e-15      /* heading 90 vs 0, / output scale: 5.2e-16 (2.4e-16) */
+#define TOL_LINEAR 4e-15    /* linearity in K^2, relative: 3.7e-16 (2.7e-16) */
+/* t = 0.2 s against the hand-derived limits, which the Schuler feedback
+ * changes by (ws t)^2 ~ 6e-8: 2.1e-8 */
+#define TOL_SHORT_TIME 3e-7
 
 static void unit_constants_match_the_definitions(void **state)
 {
@@ -29,26 +42,38 @@ static void angles_invert_the_dcm(void **state)
     (void)state;
     static const double hpr[][3] = {{0, 0, 0},   {30, 10, -5}, {-170, -80, 175},
                                     {180, 0, -179.9}, {95, 45, 90}, {-1e-9, 1e-9, -1e-9}};
+    arw_worst wa = {0.0, ""}, wm = {0.0, ""};
     for (size_t i = 0; i < sizeof hpr / sizeof hpr[0]; i++) {
         double c[3][3], h, p, r;
         arw_attitude_dcm(hpr[i][0] * ARW_DEG_TO_RAD, hpr[i][1] * ARW_DEG_TO_RAD,
                          hpr[i][2] * ARW_DEG_TO_RAD, c);
         arw_attitude_angles(c, &h, &p, &r);
-        assert_close(h / ARW_DEG_TO_RAD, hpr[i][0], 0, 1e-9, "heading");
-        assert_close(p / ARW_DEG_TO_RAD, hpr[i][1], 0, 1e-9, "pitch");
-        assert_close(r / ARW_DEG_TO_RAD, hpr[i][2], 0, 1e-9, "roll");
+        const double got[3] = {h / ARW_DEG_TO_RAD, p / ARW_DEG_TO_RAD, r / ARW_DEG_TO_RAD};
+        static const char *const names[3] = {"heading", "pitch", "roll"};
+        for (int j = 0; j < 3; j++) {
+            char what[96];
+            snprintf(what, sizeof what, "%s of (%g, %g, %g) deg", names[j], hpr[i][0], hpr[i][1],
+                     hpr[i][2]);
+            arw_worst_track(&wa, fabs(got[j] - hpr[i][j]), what);
+            assert_close(got[j], hpr[i][j], 0, TOL_ANGLE_DEG, what);
+        }
     }
+    arw_worst_report(&wa, "angles from the DCM (deg)", TOL_ANGLE_DEG);
     /* pitch 90: heading 30 and roll 20 act as one turn; the angles rebuild
      * the same matrix */
     double c[3][3], d[3][3], h, p, r;
     arw_attitude_dcm(30 * ARW_DEG_TO_RAD, 90 * ARW_DEG_TO_RAD, 20 * ARW_DEG_TO_RAD, c);
     arw_attitude_angles(c, &h, &p, &r);
-    assert_close(p / ARW_DEG_TO_RAD, 90.0, 0, 1e-9, "pitch at the pole");
+    arw_worst_track(&wa, fabs(p / ARW_DEG_TO_RAD - 90.0), "pitch at the pole");
+    assert_close(p / ARW_DEG_TO_RAD, 90.0, 0, TOL_ANGLE_DEG, "pitch at the pole");
     assert_close(r, 0.0, 0, 0, "roll at the pole");
     arw_attitude_dcm(h, p, r, d);
     for (int i = 0; i < 3; i++)
-        for (int j = 0; j < 3; j++)
-            assert_close(d[i][j], c[i][j], 0, 1e-12, "matrix rebuilt at the pole");
+        for (int j = 0; j < 3; j++) {
+            arw_worst_track(&wm, fabs(d[i][j] - c[i][j]), "matrix rebuilt at the pole");
+            assert_close(d[i][j], c[i][j], 0, TOL_REBUILT, "matrix rebuilt at the pole");
+        }
+    arw_worst_report(&wm, "DCM rebuilt at pitch 90", TOL_REBUILT);
 }
 
 static void zero_attitude_is_identity(void **state)
@@ -104,23 +129,37 @@ static void heading_90_swaps_the_roles_of_the_x_and_y_gyros(void **state)
 {
     (void)state;
     const double t[3] = {600.0, 3600.0, 36000.0};
+    arw_worst w = {0.0, ""};
     for (int kind = 0; kind < 3; kind++) {
         arw_model m;
-        arw_model_init(&m, (arw_model_kind)kind, NULL, 39.9121 * ARW_DEG_TO_RAD);
+        assert_int_equal(arw_model_init(&m, (arw_model_kind)kind, NULL, 39.9121 * ARW_DEG_TO_RAD),
+                         ARW_OK);
         double c0[3][3], c90[3][3], s0[3][ARW_MOMENT_COUNT][3], s90[3][ARW_MOMENT_COUNT][3];
         arw_attitude_dcm(0, 0, 0, c0);
         arw_attitude_dcm(M_PI / 2, 0, 0, c90);
-        arw_model_sensitivity(&m, c0, t, 3, s0);
-        arw_model_sensitivity(&m, c90, t, 3, s90);
+        assert_int_equal(arw_model_sensitivity(&m, c0, t, 3, s0), ARW_OK);
+        assert_int_equal(arw_model_sensitivity(&m, c90, t, 3, s90), ARW_OK);
         for (int k = 0; k < 3; k++)
             for (int o = 0; o < ARW_OUTPUT_COUNT; o++) {
-                /* cos(pi/2) is 6e-17, not 0: a floor relative to the output's scale */
-                double floor = 1e-12 * fmax(fmax(s0[k][o][0], s0[k][o][1]), s0[k][o][2]);
-                assert_close(s90[k][o][1], s0[k][o][0], 1e-12, floor, "y at 90 = x at 0");
-                assert_close(s90[k][o][0], s0[k][o][1], 1e-12, floor, "x at 90 = y at 0");
-                assert_close(s90[k][o][2], s0[k][o][2], 1e-12, floor, "z unchanged");
+                /* cos(pi/2) is 6e-17, not 0: relative to the output's scale */
+                double scale = fmax(fmax(s0[k][o][0], s0[k][o][1]), s0[k][o][2]);
+                const int from[3] = {1, 0, 2}; /* s90[from[i]] = s0[i] */
+                static const char *const names[3] = {"y at 90 = x at 0", "x at 90 = y at 0",
+                                                     "z unchanged"};
+                for (int i = 0; i < 3; i++) {
+                    char what[128];
+                    snprintf(what, sizeof what, "%s, %s model, %s at t=%g s", names[i],
+                             arw_model_kind_name((arw_model_kind)kind),
+                             arw_output_key((arw_output)o), t[k]);
+                    double got = s90[k][o][from[i]], want = s0[k][o][i];
+                    /* (the paper model's tilts are 0: scale 0, equality) */
+                    arw_worst_track(&w, scale > 0.0 ? fabs(got - want) / scale : fabs(got - want),
+                                    what);
+                    assert_close(got, want, 0.0, TOL_SWAP * scale, what);
+                }
             }
     }
+    arw_worst_report(&w, "heading 90 swaps x and y (/ output scale)", TOL_SWAP);
 }
 
 static void variance_is_linear_in_k_squared(void **state)
@@ -132,6 +171,7 @@ static void variance_is_linear_in_k_squared(void **state)
     arw_predictor_set_times(p, t, 2);
     assert_int_equal(arw_predictor_run(p), ARW_OK);
     const double k[3] = {1e-4, 3e-4, 2e-4}, k2[3] = {2e-4, 6e-4, 4e-4};
+    arw_worst w = {0.0, ""};
     for (size_t i = 0; i < 2; i++) {
         arw_errors e1, e2, ex, ey, ez;
         arw_predictor_errors(p, i, k, &e1);
@@ -142,13 +182,20 @@ static void variance_is_linear_in_k_squared(void **state)
         arw_predictor_errors(p, i, kz, &ez);
         for (int o = 0; o < ARW_OUTPUT_COUNT; o++) {
             double s1 = arw_errors_sigma(&e1, (arw_output)o);
-            assert_close(arw_errors_sigma(&e2, (arw_output)o), 2.0 * s1, 1e-13, 0, "2K doubles sigma");
+            double s2 = arw_errors_sigma(&e2, (arw_output)o);
+            arw_worst_track(&w, arw_rel_diff(s2, 2.0 * s1), "2K doubles sigma");
+            assert_close(s2, 2.0 * s1, TOL_LINEAR, 0, "2K doubles sigma");
             double sx = arw_errors_sigma(&ex, (arw_output)o), sy = arw_errors_sigma(&ey, (arw_output)o),
                    sz = arw_errors_sigma(&ez, (arw_output)o);
-            assert_close(sx * sx + sy * sy + sz * sz, s1 * s1, 1e-12, 0, "variances add over gyros");
-            assert_close(e1.share[o][0], sx * sx / (s1 * s1), 1e-12, 1e-15, "share x");
+            arw_worst_track(&w, arw_rel_diff(sx * sx + sy * sy + sz * sz, s1 * s1),
+                            "variances add over gyros");
+            assert_close(sx * sx + sy * sy + sz * sz, s1 * s1, TOL_LINEAR, 0,
+                         "variances add over gyros");
+            arw_worst_track(&w, arw_rel_diff(e1.share[o][0], sx * sx / (s1 * s1)), "share x");
+            assert_close(e1.share[o][0], sx * sx / (s1 * s1), TOL_LINEAR, 0, "share x");
         }
     }
+    arw_worst_report(&w, "linearity in K^2 (relative)", TOL_LINEAR);
     arw_predictor_destroy(p);
 }
 
@@ -161,11 +208,22 @@ static void short_time_limits_follow_eq5_and_eq8(void **state)
     arw_model_init(&m, ARW_MODEL_CLOSED, NULL, 39.9121 * ARW_DEG_TO_RAD);
     /* t = 0.2 s: the Schuler feedback changes these by (ws t)^2 ~ 6e-8 */
     double c[3][3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}}, t = 0.2, s[1][ARW_MOMENT_COUNT][3];
-    arw_model_sensitivity(&m, c, &t, 1, s);
-    assert_close(s[0][ARW_OUT_TILT_EAST][0], t, 1e-6, 0, "tilt E from E gyro ~ t");
-    assert_close(s[0][ARW_OUT_HEADING][2], t, 1e-6, 0, "heading from U gyro ~ t");
-    assert_close(s[0][ARW_OUT_VELOCITY_NORTH][0], 9.8 * 9.8 * t * t * t / 3.0, 1e-6, 0, "dvN from psiE");
-    assert_close(s[0][ARW_OUT_POSITION_EAST][1], 9.8 * 9.8 * pow(t, 5) / 20.0, 1e-6, 0, "pE from psiN");
+    assert_int_equal(arw_model_sensitivity(&m, c, &t, 1, s), ARW_OK);
+    const struct {
+        double got, want;
+        const char *what;
+    } lim[4] = {
+        {s[0][ARW_OUT_TILT_EAST][0], t, "tilt E from E gyro ~ t"},
+        {s[0][ARW_OUT_HEADING][2], t, "heading from U gyro ~ t"},
+        {s[0][ARW_OUT_VELOCITY_NORTH][0], 9.8 * 9.8 * t * t * t / 3.0, "dvN from psiE"},
+        {s[0][ARW_OUT_POSITION_EAST][1], 9.8 * 9.8 * pow(t, 5) / 20.0, "pE from psiN"},
+    };
+    arw_worst w = {0.0, ""};
+    for (int i = 0; i < 4; i++) {
+        arw_worst_track(&w, arw_rel_diff(lim[i].got, lim[i].want), lim[i].what);
+        assert_close(lim[i].got, lim[i].want, TOL_SHORT_TIME, 0, lim[i].what);
+    }
+    arw_worst_report(&w, "short-time limits at t = 0.2 s (relative)", TOL_SHORT_TIME);
 }
 
 int main(void)

@@ -12,6 +12,8 @@
 #include <stdio.h>
 #include <string.h>
 
+#include "arwalloc/model.h"
+#include "eq8_ref.h"
 #include "model/model_internal.h"
 #include "quad.h"
 #include "testutil.h"
@@ -89,26 +91,13 @@ static double x_minus_sin(double x)
 #define EARTH_R 6378137.0
 #define EARTH_G 9.8
 
-/* The navigation system matrix of Eq. 8, state [psiE psiN psiU dvE dvN dL dlambda]. */
+/* The navigation system matrix of Eq. 8, state [psiE psiN psiU dvE dvN dL
+ * dlambda], from the error equations in vector form (eq8_ref.h), not from
+ * the library; test_eq8_matrix_* below check it against the library's
+ * arw_model_system_matrix() and the characteristic polynomial. */
 static void nav_matrix(double lat_rad, double a[7][7])
 {
-    double sl = sin(lat_rad), cl = cos(lat_rad), W = EARTH_W, R = EARTH_R, g = EARTH_G;
-    memset(a, 0, sizeof(double[7][7]));
-    a[ARW_X_PSI_E][ARW_X_PSI_N] = W * sl;
-    a[ARW_X_PSI_E][ARW_X_PSI_U] = -W * cl;
-    a[ARW_X_PSI_E][ARW_X_DV_N] = -1.0 / R;
-    a[ARW_X_PSI_N][ARW_X_PSI_E] = -W * sl;
-    a[ARW_X_PSI_N][ARW_X_DV_E] = 1.0 / R;
-    a[ARW_X_PSI_N][ARW_X_DL] = -W * sl;
-    a[ARW_X_PSI_U][ARW_X_PSI_E] = W * cl;
-    a[ARW_X_PSI_U][ARW_X_DV_E] = tan(lat_rad) / R;
-    a[ARW_X_PSI_U][ARW_X_DL] = W * cl;
-    a[ARW_X_DV_E][ARW_X_PSI_N] = -g;
-    a[ARW_X_DV_E][ARW_X_DV_N] = 2.0 * W * sl;
-    a[ARW_X_DV_N][ARW_X_PSI_E] = g;
-    a[ARW_X_DV_N][ARW_X_DV_E] = -2.0 * W * sl;
-    a[ARW_X_DL][ARW_X_DV_N] = 1.0 / R;
-    a[ARW_X_DLAMBDA][ARW_X_DV_E] = 1.0 / (R * cl);
+    eq8_reference_matrix(lat_rad, EARTH_R, EARTH_G, EARTH_W, a);
 }
 
 /* A symmetric positive-definite Q with cross terms, scaled by K^2 for
@@ -135,6 +124,115 @@ static arw_status vanloan(double a[7][7], double q[3][3], double dt, double phi[
                           double qd[7][7])
 {
     return arw__vanloan((const double(*)[7])a, (const double(*)[3])q, dt, phi, qd);
+}
+
+/* ======================= Eq. 8 ======================= */
+
+/* The matrix the tests build (eq8_ref.h) is the library's, entry by entry, at
+ * every latitude and for another planet: the same entries are zero, and the
+ * others agree to an ulp (2 u relative).  Measured: equal, bit for bit. */
+static void test_eq8_matrix_equals_the_library_matrix(void **state)
+{
+    (void)state;
+    static const double lats_deg[] = {0.0, 1e-6, 10.0, 39.9121, 45.0, -30.0, 80.0, -89.0, 89.0};
+    const arw_earth planets[2] = {{EARTH_R, EARTH_G, EARTH_W}, {3389500.0, 3.71, 7.088e-5}};
+    worst w = {0.0, 0.0};
+    for (int p = 0; p < 2; p++) {
+        for (size_t l = 0; l < sizeof lats_deg / sizeof lats_deg[0]; l++) {
+            const double lat = lats_deg[l] * ARW_DEG_TO_RAD;
+            arw_model m;
+            double lib[7][7], ref[7][7];
+            assert_int_equal(arw_model_init(&m, ARW_MODEL_EXACT, &planets[p], lat), ARW_OK);
+            arw_model_system_matrix(&m, lib);
+            eq8_reference_matrix(lat, planets[p].radius_m, planets[p].gravity_mps2,
+                                 planets[p].rate_rad_per_s, ref);
+            for (int i = 0; i < 7; i++)
+                for (int j = 0; j < 7; j++) {
+                    char what[96];
+                    snprintf(what, sizeof what, "A[%d][%d] at L = %g deg, planet %d", i, j,
+                             lats_deg[l], p);
+                    if (ref[i][j] == 0.0) {
+                        if (lib[i][j] != 0.0)
+                            fail_msg("%s: library %.17g, reference 0", what, lib[i][j]);
+                        continue;
+                    }
+                    CHECK(w, lib[i][j], ref[i][j], 2.0 * U_ROUND, 0.0, what);
+                }
+        }
+    }
+    report(&w, "Eq. 8 matrix: library vs error equations");
+}
+
+/* det(s I - A) of an n x n matrix by Gaussian elimination with partial
+ * pivoting. */
+static double det_shifted(size_t n, const double *a, double s)
+{
+    double m[49];
+    double det = 1.0;
+    for (size_t i = 0; i < n * n; i++)
+        m[i] = -a[i];
+    for (size_t i = 0; i < n; i++)
+        m[i * n + i] += s;
+    for (size_t c = 0; c < n; c++) {
+        size_t piv = c;
+        for (size_t r = c + 1; r < n; r++)
+            if (fabs(m[r * n + c]) > fabs(m[piv * n + c]))
+                piv = r;
+        if (piv != c) {
+            for (size_t k = 0; k < n; k++) {
+                double t = m[c * n + k];
+                m[c * n + k] = m[piv * n + k];
+                m[piv * n + k] = t;
+            }
+            det = -det;
+        }
+        det *= m[c * n + c];
+        if (m[c * n + c] == 0.0)
+            return 0.0;
+        for (size_t r = c + 1; r < n; r++) {
+            double f = m[r * n + c] / m[c * n + c];
+            for (size_t k = c; k < n; k++)
+                m[r * n + k] -= f * m[c * n + k];
+        }
+    }
+    return det;
+}
+
+/* docs/models.md: the characteristic polynomial of A is
+ *   s (s^2 + Omega^2) [(s^2 + ws^2)^2 + 4 wf^2 s^2],  ws^2 = g/R, wf = Omega sin L,
+ * so the eigenvalues are 0, +-j Omega, +-j (sqrt(ws^2 + wf^2) +- wf).  A
+ * degree-7 monic polynomial is fixed by its values at 7 points; it is checked
+ * at 9 (s from Omega/2 to 4 ws).  The state is first scaled by sqrt(g R) on
+ * the velocities (a similarity, which leaves the determinant alone) so that
+ * the elimination works on entries of like size.  Tolerance 6e-15 relative
+ * (measured 5.8e-16); a wrong sign or a missing term of Eq. 8 moves the
+ * polynomial by far more. */
+static void test_eq8_matrix_has_the_documented_characteristic_polynomial(void **state)
+{
+    (void)state;
+    static const double lats_deg[] = {0.0, 10.0, 39.9121, -45.0, 80.0, 89.0};
+    const double ws2 = EARTH_G / EARTH_R, ws = sqrt(ws2), v = sqrt(EARTH_G * EARTH_R);
+    const double svals[] = {0.5 * EARTH_W, EARTH_W, 3.0 * EARTH_W, 0.1 * ws, 0.5 * ws,
+                            0.97 * ws, ws * 1.03, 2.0 * ws, 4.0 * ws};
+    worst w = {0.0, 0.0};
+    for (size_t l = 0; l < sizeof lats_deg / sizeof lats_deg[0]; l++) {
+        const double lat = lats_deg[l] * ARW_DEG_TO_RAD, wf = EARTH_W * sin(lat);
+        double a[7][7], b[49];
+        nav_matrix(lat, a);
+        for (int i = 0; i < 7; i++)
+            for (int j = 0; j < 7; j++)
+                b[i * 7 + j] =
+                    a[i][j] * (j == 3 || j == 4 ? v : 1.0) / (i == 3 || i == 4 ? v : 1.0);
+        for (size_t k = 0; k < sizeof svals / sizeof svals[0]; k++) {
+            const double s = svals[k], s2 = s * s;
+            const double expected =
+                s * (s2 + EARTH_W * EARTH_W) * ((s2 + ws2) * (s2 + ws2) + 4.0 * wf * wf * s2);
+            char what[96];
+            snprintf(what, sizeof what, "det(sI - A) at s = %g rad/s, L = %g deg", s, lats_deg[l]);
+            CHECK(w, det_shifted(7, b, s), expected, 6e-15, 0.0, what);
+        }
+    }
+    report(&w, "Eq. 8 characteristic polynomial");
 }
 
 /* ======================= arw__expm ======================= */
@@ -528,9 +626,11 @@ static void test_vanloan_schuler(void **state)
  * carries the u g s error of the unbalanced matrix on the 1/R entries
  * (measured ~2e-10 relative at 600 s and 36000 s), which would hide what
  * this test is for.  The requirement is 1e-9 relative on the diagonal; the
- * measured agreement is ~1e-14, so the tolerance is the stricter 1e-12,
- * which an unbalanced Van Loan (~1e-9) or a low Pade degree (~6e-10 at 1 s)
- * fails. */
+ * measured agreement is 8.0e-15 on the diagonal and 4.5e-15 off it (GCC 12
+ * -O2, GCC -O0 with the sanitizers, clang 14 -O2, -O3 and -O0 with the
+ * sanitizers alike; 1.2e-14 and 6.4e-15 with FMA), so the tolerance is
+ * 1e-13, which an unbalanced Van Loan (~1e-9) or a low Pade degree (~6e-10
+ * at 1 s) fails by far. */
 static void quadrature_qd(double a[7][7], double q[3][3], double dt, double qd[7][7])
 {
     enum { NG = 10 };
@@ -571,7 +671,7 @@ static void test_vanloan_quadrature(void **state)
     (void)state;
     static const double lats_deg[] = {45.0, -30.0, 80.0};
     static const double dts[] = {1.0, 600.0, 36000.0};
-    const double tol = 1e-12;
+    const double tol = 1e-13;
     worst wd = {0.0, 0.0}, wo = {0.0, 0.0};
     for (size_t il = 0; il < sizeof lats_deg / sizeof lats_deg[0]; il++) {
         for (int full = 0; full < 2; full++) {
@@ -600,14 +700,15 @@ static void test_vanloan_quadrature(void **state)
 
 /* Chaining: phi(2 dt) = phi(dt)^2 and
  *   qd(2 dt) = phi(dt) qd(dt) phi(dt)^T + qd(dt)
- * (P(0) = 0 propagated over two steps).  Tolerance 1e-10 relative on the
- * variances, 1e-10 sqrt(qd_ii qd_jj) on the covariances, and for phi 1e-10
- * (|phi| |phi|)_ij, the size of the terms of the product. */
+ * (P(0) = 0 propagated over two steps).  Tolerance 6e-13 relative on the
+ * variances, 6e-13 sqrt(qd_ii qd_jj) on the covariances (measured 5.5e-14;
+ * 2.3e-14 with FMA), and for phi 2e-14 (|phi| |phi|)_ij, the size of the
+ * terms of the product (measured 1.3e-15). */
 static void test_vanloan_chain(void **state)
 {
     (void)state;
     static const double dts[] = {1.0, 600.0, 3.6e5, 1.296e6};
-    const double tol = 1e-10;
+    const double tol_q = 6e-13, tol_phi = 2e-14;
     worst wq = {0.0, 0.0}, wp = {0.0, 0.0};
     double a[7][7], q[3][3];
     nav_matrix(45.0 * ARW_DEG_TO_RAD, a);
@@ -628,8 +729,8 @@ static void test_vanloan_chain(void **state)
                     ppa += fabs(p1[i][m]) * fabs(p1[m][j]);
                 }
                 double sc = i == j ? 0.0 : sqrt(q2[i][i] * q2[j][j]);
-                CHECK(wq, q2[i][j], s, tol, sc, "chained qd");
-                CHECK(wp, p2[i][j], pp, tol, ppa, "chained phi");
+                CHECK(wq, q2[i][j], s, tol_q, sc, "chained qd");
+                CHECK(wp, p2[i][j], pp, tol_phi, ppa, "chained phi");
             }
         }
     }
@@ -640,6 +741,8 @@ static void test_vanloan_chain(void **state)
 int main(void)
 {
     const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_eq8_matrix_equals_the_library_matrix),
+        cmocka_unit_test(test_eq8_matrix_has_the_documented_characteristic_polynomial),
         cmocka_unit_test(test_expm_diagonal),
         cmocka_unit_test(test_expm_rotation),
         cmocka_unit_test(test_expm_rotation_large),

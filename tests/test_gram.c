@@ -1,11 +1,31 @@
 /* test_gram.c - the closed-form Gram matrix of the modal basis against
- * composite Gauss-Legendre quadrature. */
+ * composite Gauss-Legendre quadrature.
+ *
+ * Tolerances: |closed - quadrature| <= TOL_REL |quadrature| + TOL_ABS scale
+ * (scale below).  Each test prints its worst error as a fraction of that
+ * bound, about a tenth: measured 0.084 (GCC 12 -O2, GCC -O0 with the
+ * sanitizers, clang 14 -O2, -O3 and -O0 with the sanitizers alike; 0.090
+ * with FMA).  The relative part covers the reference's own round-off (the
+ * quadrature's sum of 35,000 terms is 3.9e-14 off on integral_0^t 1 = t);
+ * the absolute part is an ulp of the scale (1.7e-16 needed).  L = 0 and
+ * L = 1e-9 deg give the same Gram matrix bit for bit; that is asserted to
+ * an ulp of each entry and of its scale sqrt(g_aa g_bb) (the scale was
+ * g_aa g_bb, which for the sinc entries is ~1e32 and allowed anything). */
 #include <math.h>
 #include <stdio.h>
 
+#include "measured.h"
 #include "model/model_internal.h"
 #include "quad.h"
 #include "testutil.h"
+
+#define TOL_REL 5e-13
+#define TOL_ABS 2e-15
+/* L = 0 against L = 1e-9 deg */
+#define TOL_CONT_REL 1e-15
+#define TOL_CONT_ABS 1e-15
+
+static arw_worst w_ratio; /* error / bound, the current test's worst */
 
 /* integral_0^t phi_a phi_b by composite Gauss-Legendre, 32 nodes per panel
  * of at most 100 s (a Schuler period is ~5070 s). */
@@ -47,7 +67,9 @@ static void check_rates(const arw__rates *r, const char *label)
                  * (below W t = 1 the model uses a Taylor series instead) */
                 double T = fmax(t, 1.0 / r->w);
                 double scale = T * (1.0 + (a >= 5 ? T : 0.0)) * (1.0 + (b >= 5 ? T : 0.0));
-                assert_close(gc[a][b], gq[a][b], 1e-10, 1e-13 * scale, what);
+                double d = fabs(gc[a][b] - gq[a][b]);
+                arw_worst_track(&w_ratio, d / (TOL_REL * fabs(gq[a][b]) + TOL_ABS * scale), what);
+                assert_close(gc[a][b], gq[a][b], TOL_REL, TOL_ABS * scale, what);
             }
     }
 }
@@ -57,7 +79,7 @@ static const double omega = 7.292115e-5, ws = 1.2395558979044270e-3;
 static arw__rates rates_at(double lat_deg)
 {
     double wf = omega * sin(lat_deg * 3.14159265358979323846 / 180.0);
-    arw__rates r = {omega, sqrt(ws * ws + wf * wf), wf};
+    arw__rates r = {.omega = omega, .w = sqrt(ws * ws + wf * wf), .wf = wf};
     return r;
 }
 
@@ -96,18 +118,43 @@ static void gram_is_continuous_in_latitude_at_zero(void **state)
     arw__gram(&r0, 72.0 * 3600.0, g0);
     arw__gram(&r1, 72.0 * 3600.0, g1);
     for (int a = 0; a < ARW_BASIS; a++)
-        for (int b = 0; b < ARW_BASIS; b++)
-            assert_close(g1[a][b], g0[a][b], 1e-9, 1e-9 * fabs(g0[a][a] * g0[b][b]) + 1e-12,
-                         "gram continuity at L=0");
+        for (int b = 0; b < ARW_BASIS; b++) {
+            /* |g_ab| <= sqrt(g_aa g_bb) (Cauchy-Schwarz): the entry's scale */
+            double d = fabs(g1[a][b] - g0[a][b]), sc = sqrt(g0[a][a] * g0[b][b]);
+            char what[64];
+            snprintf(what, sizeof what, "gram[%d][%d] continuity at L=0", a, b);
+            arw_worst_track(&w_ratio, d / (TOL_CONT_REL * fabs(g0[a][b]) + TOL_CONT_ABS * sc),
+                            what);
+            assert_close(g1[a][b], g0[a][b], TOL_CONT_REL, TOL_CONT_ABS * sc, what);
+        }
+}
+
+static int reset_worst(void **state)
+{
+    (void)state;
+    arw_worst zero = {0.0, ""};
+    w_ratio = zero;
+    return 0;
+}
+
+static int report_worst(void **state)
+{
+    (void)state;
+    arw_worst_report(&w_ratio, "gram: error / (rel |expected| + abs scale)", 1.0);
+    return 0;
 }
 
 int main(void)
 {
     const struct CMUnitTest tests[] = {
-        cmocka_unit_test(gram_matches_quadrature_at_paper_latitude),
-        cmocka_unit_test(gram_matches_quadrature_at_high_and_south_latitudes),
-        cmocka_unit_test(gram_is_exact_at_the_equator_and_near_it),
-        cmocka_unit_test(gram_is_continuous_in_latitude_at_zero),
+        cmocka_unit_test_setup_teardown(gram_matches_quadrature_at_paper_latitude, reset_worst,
+                                        report_worst),
+        cmocka_unit_test_setup_teardown(gram_matches_quadrature_at_high_and_south_latitudes,
+                                        reset_worst, report_worst),
+        cmocka_unit_test_setup_teardown(gram_is_exact_at_the_equator_and_near_it, reset_worst,
+                                        report_worst),
+        cmocka_unit_test_setup_teardown(gram_is_continuous_in_latitude_at_zero, reset_worst,
+                                        report_worst),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -8,12 +8,42 @@
 
 #include "arwalloc/arwalloc.h"
 #include "arwalloc/mission.h"
+#include "measured.h"
 #include "model/model_internal.h"
 #include "testutil.h"
 
 #define D2R ARW_DEG_TO_RAD
 
+/* Tolerances (relative, on sigma): about ten times the worst difference
+ * measured; each test prints its worst next to its tolerance.  Measured
+ * (GCC 12 -O2, GCC -O0 with the sanitizers, clang 14 -O2, -O3 and -O0 with
+ * the sanitizers give the same numbers; clang with FMA, -march=native, in
+ * parentheses where it differs): */
+#define TOL_SEGMENTS 4e-12      /* 3.4e-13 (3.2e-13) */
+/* 2.25e-10, at t = 1 s (east position): the closed one-pass history
+ * integrates its first 2-s piece by 3-point Gauss-Legendre, whose error
+ * there peaks at 9.1e-10 at t = 2 s.  Not loosened to ten times that. */
+#define TOL_SEGMENTS_SHORT 1e-9
+#define TOL_SAMPLES 4e-11       /* 3.9e-12 (4.0e-12) */
+#define TOL_1000_SEGMENTS 5e-12 /* 4.9e-13 (4.5e-13) */
+/* 8.9e-8: the exact chain holds the rotation over 0.002 rad steps */
+#define TOL_CONTINUOUS 1e-6
+#define TOL_INDEXED 1e-8        /* 9.0e-10 */
+#define TOL_EXACT_CHAIN 9e-12   /* 8.6e-13 (8.8e-13) */
+#define TOL_CHECKPOINTS 2e-12   /* 1.8e-13 */
+/* relative to the output's scale: 5.8e-16 (7.2e-16) */
+#define TOL_SWAP_90 8e-15
+
 static double worst;
+static arw_worst w_test; /* the current test's worst, reset by each test */
+
+static int reset_worst(void **state)
+{
+    (void)state;
+    w_test.err = 0.0;
+    w_test.what[0] = '\0';
+    return 0;
+}
 
 /* sigma of every output for ARW k, closed vs reference, relative tol */
 static void compare_sens(double sa[ARW_MOMENT_COUNT][3], double sb[ARW_MOMENT_COUNT][3],
@@ -28,8 +58,9 @@ static void compare_sens(double sa[ARW_MOMENT_COUNT][3], double sb[ARW_MOMENT_CO
         char what[160];
         snprintf(what, sizeof what, "%s %s at t=%g s", label, arw_output_key((arw_output)o), t);
         double r = arw_rel_diff(sqrt(va), sqrt(vb));
-        if (r > worst)
+        if (!(r <= worst))
             worst = r;
+        arw_worst_track(&w_test, r, what);
         assert_close(sqrt(va), sqrt(vb), tol, 0.0, what);
     }
 }
@@ -70,11 +101,14 @@ static void segments_match_the_exact_chain(void **state)
     const double k[3] = {1.0, 2.5, 0.4};
     for (int l = 0; l < 4; l++) {
         const double lats[4] = {40.0, 0.0, 75.0, -30.0};
-        run_vs_exact(h, lats[l], t, 145, k, 1e-9, "segments");
+        run_vs_exact(h, lats[l], t, 145, k, TOL_SEGMENTS, "segments");
     }
+    arw_worst_report(&w_test, "closed vs exact chain, 6 segments, 30 min grid", TOL_SEGMENTS);
     /* short times too, inside the first segment and across the first change */
     const double ts[6] = {1.0, 10.0, 600.0, 3.0 * 3600 - 1, 3.0 * 3600 + 1, 3.0 * 3600 + 60};
-    run_vs_exact(h, 40.0, ts, 6, k, 1e-9, "segments, short");
+    reset_worst(NULL);
+    run_vs_exact(h, 40.0, ts, 6, k, TOL_SEGMENTS_SHORT, "segments, short");
+    arw_worst_report(&w_test, "closed vs exact chain, 6 segments, short times", TOL_SEGMENTS_SHORT);
     arw_history_destroy(h);
 }
 
@@ -105,7 +139,8 @@ static void held_samples_at_1hz_match_the_exact_chain(void **state)
     for (int i = 0; i <= 24; i++)
         t[i] = 300.0 * i;
     const double k[3] = {1.0, 0.5, 2.0};
-    run_vs_exact(h, 39.9121, t, 25, k, 1e-9, "1 Hz samples");
+    run_vs_exact(h, 39.9121, t, 25, k, TOL_SAMPLES, "1 Hz samples");
+    arw_worst_report(&w_test, "closed vs exact chain, 2 h of 1 Hz samples", TOL_SAMPLES);
     arw_history_destroy(h);
 }
 
@@ -132,7 +167,8 @@ static void constant_attitude_as_1000_segments_equals_one_attitude(void **state)
     assert_int_equal(arw_model_sensitivity(&m, c, t, 5, s1), ARW_OK);
     const double k[3] = {1.0, 2.0, 3.0};
     for (int i = 0; i < 5; i++)
-        compare_sens(sh[i], s1[i], k, 1e-9, "1000 segments", t[i]);
+        compare_sens(sh[i], s1[i], k, TOL_1000_SEGMENTS, "1000 segments", t[i]);
+    arw_worst_report(&w_test, "1000 equal segments vs one attitude", TOL_1000_SEGMENTS);
     arw_history_destroy(h);
     free(seg);
 }
@@ -151,14 +187,23 @@ static void a_90_deg_heading_change_swaps_x_and_y(void **state)
     arw_model m;
     arw_model_init(&m, ARW_MODEL_CLOSED, NULL, 50 * D2R);
     double t[3] = {3 * 3600.0, 8 * 3600.0, 24 * 3600.0}, sa[3][ARW_MOMENT_COUNT][3], sb[3][ARW_MOMENT_COUNT][3];
-    arw_model_sensitivity_history(&m, ha, t, 3, sa);
-    arw_model_sensitivity_history(&m, hb, t, 3, sb);
+    assert_int_equal(arw_model_sensitivity_history(&m, ha, t, 3, sa), ARW_OK);
+    assert_int_equal(arw_model_sensitivity_history(&m, hb, t, 3, sb), ARW_OK);
     for (int i = 0; i < 3; i++)
         for (int o = 0; o < ARW_OUTPUT_COUNT; o++) {
-            double floor = 1e-12 * fmax(sa[i][o][0], sa[i][o][1]);
-            assert_close(sb[i][o][1], sa[i][o][0], 1e-10, floor, "y after +90 = x before");
-            assert_close(sb[i][o][0], sa[i][o][1], 1e-10, floor, "x after +90 = y before");
+            /* relative to the output's scale (cos(pi/2) is 6e-17, not 0) */
+            double scale = fmax(sa[i][o][0], sa[i][o][1]);
+            char what[128];
+            snprintf(what, sizeof what, "y after +90 = x before, %s at t=%g s",
+                     arw_output_key((arw_output)o), t[i]);
+            arw_worst_track(&w_test, fabs(sb[i][o][1] - sa[i][o][0]) / scale, what);
+            assert_close(sb[i][o][1], sa[i][o][0], 0.0, TOL_SWAP_90 * scale, what);
+            snprintf(what, sizeof what, "x after +90 = y before, %s at t=%g s",
+                     arw_output_key((arw_output)o), t[i]);
+            arw_worst_track(&w_test, fabs(sb[i][o][0] - sa[i][o][1]) / scale, what);
+            assert_close(sb[i][o][0], sa[i][o][1], 0.0, TOL_SWAP_90 * scale, what);
         }
+    arw_worst_report(&w_test, "heading +90 swaps x and y (/ output scale)", TOL_SWAP_90);
     arw_history_destroy(ha);
     arw_history_destroy(hb);
 }
@@ -218,7 +263,8 @@ static void continuous_rotation_matches_a_finely_held_exact_chain(void **state)
     double t[4] = {60.0, 600.0, 1200.0, 1800.0};
     const double k[3] = {1.0, 3.0, 0.5};
     /* the exact chain holds the attitude over 0.002 rad steps: O(1e-7) */
-    run_vs_exact(h, 39.9121, t, 4, k, 1e-5, "two-axis continuous rotation");
+    run_vs_exact(h, 39.9121, t, 4, k, TOL_CONTINUOUS, "two-axis continuous rotation");
+    arw_worst_report(&w_test, "closed vs exact chain, continuous rotation", TOL_CONTINUOUS);
     arw_history_destroy(h);
 }
 
@@ -250,7 +296,8 @@ static void indexed_rotation_matches_the_exact_chain(void **state)
     for (int i = 0; i <= 8; i++)
         t[i] = 1800.0 * i;
     const double k[3] = {1.0, 3.0, 0.5};
-    run_vs_exact(h, 39.9121, t, 9, k, 1e-5, "indexed two-axis");
+    run_vs_exact(h, 39.9121, t, 9, k, TOL_INDEXED, "indexed two-axis");
+    arw_worst_report(&w_test, "closed vs exact chain, indexed rotation", TOL_INDEXED);
     arw_history_destroy(h);
 }
 
@@ -281,7 +328,8 @@ static void exact_chain_over_equal_steps_equals_one_attitude(void **state)
     assert_int_equal(arw_model_sensitivity(&me, c, t, 7, s1), ARW_OK);
     const double k[3] = {1.0, 2.0, 0.3};
     for (int i = 0; i < 7; i++)
-        compare_sens(sh[i], s1[i], k, 1e-9, "exact chain, 10000 equal steps", t[i]);
+        compare_sens(sh[i], s1[i], k, TOL_EXACT_CHAIN, "exact chain, 10000 equal steps", t[i]);
+    arw_worst_report(&w_test, "exact chain of 10000 steps vs one attitude", TOL_EXACT_CHAIN);
     arw_history_destroy(h);
     free(s);
 }
@@ -319,7 +367,7 @@ static void check_checkpointed(const arw_attitude_history *h, double lat_deg, co
     const double k[3] = {1.0, 0.7, 1.6};
     for (int i = 0; i < N; i++)
         if (t[i] > 0.0)
-            compare_sens(sa[i], sb[i], k, 1e-10, label, t[i]);
+            compare_sens(sa[i], sb[i], k, TOL_CHECKPOINTS, label, t[i]);
     /* out-of-range times are refused as by the one-pass */
     double bad = dur + 1.0;
     assert_int_equal(arw__history_eval_sensitivity(ev, &bad, 1, sa), ARW_ERR_OUT_OF_RANGE);
@@ -344,6 +392,7 @@ static void checkpointed_pass_equals_the_one_pass(void **state)
     assert_int_equal(arw_history_from_rotation(&r, 3 * 3600.0, &h, NULL, 0), ARW_OK);
     check_checkpointed(h, 60.0, "checkpoints, continuous rotation");
     arw_history_destroy(h);
+    arw_worst_report(&w_test, "checkpointed pass vs one pass", TOL_CHECKPOINTS);
 
     /* a closed model only */
     arw_model me;
@@ -425,17 +474,17 @@ static int print_worst(void **state)
 int main(void)
 {
     const struct CMUnitTest tests[] = {
-        cmocka_unit_test(segments_match_the_exact_chain),
-        cmocka_unit_test(held_samples_at_1hz_match_the_exact_chain),
-        cmocka_unit_test(constant_attitude_as_1000_segments_equals_one_attitude),
-        cmocka_unit_test(a_90_deg_heading_change_swaps_x_and_y),
-        cmocka_unit_test(fast_rotation_averages_the_horizontal_gyros),
-        cmocka_unit_test(continuous_rotation_matches_a_finely_held_exact_chain),
-        cmocka_unit_test(indexed_rotation_matches_the_exact_chain),
-        cmocka_unit_test(exact_chain_over_equal_steps_equals_one_attitude),
-        cmocka_unit_test(checkpointed_pass_equals_the_one_pass),
-        cmocka_unit_test(a_copy_outlives_its_original),
-        cmocka_unit_test(bad_histories_and_times_are_rejected),
+        cmocka_unit_test_setup(segments_match_the_exact_chain, reset_worst),
+        cmocka_unit_test_setup(held_samples_at_1hz_match_the_exact_chain, reset_worst),
+        cmocka_unit_test_setup(constant_attitude_as_1000_segments_equals_one_attitude, reset_worst),
+        cmocka_unit_test_setup(a_90_deg_heading_change_swaps_x_and_y, reset_worst),
+        cmocka_unit_test_setup(fast_rotation_averages_the_horizontal_gyros, reset_worst),
+        cmocka_unit_test_setup(continuous_rotation_matches_a_finely_held_exact_chain, reset_worst),
+        cmocka_unit_test_setup(indexed_rotation_matches_the_exact_chain, reset_worst),
+        cmocka_unit_test_setup(exact_chain_over_equal_steps_equals_one_attitude, reset_worst),
+        cmocka_unit_test_setup(checkpointed_pass_equals_the_one_pass, reset_worst),
+        cmocka_unit_test_setup(a_copy_outlives_its_original, reset_worst),
+        cmocka_unit_test_setup(bad_histories_and_times_are_rejected, reset_worst),
     };
     return cmocka_run_group_tests(tests, NULL, print_worst);
 }

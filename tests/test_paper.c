@@ -26,16 +26,28 @@
  * diagnosis is right).
  *
  * A second, coarser reference checks Eq. 14 itself: the impulse response of
- * Eq. 8 (RK4), which Eq. 14 approximates (DESIGN fact 2).
+ * Eq. 8 (RK4), which Eq. 14 approximates (docs/derivations.md, section 4).
  *
- * test_paper_measured_table prints the numbers quoted in docs/paper.md.
+ * test_paper_measured_table prints the numbers quoted in docs/paper.md and
+ * asserts each to the digits printed there.  Several of them (those of
+ * 1e-13 and below) are round-off: they are reproducible with one compiler
+ * and libm, but another instruction selection (fused multiply-add, say)
+ * changes their digits.
+ *
+ * The model comes from arw_model_init (kind PAPER, the paper's Earth); the
+ * constants and rates the test uses are its own copies, not the model's
+ * private members.
  */
 #include <math.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
+#include "measured.h"
 #include "testutil.h"
 
+#include "arwalloc/model.h"
+#include "eq8_ref.h"
 #include "model/model_internal.h"
 
 #define PAPER_LAT_DEG 39.9121
@@ -43,25 +55,35 @@
 #define EARTH_G_MPS2 9.8
 #define EARTH_RATE_RAD_PER_S 7.292115e-5
 
-/* The fields paper.c reads, filled by hand (arw_model_init is not needed). */
-static arw_model paper_model(double lat_deg)
-{
+/* A PAPER model from arw_model_init at the paper's constants, and the
+ * constants the test itself uses (its own copies, not the model's private
+ * members): the paper's rates omega_S = sqrt(g/R), omega_F = omega_E sin L. */
+typedef struct paper_case {
     arw_model m;
-    double L = lat_deg * ARW_DEG_TO_RAD;
-    memset(&m, 0, sizeof m);
-    m.kind_ = ARW_MODEL_PAPER;
-    m.earth_.radius_m = EARTH_R_M;
-    m.earth_.gravity_mps2 = EARTH_G_MPS2;
-    m.earth_.rate_rad_per_s = EARTH_RATE_RAD_PER_S;
-    m.lat_rad_ = L;
-    m.sin_l_ = sin(L);
-    m.cos_l_ = cos(L);
-    m.tan_l_ = tan(L);
-    m.omega_ = EARTH_RATE_RAD_PER_S;
-    m.ws_ = sqrt(EARTH_G_MPS2 / EARTH_R_M);
-    m.wf_ = EARTH_RATE_RAD_PER_S * m.sin_l_;
-    m.w_ = sqrt(m.ws_ * m.ws_ + m.wf_ * m.wf_);
-    return m;
+    double lat, R, g, wE; /* rad; the paper's Section 3 values */
+    double s, c, tn;      /* sin L, cos L, tan L */
+    double wS, wF;
+} paper_case;
+
+static paper_case paper_model(double lat_deg)
+{
+    paper_case p;
+    const arw_earth earth = {EARTH_R_M, EARTH_G_MPS2, EARTH_RATE_RAD_PER_S};
+    p.lat = lat_deg * ARW_DEG_TO_RAD;
+    assert_int_equal(arw_model_init(&p.m, ARW_MODEL_PAPER, &earth, p.lat), ARW_OK);
+    p.R = EARTH_R_M;
+    p.g = EARTH_G_MPS2;
+    p.wE = EARTH_RATE_RAD_PER_S;
+    p.s = sin(p.lat);
+    p.c = cos(p.lat);
+    p.tn = tan(p.lat);
+    p.wS = sqrt(p.g / p.R);
+    p.wF = p.wE * p.s;
+    /* the model holds the same latitude and rates: A[psiE][psiN] = wE sin L */
+    double a[7][7];
+    arw_model_system_matrix(&p.m, a);
+    assert_true(a[ARW_X_PSI_E][ARW_X_PSI_N] == p.wF);
+    return p;
 }
 
 /* ---- the eleven printed responses ---- */
@@ -89,10 +111,10 @@ static int is_erratum(int r)
 }
 
 /* A = sum of the moduli of the printed Eq. 14 terms of response r. */
-static double term_bound(const arw_model *m, int r)
+static double term_bound(const paper_case *p, int r)
 {
-    const double R = m->earth_.radius_m, wE = m->earth_.rate_rad_per_s, wS = m->ws_;
-    const double wF = m->wf_, s = fabs(m->sin_l_), c = m->cos_l_, tn = fabs(m->tan_l_);
+    const double R = p->R, wE = p->wE, wS = p->wS;
+    const double wF = p->wF, s = fabs(p->s), c = p->c, tn = fabs(p->tn);
     const double k = wE / wS, q = fabs(wF) / wS;
     switch (r) {
     case P_EN: return R * (c * c + s * s + 1.0);
@@ -158,17 +180,17 @@ static const double TIMES_S[] = {600.0,   1200.0,  1800.0,  2700.0,  3600.0,
                                  36000.0, 54000.0, 72000.0, 90000.0, 108000.0};
 #define NTIMES (sizeof TIMES_S / sizeof TIMES_S[0])
 
-typedef double (*integrand_fn)(const arw_model *m, int r, double t);
+typedef double (*integrand_fn)(const paper_case *p, int r, double t);
 
-static double f14_squared(const arw_model *m, int r, double t)
+static double f14_squared(const paper_case *p, int r, double t)
 {
-    double f = arw__paper_eq14(m, RESP[r].output, RESP[r].axis, t);
+    double f = arw__paper_eq14(&p->m, RESP[r].output, RESP[r].axis, t);
     return f * f;
 }
 
 /* out[k] = integral_0^TIMES_S[k] fn(t) dt, accumulated panel by panel
  * (Kahan-compensated). */
-static void quad_cumulative(integrand_fn fn, const arw_model *m, int r, const gauss *g,
+static void quad_cumulative(integrand_fn fn, const paper_case *m, int r, const gauss *g,
                             double out[NTIMES])
 {
     const double h = 0.5 * PANEL_S;
@@ -213,10 +235,10 @@ static void basis(double wE, double wS, double wF, double t, double phi[ARW_BASI
  *   sigma^psi_UE: printed sec L tan L, integral sec L tan L / 2 on
  *                 [s_EF + s_ef - s_Ef - s_eF];
  * s_EF = sin((wS + wE + wF) t)/(wS + wE + wF), s_ef = S(wS - wE - wF), ... */
-static double erratum_correction(const arw_model *m, int r, double t)
+static double erratum_correction(const paper_case *p, int r, double t)
 {
-    const double R = m->earth_.radius_m, wE = m->earth_.rate_rad_per_s, wS = m->ws_;
-    const double wF = m->wf_, cL = m->cos_l_, tL = m->tan_l_;
+    const double R = p->R, wE = p->wE, wS = p->wS;
+    const double wF = p->wF, cL = p->c, tL = p->tn;
     const double s_EF = sin_over(wS + wE + wF, t), s_Ef = sin_over(wS + wE - wF, t);
     const double s_eF = sin_over(wS - wE + wF, t), s_ef = sin_over(wS - wE - wF, t);
     if (r == P_NU)
@@ -226,46 +248,30 @@ static double erratum_correction(const arw_model *m, int r, double t)
     return 0.0;
 }
 
-static double agree_tol(const arw_model *m, int r, double ref, double t)
+static double agree_tol(const paper_case *p, int r, double ref, double t)
 {
-    double A = term_bound(m, r);
+    double A = term_bound(p, r);
     return 1e-9 * fabs(ref) + 1e-14 * A * A * t;
 }
 
 /* ---- a second reference: the impulse response of Eq. 8 itself ----
  *
  * Eq. 14 is an approximation of F = H exp(A t) B (approximate frequencies
- * wS +- wF and amplitudes, DESIGN fact 2).  Xdot = A X with X(0) = e_axis,
- * A written out here from Eq. 8, integrated by RK4 with 1 s steps (local
- * error ~(wS h)^5/120 ~ 1e-17), f^2 integrated by Simpson's rule on the same
- * grid.  Outputs: east position R cos L dlambda, north position R dL, dvE,
- * dvN, psiU. */
+ * wS +- wF and amplitudes, docs/derivations.md, section 4).  Xdot = A X with X(0) = e_axis,
+ * A from the error equations in vector form (eq8_ref.h, checked against
+ * the library's matrix in test_expm.c), integrated by RK4 with 1 s steps
+ * (local error ~(wS h)^5/120 ~ 1e-17), f^2 integrated by Simpson's rule on
+ * the same grid.  Outputs: east position R cos L dlambda, north position
+ * R dL, dvE, dvN, psiU. */
 
 #define EQ8_TIMES 4
 static const double EQ8_TIMES_S[EQ8_TIMES] = {1800.0, 3600.0, 18000.0, 36000.0};
 
-static void eq8_matrix(const arw_model *m, double a[7][7])
-{
-    const double R = m->earth_.radius_m, g = m->earth_.gravity_mps2;
-    const double wE = m->earth_.rate_rad_per_s, sL = m->sin_l_, cL = m->cos_l_;
-    memset(a, 0, sizeof(double[7][7]));
-    /* A1 = [[0, wE sinL, -wE cosL], [-wE sinL, 0, 0], [wE cosL, 0, 0]] */
-    a[0][1] = wE * sL, a[0][2] = -wE * cL, a[1][0] = -wE * sL, a[2][0] = wE * cL;
-    /* A2 = [[0, -1/R, 0, 0], [1/R, 0, -wE sinL, 0], [tanL/R, 0, wE cosL, 0]] */
-    a[0][4] = -1.0 / R, a[1][3] = 1.0 / R, a[1][5] = -wE * sL;
-    a[2][3] = m->tan_l_ / R, a[2][5] = wE * cL;
-    /* A3 = [[0, -g, 0], [g, 0, 0], 0, 0] */
-    a[3][1] = -g, a[4][0] = g;
-    /* A4 = [[0, 2 wE sinL, 0, 0], [-2 wE sinL, 0, 0, 0], [0, 1/R, 0, 0],
-     *       [1/(R cosL), 0, 0, 0]] */
-    a[3][4] = 2.0 * wE * sL, a[4][3] = -2.0 * wE * sL, a[5][4] = 1.0 / R, a[6][3] = 1.0 / (R * cL);
-}
-
-static double eq8_output(const arw_model *m, int output, const double x[7])
+static double eq8_output(const paper_case *p, int output, const double x[7])
 {
     switch (output) {
-    case ARW_OUT_POSITION_EAST: return m->earth_.radius_m * m->cos_l_ * x[6];
-    case ARW_OUT_POSITION_NORTH: return m->earth_.radius_m * x[5];
+    case ARW_OUT_POSITION_EAST: return p->R * p->c * x[6];
+    case ARW_OUT_POSITION_NORTH: return p->R * x[5];
     case ARW_OUT_VELOCITY_EAST: return x[3];
     case ARW_OUT_VELOCITY_NORTH: return x[4];
     default: return x[2]; /* heading psiU */
@@ -282,13 +288,13 @@ static void eq8_rate(double a[7][7], const double x[7], double dx[7])
 }
 
 /* out[k] = integral_0^EQ8_TIMES_S[k] f_exact^2 for response r. */
-static void eq8_sigma2(const arw_model *m, int r, double out[EQ8_TIMES])
+static void eq8_sigma2(const paper_case *m, int r, double out[EQ8_TIMES])
 {
     const double h = 1.0;
     double a[7][7], x[7] = {0}, f[2] = {0.0, 0.0}, k1[7], k2[7], k3[7], k4[7], y[7];
     double sum = 0.0;
     size_t k = 0;
-    eq8_matrix(m, a);
+    eq8_reference_matrix(m->lat, m->R, m->g, m->wE, a);
     x[RESP[r].axis] = 1.0;
     f[0] = eq8_output(m, RESP[r].output, x);
     for (long n = 1; k < EQ8_TIMES; n++) {
@@ -317,7 +323,7 @@ static void eq8_sigma2(const arw_model *m, int r, double out[EQ8_TIMES])
 }
 
 /* sigma(Eq. 14)/sigma(Eq. 8) - 1 at EQ8_TIMES_S. */
-static void eq14_vs_eq8(const arw_model *m, int r, const gauss *g, double dev[EQ8_TIMES])
+static void eq14_vs_eq8(const paper_case *m, int r, const gauss *g, double dev[EQ8_TIMES])
 {
     double e[EQ8_TIMES], q[NTIMES];
     eq8_sigma2(m, r, e);
@@ -342,7 +348,7 @@ static void test_paper_printed_set_is_the_eleven_responses(void **state)
     assert_int_equal(count, NRESP);
     for (int r = 0; r < NRESP; r++)
         assert_int_equal(arw__paper_printed(RESP[r].output, RESP[r].axis), 1);
-    /* the missing diagonal responses (DESIGN fact 3) and the tilts */
+    /* the missing diagonal responses (docs/derivations.md, section 4) and the tilts */
     assert_int_equal(arw__paper_printed(ARW_OUT_POSITION_EAST, 0), 0);
     assert_int_equal(arw__paper_printed(ARW_OUT_POSITION_NORTH, 1), 0);
     assert_int_equal(arw__paper_printed(ARW_OUT_VELOCITY_EAST, 0), 0);
@@ -373,7 +379,8 @@ static void test_paper_erratum_flags_only_sigma_P_NU_and_psi_UE(void **state)
 static void test_paper_unprinted_responses_are_zero_and_nan(void **state)
 {
     (void)state;
-    arw_model m = paper_model(PAPER_LAT_DEG);
+    paper_case p = paper_model(PAPER_LAT_DEG);
+    const arw_model *m = &p.m;
     const int outs[] = {-1, 0, 1, 2, 3, 4, 5, 6, 7};
     for (size_t i = 0; i < sizeof outs / sizeof outs[0]; i++) {
         for (int a = -1; a <= 3; a++) {
@@ -383,20 +390,20 @@ static void test_paper_unprinted_responses_are_zero_and_nan(void **state)
             double c[ARW_BASIS];
             for (int j = 0; j < ARW_BASIS; j++)
                 c[j] = 1.0;
-            arw__paper_eq14_coef(&m, o, a, c);
+            arw__paper_eq14_coef(m, o, a, c);
             for (int j = 0; j < ARW_BASIS; j++)
                 assert_true(c[j] == 0.0);
-            assert_true(arw__paper_eq14(&m, o, a, 3600.0) == 0.0);
-            assert_true(isnan(arw__paper_eq15(&m, o, a, 3600.0)));
+            assert_true(arw__paper_eq14(m, o, a, 3600.0) == 0.0);
+            assert_true(isnan(arw__paper_eq15(m, o, a, 3600.0)));
             assert_int_equal(arw__paper_eq15_erratum(o, a), 0);
         }
     }
 }
 
-static double cos2_schuler(const arw_model *m, int r, double t)
+static double cos2_schuler(const paper_case *p, int r, double t)
 {
     (void)r;
-    double c = cos(m->ws_ * t);
+    double c = cos(p->wS * t);
     return c * c;
 }
 
@@ -404,7 +411,7 @@ static double cos2_schuler(const arw_model *m, int r, double t)
 static void test_paper_quadrature_reference_is_exact_on_a_known_integral(void **state)
 {
     (void)state;
-    arw_model m = paper_model(PAPER_LAT_DEG);
+    paper_case m = paper_model(PAPER_LAT_DEG);
     gauss g = gauss_legendre();
     double wsum = 0.0;
     for (int i = 0; i < GL_N; i++)
@@ -414,7 +421,7 @@ static void test_paper_quadrature_reference_is_exact_on_a_known_integral(void **
     quad_cumulative(cos2_schuler, &m, 0, &g, q);
     for (size_t k = 0; k < NTIMES; k++) {
         double t = TIMES_S[k];
-        assert_close(q[k], t / 2.0 + sin(2.0 * m.ws_ * t) / (4.0 * m.ws_), 1e-14, 0.0,
+        assert_close(q[k], t / 2.0 + sin(2.0 * m.wS * t) / (4.0 * m.wS), 1e-14, 0.0,
                      "quadrature of cos^2(wS t)");
     }
 }
@@ -427,22 +434,22 @@ static void test_paper_eq14_matches_its_basis_coefficients(void **state)
     const double lats[] = {PAPER_LAT_DEG, 10.0, 75.0, -PAPER_LAT_DEG, 0.0, 1e-3, 89.0};
     char what[160];
     for (size_t l = 0; l < sizeof lats / sizeof lats[0]; l++) {
-        arw_model m = paper_model(lats[l]);
+        paper_case m = paper_model(lats[l]);
         for (int r = 0; r < NRESP; r++) {
             double c[ARW_BASIS], phi[ARW_BASIS];
-            arw__paper_eq14_coef(&m, RESP[r].output, RESP[r].axis, c);
+            arw__paper_eq14_coef(&m.m, RESP[r].output, RESP[r].axis, c);
             for (int j = 0; j < ARW_BASIS; j++)
                 assert_true(isfinite(c[j]));
             const double A = term_bound(&m, r);
             for (int i = 0; i <= 1200; i++) {
                 double t = 97.3 * i; /* 0 .. 32.4 h, off the panel grid */
-                basis(m.earth_.rate_rad_per_s, m.ws_, m.wf_, t, phi);
+                basis(m.wE, m.wS, m.wF, t, phi);
                 double v = 0.0;
                 for (int j = 0; j < ARW_BASIS; j++)
                     v += c[j] * phi[j];
                 snprintf(what, sizeof what, "%s Eq.14 vs basis, L=%g deg, t=%g s", RESP[r].name,
                          lats[l], t);
-                assert_close(v, arw__paper_eq14(&m, RESP[r].output, RESP[r].axis, t), 0.0,
+                assert_close(v, arw__paper_eq14(&m.m, RESP[r].output, RESP[r].axis, t), 0.0,
                              1e-14 * A, what);
             }
         }
@@ -455,29 +462,30 @@ static void test_paper_eq14_matches_its_basis_coefficients(void **state)
 static void test_paper_equator_takes_the_limits(void **state)
 {
     (void)state;
-    arw_model m0 = paper_model(0.0), m1 = paper_model(1e-9);
-    assert_true(m0.wf_ == 0.0);
+    paper_case p0 = paper_model(0.0), p1 = paper_model(1e-9);
+    const arw_model *m0 = &p0.m, *m1 = &p1.m;
+    assert_true(p0.wF == 0.0); /* and so is the model's (paper_model checks) */
     for (int r = 0; r < NRESP; r++) {
         double c[ARW_BASIS];
-        arw__paper_eq14_coef(&m0, RESP[r].output, RESP[r].axis, c);
+        arw__paper_eq14_coef(m0, RESP[r].output, RESP[r].axis, c);
         assert_true(c[5] == 0.0 && c[6] == 0.0);
         for (size_t k = 0; k < NTIMES; k++) {
             double t = TIMES_S[k];
-            double v0 = arw__paper_eq15(&m0, RESP[r].output, RESP[r].axis, t);
-            double v1 = arw__paper_eq15(&m1, RESP[r].output, RESP[r].axis, t);
+            double v0 = arw__paper_eq15(m0, RESP[r].output, RESP[r].axis, t);
+            double v1 = arw__paper_eq15(m1, RESP[r].output, RESP[r].axis, t);
             assert_true(isfinite(v0));
             /* the change from L = 0 to 1e-9 deg is O(L) relative, or, for the
              * weights that vanish at L = 0, O(L^2) of the output's scale */
-            double u = RESP[r].output <= ARW_OUT_POSITION_NORTH ? m0.earth_.radius_m
+            double u = RESP[r].output <= ARW_OUT_POSITION_NORTH ? p0.R
                        : RESP[r].output == ARW_OUT_HEADING     ? 1.0
-                                                               : m0.earth_.radius_m * m0.ws_;
+                                                               : p0.R * p0.wS;
             assert_close(v0, v1, 1e-9, 1e-14 * u * u * t, RESP[r].name);
         }
     }
     const int zero[] = {P_EU, V_EU, PSI_UN};
     for (size_t i = 0; i < 3; i++)
         for (int j = 0; j <= 100; j++)
-            assert_true(arw__paper_eq14(&m0, RESP[zero[i]].output, RESP[zero[i]].axis,
+            assert_true(arw__paper_eq14(m0, RESP[zero[i]].output, RESP[zero[i]].axis,
                                         1080.0 * j) == 0.0);
 }
 
@@ -491,13 +499,13 @@ static void test_paper_eq15_agrees_with_quadrature_of_eq14_squared(void **state)
     gauss g = gauss_legendre();
     char what[200];
     for (size_t l = 0; l < sizeof lats / sizeof lats[0]; l++) {
-        arw_model m = paper_model(lats[l]);
+        paper_case m = paper_model(lats[l]);
         for (int r = 0; r < NRESP; r++) {
             double q[NTIMES];
             quad_cumulative(f14_squared, &m, r, &g, q);
             for (size_t k = 0; k < NTIMES; k++) {
                 double t = TIMES_S[k];
-                double v = arw__paper_eq15(&m, RESP[r].output, RESP[r].axis, t);
+                double v = arw__paper_eq15(&m.m, RESP[r].output, RESP[r].axis, t);
                 if (is_erratum(r)) {
                     v += erratum_correction(&m, r, t);
                     snprintf(what, sizeof what, "corrected erratum sigma^2 %s, L=%g deg, t=%g s",
@@ -523,13 +531,13 @@ static void test_paper_eq15_errata_differ_from_quadrature(void **state)
     const int errata[] = {P_NU, PSI_UE};
     gauss g = gauss_legendre();
     for (size_t l = 0; l < sizeof lats / sizeof lats[0]; l++) {
-        arw_model m = paper_model(lats[l]);
+        paper_case m = paper_model(lats[l]);
         for (size_t e = 0; e < 2; e++) {
             const int r = errata[e];
             double q[NTIMES], worst = 0.0;
             quad_cumulative(f14_squared, &m, r, &g, q);
             for (size_t k = 0; k < NTIMES; k++) {
-                double v = arw__paper_eq15(&m, RESP[r].output, RESP[r].axis, TIMES_S[k]);
+                double v = arw__paper_eq15(&m.m, RESP[r].output, RESP[r].axis, TIMES_S[k]);
                 worst = fmax(worst, fabs(v - q[k]) / q[k]);
                 if (lats[l] == PAPER_LAT_DEG && TIMES_S[k] == 3600.0)
                     assert_true(fabs(v - q[k]) / q[k] > 1e-3);
@@ -537,11 +545,11 @@ static void test_paper_eq15_errata_differ_from_quadrature(void **state)
             assert_true(worst > 1e-3);
         }
     }
-    arw_model m = paper_model(PAPER_LAT_DEG);
-    assert_true(arw__paper_eq15(&m, ARW_OUT_HEADING, 0, 600.0) < 0.0);
+    paper_case m = paper_model(PAPER_LAT_DEG);
+    assert_true(arw__paper_eq15(&m.m, ARW_OUT_HEADING, 0, 600.0) < 0.0);
 }
 
-/* DESIGN fact 2: the sigma the Eq. 14 weights give is within a few tenths of
+/* docs/derivations.md, section 4: the sigma the Eq. 14 weights give is within a few tenths of
  * a percent of the exact linear model (Eq. 8) after a few hours, at each of
  * the latitudes (which also checks the signs and axes of Eq. 14 against
  * Eq. 8); f^P_EU is off by much more in the first hour. */
@@ -552,7 +560,7 @@ static void test_paper_eq14_approximates_the_eq8_impulse_response(void **state)
     gauss g = gauss_legendre();
     char what[160];
     for (size_t l = 0; l < sizeof lats / sizeof lats[0]; l++) {
-        arw_model m = paper_model(lats[l]);
+        paper_case m = paper_model(lats[l]);
         for (int r = 0; r < NRESP; r++) {
             double dev[EQ8_TIMES];
             eq14_vs_eq8(&m, r, &g, dev);
@@ -568,70 +576,267 @@ static void test_paper_eq14_approximates_the_eq8_impulse_response(void **state)
     }
 }
 
-/* Prints the numbers docs/paper.md quotes: for each response and latitude the
- * largest |printed - quadrature| / quadrature of sigma^2 on the grid (from
- * 10 min, and from 1 h), for the errata the relative error of sigma, and the
- * deviation of the Eq. 14 sigma from the Eq. 8 impulse response. */
+/* ---- the numbers docs/paper.md prints ----
+ *
+ * Each is written here as the document prints it ("2.1e-14", "+0.0033 %",
+ * "+13", "NaN"); a computed value matches when it is within half a unit of
+ * the last printed digit (with " %": of 100 x the value), i.e. when rounding
+ * it to the printed digits gives the printed number.  "NaN" matches NaN
+ * only.  Every mismatch is printed before the test fails, and the closest
+ * match (the largest |computed - printed| in half units) is printed too.
+ *
+ * Each value is rounded once from the computed one (docs/paper.md had six
+ * values rounded twice, 9.649e-10 -> 9.65e-10 -> 9.7e-10; corrected there). */
+
+static int printed_mismatches;
+static arw_worst printed_closest; /* |computed - printed| / half a unit */
+
+static void check_printed(double value, const char *printed, const char *what)
+{
+    char buf[32];
+    size_t n = strlen(printed);
+    assert_true(n > 0 && n < sizeof buf);
+    memcpy(buf, printed, n + 1);
+    double scale = 1.0;
+    if (n > 2 && strcmp(buf + n - 2, " %") == 0) {
+        buf[n - 2] = '\0';
+        scale = 100.0;
+    }
+    int ok;
+    if (strcmp(buf, "NaN") == 0) {
+        ok = isnan(value);
+    } else {
+        /* the unit of the last printed digit: 10^(exponent - decimals) */
+        const char *e = strchr(buf, 'e'), *dot = strchr(buf, '.');
+        int exponent = e ? atoi(e + 1) : 0;
+        int decimals = dot ? (int)((e ? (size_t)(e - dot) : strlen(dot)) - 1) : 0;
+        double unit = pow(10.0, exponent - decimals), expected = strtod(buf, NULL);
+        double v = value * scale;
+        /* 1e-9 of a unit for the binary representation of the printed number */
+        ok = fabs(v - expected) <= 0.5 * unit * (1.0 + 1e-9) &&
+             (buf[0] != '+' || v > 0.0) && (buf[0] != '-' || v < 0.0);
+        char where[200];
+        snprintf(where, sizeof where, "%s (%s, computed %.6e)", what, printed, value);
+        arw_worst_track(&printed_closest, fabs(v - expected) / (0.5 * unit), where);
+    }
+    if (!ok) {
+        printed_mismatches++;
+        print_error("docs/paper.md prints %s for %s, computed %.6e%s\n", printed, what, value,
+                    scale == 100.0 ? " (a fraction, printed in %)" : "");
+    }
+}
+
+/* The table of the eleven printed responses: max |Eq. 15 - quadrature| /
+ * quadrature of sigma^2 over 10 min .. 30 h at L = 39.9121 / 10 / 75 deg,
+ * and in parentheses the largest over 1 h .. 30 h of the three latitudes
+ * (NULL where the document prints none). */
+static const struct {
+    int r;
+    const char *all[3], *late;
+} DOC_EQ15[] = {
+    {P_EN, {"2.1e-14", "6.4e-15", "2.9e-14"}, "4e-16"},
+    {P_NE, {"1.9e-14", "1.4e-14", "2.3e-15"}, "4e-16"},
+    {P_EU, {"2.3e-9", "2.0e-9", "9.6e-10"}, "3.6e-13"},
+    {V_EN, {"4.3e-16", "3.8e-16", "3.4e-16"}, NULL},
+    {V_NE, {"4.6e-16", "3.7e-16", "4.3e-16"}, NULL},
+    {V_EU, {"1.3e-12", "1.2e-11", "4.4e-12"}, "1.4e-14"},
+    {V_NU, {"1.9e-14", "1.4e-14", "2.3e-15"}, NULL},
+    {PSI_UN, {"1.9e-14", "1.4e-14", "2.1e-15"}, NULL},
+    {PSI_UU, {"5.1e-16", "5.7e-16", "2.1e-16"}, NULL},
+};
+
+/* The errata tables: sigma_printed / sigma_integral - 1 at 10 min, 30 min,
+ * 1 h, 5 h, 10 h, at L = 39.9121, 10, 75, -39.9121 deg ("NaN": the printed
+ * sigma^2 is negative). */
+#define DOC_ERR_LATS 4
+#define DOC_ERR_TIMES 5
+static const double DOC_ERR_TIMES_S[DOC_ERR_TIMES] = {600.0, 1800.0, 3600.0, 18000.0, 36000.0};
+static const char *const DOC_ERR_P_NU[DOC_ERR_LATS][DOC_ERR_TIMES] = {
+    {"+13", "+76 %", "+0.21 %", "+0.14 %", "+0.0033 %"},
+    {"+20", "+141 %", "+0.42 %", "+0.48 %", "-0.072 %"},
+    {"+3.4", "+9.4 %", "+0.024 %", "+0.0065 %", "+0.0027 %"},
+    {"+29", "+225 %", "+0.96 %", "+0.66 %", "+0.015 %"},
+};
+static const char *const DOC_ERR_PSI_UE[DOC_ERR_LATS][DOC_ERR_TIMES] = {
+    {"NaN", "+3.8 %", "+15.5 %", "+1.6 %", "-0.53 %"},
+    {"-2.7 %", "+0.31 %", "+1.9 %", "+0.16 %", "-0.078 %"},
+    {"NaN", "+7.0 %", "+20.6 %", "+2.2 %", "-0.32 %"},
+    {"NaN", "+3.8 %", "+15.5 %", "+1.6 %", "-0.53 %"},
+};
+
+/* sigma(Eq. 14)/sigma(Eq. 8) - 1 at 30 min, 1 h, 5 h, 10 h at L = 39.9121
+ * deg, and in brackets the largest |.| over L = 39.9121, 10, 75 deg. */
+static const char *const DOC_EQ8[NRESP][EQ8_TIMES][2] = {
+    [P_EN] = {{"+4.2e-4", "9.6e-4"}, {"+1.5e-3", "3.4e-3"}, {"+9.6e-4", "3.0e-3"}, {"+9.8e-4", "4.4e-3"}},
+    [P_NE] = {{"-1.6e-3", "3.3e-3"}, {"-5.6e-4", "3.2e-3"}, {"-8.1e-4", "3.3e-3"}, {"-5.6e-4", "4.3e-3"}},
+    [P_NU] = {{"+5.4e-4", "5.6e-3"}, {"-1.9e-4", "4.0e-3"}, {"-5.8e-4", "3.3e-3"}, {"-6.5e-4", "3.3e-3"}},
+    [P_EU] = {{"-0.65", "0.65"}, {"-0.16", "0.16"}, {"-4.6e-3", "4.6e-3"}, {"+8.2e-4", "8.2e-4"}},
+    [V_EN] = {{"+7.0e-4", "1.6e-3"}, {"+3.6e-4", "8.1e-4"}, {"+8.5e-4", "1.7e-3"}, {"+7.2e-4", "1.9e-3"}},
+    [V_NE] = {{"-1.3e-3", "3.3e-3"}, {"-1.7e-3", "3.3e-3"}, {"-1.2e-3", "3.3e-3"}, {"-1.3e-3", "3.3e-3"}},
+    [V_EU] = {{"-8.3e-6", "1.0e-3"}, {"+2.3e-3", "4.4e-3"}, {"+5.4e-4", "6.6e-4"}, {"+1.6e-3", "3.7e-3"}},
+    [V_NU] = {{"-1.6e-3", "3.3e-3"}, {"-5.6e-4", "3.2e-3"}, {"-8.1e-4", "3.3e-3"}, {"-5.6e-4", "4.3e-3"}},
+    [PSI_UE] = {{"-1.6e-5", "9.6e-4"}, {"+1.3e-3", "4.2e-3"}, {"+4.8e-4", "6.1e-4"}, {"+1.4e-3", "3.6e-3"}},
+    [PSI_UN] = {{"+4.3e-4", "9.6e-4"}, {"+1.5e-3", "3.4e-3"}, {"+1.2e-3", "3.1e-3"}, {"+1.5e-3", "4.5e-3"}},
+    [PSI_UU] = {{"+1.4e-3", "3.2e-3"}, {"+1.4e-3", "3.3e-3"}, {"+1.4e-3", "3.2e-3"}, {"+1.5e-3", "3.3e-3"}},
+};
+
+/* Prints the numbers docs/paper.md quotes and asserts each as printed there:
+ * for each response and latitude the largest |printed - quadrature| /
+ * quadrature of sigma^2 on the grid (from 10 min, and from 1 h), for the
+ * errata the relative error of sigma, the deviation of the Eq. 14 sigma from
+ * the Eq. 8 impulse response, and the figures quoted in the text (the
+ * round-off floor, the frequency shift). */
 static void test_paper_measured_table(void **state)
 {
     (void)state;
     const double lats[] = {PAPER_LAT_DEG, 10.0, 75.0};
     const int errata[] = {P_NU, PSI_UE};
     gauss g = gauss_legendre();
+    char what[160];
+    printed_mismatches = 0;
+    printed_closest.err = 0.0;
     print_message("max |Eq.15 - quadrature|/quadrature of sigma^2 over 10 min .. 30 h "
                   "(in parentheses: over 1 h .. 30 h)\n");
     print_message("%-9s %21s %21s %21s\n", "response", "L=39.9121", "L=10", "L=75");
+    double all[NRESP][3], late[NRESP][3];
     for (int r = 0; r < NRESP; r++) {
         print_message("%-9s", RESP[r].name);
         for (size_t l = 0; l < 3; l++) {
-            arw_model m = paper_model(lats[l]);
-            double q[NTIMES], all = 0.0, late = 0.0;
+            paper_case m = paper_model(lats[l]);
+            double q[NTIMES];
+            all[r][l] = late[r][l] = 0.0;
             quad_cumulative(f14_squared, &m, r, &g, q);
             for (size_t k = 0; k < NTIMES; k++) {
-                double v = arw__paper_eq15(&m, RESP[r].output, RESP[r].axis, TIMES_S[k]);
+                double v = arw__paper_eq15(&m.m, RESP[r].output, RESP[r].axis, TIMES_S[k]);
                 double d = fabs(v - q[k]) / q[k];
-                all = fmax(all, d);
+                all[r][l] = fmax(all[r][l], d);
                 if (TIMES_S[k] >= 3600.0)
-                    late = fmax(late, d);
+                    late[r][l] = fmax(late[r][l], d);
             }
-            print_message("  %9.2e (%9.2e)", all, late);
+            print_message("  %9.2e (%9.2e)", all[r][l], late[r][l]);
         }
         print_message("\n");
     }
+    for (size_t i = 0; i < sizeof DOC_EQ15 / sizeof DOC_EQ15[0]; i++) {
+        const int r = DOC_EQ15[i].r;
+        for (size_t l = 0; l < 3; l++) {
+            snprintf(what, sizeof what, "%s Eq.15 vs quadrature from 10 min, L=%g", RESP[r].name,
+                     lats[l]);
+            check_printed(all[r][l], DOC_EQ15[i].all[l], what);
+        }
+        if (DOC_EQ15[i].late) {
+            snprintf(what, sizeof what, "%s Eq.15 vs quadrature from 1 h, worst latitude",
+                     RESP[r].name);
+            check_printed(fmax(late[r][0], fmax(late[r][1], late[r][2])), DOC_EQ15[i].late, what);
+        }
+    }
+    /* "for f^P_EU, sigma^2 is 2.3e-9 off at 10 min but only 3.5e-13 off from
+     * 1 h on" (at the paper's latitude) */
+    check_printed(all[P_EU][0], "2.3e-9", "f^P_EU from 10 min at the paper's latitude");
+    check_printed(late[P_EU][0], "3.5e-13", "f^P_EU from 1 h at the paper's latitude");
+
+    /* "The measured worst case is 5.6e-16 A^2 t": |Eq. 15 - quadrature| /
+     * (A^2 t) over the agreement test's latitudes and times (errata
+     * corrected) */
+    {
+        const double alats[] = {PAPER_LAT_DEG, 10.0, 75.0, -PAPER_LAT_DEG, 1e-3, 0.0};
+        double floor_worst = 0.0;
+        for (size_t l = 0; l < sizeof alats / sizeof alats[0]; l++) {
+            paper_case m = paper_model(alats[l]);
+            for (int r = 0; r < NRESP; r++) {
+                double q[NTIMES], A = term_bound(&m, r);
+                quad_cumulative(f14_squared, &m, r, &g, q);
+                for (size_t k = 0; k < NTIMES; k++) {
+                    double v = arw__paper_eq15(&m.m, RESP[r].output, RESP[r].axis, TIMES_S[k]);
+                    if (is_erratum(r))
+                        v += erratum_correction(&m, r, TIMES_S[k]);
+                    floor_worst = fmax(floor_worst, fabs(v - q[k]) / (A * A * TIMES_S[k]));
+                }
+            }
+        }
+        print_message("worst |Eq.15 - quadrature| / (A^2 t): %.2e\n", floor_worst);
+        check_printed(floor_worst, "5.6e-16", "worst |Eq.15 - quadrature| / (A^2 t)");
+    }
+
     print_message("errata: sigma_printed/sigma_integral - 1 (nan: printed sigma^2 < 0)\n");
     print_message("%-20s %10s %10s %10s %10s %10s\n", "", "10 min", "30 min", "1 h", "5 h", "10 h");
-    for (size_t l = 0; l < 4; l++) {
-        arw_model m = paper_model(l < 3 ? lats[l] : -PAPER_LAT_DEG);
+    for (size_t l = 0; l < DOC_ERR_LATS; l++) {
+        const double lat = l < 3 ? lats[l] : -PAPER_LAT_DEG;
+        paper_case m = paper_model(lat);
         for (size_t e = 0; e < 2; e++) {
             const int r = errata[e];
             double q[NTIMES];
             quad_cumulative(f14_squared, &m, r, &g, q);
-            print_message("L=%-8g %-9s ", l < 3 ? lats[l] : -PAPER_LAT_DEG, RESP[r].name);
+            print_message("L=%-8g %-9s ", lat, RESP[r].name);
+            size_t col = 0;
             for (size_t k = 0; k < NTIMES; k++) {
                 double t = TIMES_S[k];
-                if (t != 600.0 && t != 1800.0 && t != 3600.0 && t != 18000.0 && t != 36000.0)
+                if (col >= DOC_ERR_TIMES || t != DOC_ERR_TIMES_S[col])
                     continue;
-                double v = arw__paper_eq15(&m, RESP[r].output, RESP[r].axis, t);
-                print_message(" %+10.2e", v < 0.0 ? NAN : sqrt(v / q[k]) - 1.0);
+                double v = arw__paper_eq15(&m.m, RESP[r].output, RESP[r].axis, t);
+                double dev = v < 0.0 ? NAN : sqrt(v / q[k]) - 1.0;
+                print_message(" %+10.2e", dev);
+                snprintf(what, sizeof what, "erratum %s at L=%g, t=%g s", RESP[r].name, lat, t);
+                check_printed(dev, (r == P_NU ? DOC_ERR_P_NU : DOC_ERR_PSI_UE)[l][col], what);
+                /* "+13 (x 14)": the printed sigma is 14 times the integral */
+                if (r == P_NU && l == 0 && col == 0)
+                    check_printed(dev + 1.0, "14", "printed / integral sigma^P_NU at 10 min");
+                col++;
             }
+            assert_int_equal(col, DOC_ERR_TIMES);
             print_message("\n");
         }
     }
     print_message("sigma(Eq.14)/sigma(Eq.8) - 1 at L = 39.9121 deg; in brackets the largest "
                   "|.| over L = 39.9121, 10, 75 deg\n");
     print_message("%-9s %19s %19s %19s %19s\n", "response", "30 min", "1 h", "5 h", "10 h");
+    double after5h = 0.0;
     for (int r = 0; r < NRESP; r++) {
         double dev[3][EQ8_TIMES];
         for (size_t l = 0; l < 3; l++) {
-            arw_model m = paper_model(lats[l]);
+            paper_case m = paper_model(lats[l]);
             eq14_vs_eq8(&m, r, &g, dev[l]);
         }
         print_message("%-9s", RESP[r].name);
-        for (size_t k = 0; k < EQ8_TIMES; k++)
-            print_message("  %+9.2e [%6.1e]", dev[0][k],
-                          fmax(fabs(dev[0][k]), fmax(fabs(dev[1][k]), fabs(dev[2][k]))));
+        for (size_t k = 0; k < EQ8_TIMES; k++) {
+            double worst = fmax(fabs(dev[0][k]), fmax(fabs(dev[1][k]), fabs(dev[2][k])));
+            print_message("  %+9.2e [%6.1e]", dev[0][k], worst);
+            snprintf(what, sizeof what, "%s Eq.14 vs Eq.8 at t=%g s, L=39.9121", RESP[r].name,
+                     EQ8_TIMES_S[k]);
+            check_printed(dev[0][k], DOC_EQ8[r][k][0], what);
+            snprintf(what, sizeof what, "%s Eq.14 vs Eq.8 at t=%g s, worst latitude", RESP[r].name,
+                     EQ8_TIMES_S[k]);
+            check_printed(worst, DOC_EQ8[r][k][1], what);
+            if (EQ8_TIMES_S[k] >= 18000.0)
+                after5h = fmax(after5h, worst);
+        }
         print_message("\n");
     }
+    /* "After 5 h, every Eq. 14 sigma is within 0.46 % of Eq. 8" */
+    check_printed(after5h, "0.46 %", "Eq.14 vs Eq.8 after 5 h, worst");
+
+    /* "The Schuler part of the exact frequency is higher by a factor
+     * sqrt(1 + (omega_F/omega_S)^2): by 7.1e-4 at the paper's latitude, 5.2e-5
+     * at 10 deg and 1.6e-3 at 75 deg.  After 10 h that is a phase drift of
+     * 0.032 rad at the paper's latitude." */
+    {
+        const char *const shift[3] = {"7.1e-4", "5.2e-5", "1.6e-3"};
+        for (size_t l = 0; l < 3; l++) {
+            paper_case m = paper_model(lats[l]);
+            double q = m.wF / m.wS, rel = sqrt(1.0 + q * q) - 1.0;
+            print_message("L=%-8g Schuler frequency shift %.2e", lats[l], rel);
+            snprintf(what, sizeof what, "Schuler frequency shift at L=%g", lats[l]);
+            check_printed(rel, shift[l], what);
+            if (l == 0) {
+                print_message(", phase drift after 10 h %.3f rad", rel * m.wS * 36000.0);
+                check_printed(rel * m.wS * 36000.0, "0.032", "phase drift after 10 h");
+            }
+            print_message("\n");
+        }
+    }
+    print_message("docs/paper.md numbers: closest match %.4f of half a unit: %s\n",
+                  printed_closest.err, printed_closest.what);
+    assert_int_equal(printed_mismatches, 0);
 }
 
 int main(void)

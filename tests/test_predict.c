@@ -5,6 +5,11 @@
 #include "arwalloc/arwalloc.h"
 #include "testutil.h"
 
+/* closed vs exact through the predictor: about ten times the 6.6e-14
+ * measured (GCC 12 -O2, GCC -O0 with the sanitizers, clang 14 -O2, -O3 and
+ * -O0 with the sanitizers alike; 6.1e-14 with FMA) */
+#define TOL_CLOSED_EXACT 7e-13
+
 static void destroy_null_is_a_no_op(void **state)
 {
     (void)state;
@@ -122,7 +127,11 @@ static void all_three_models_run_through_the_predictor(void **state)
         horiz[kind] = e.position_horizontal_m;
         arw_predictor_destroy(p);
     }
-    assert_close(horiz[ARW_MODEL_CLOSED], horiz[ARW_MODEL_EXACT], 1e-8, 0, "closed = exact");
+    print_message("predictor: closed vs exact horizontal position at 10 h: %.2e relative "
+                  "(tolerance %.0e)\n",
+                  arw_rel_diff(horiz[ARW_MODEL_CLOSED], horiz[ARW_MODEL_EXACT]), TOL_CLOSED_EXACT);
+    assert_close(horiz[ARW_MODEL_CLOSED], horiz[ARW_MODEL_EXACT], TOL_CLOSED_EXACT, 0,
+                 "closed = exact");
     /* the paper model leaves out east-from-east and north-from-north: less error */
     assert_true(horiz[ARW_MODEL_PAPER] < 0.95 * horiz[ARW_MODEL_EXACT]);
 }
