@@ -136,6 +136,13 @@ if cmp -s "$T/threads_1.json" "$T/threads_2.json" && [ -s "$T/threads_1.json" ];
     fail "--threads 1 and 2 give the same JSON"; fi
 if diff -r "$W/o1" "$W/o2" >/dev/null && [ -s "$W/o1/sweep.csv" ]; then pass; else
     fail "--threads 1 and 2 give the same --out files" "$(ls "$W/o1" "$W/o2" 2>&1)"; fi
+# automatic threads are capped by the machine and the work, whatever the
+# environment asks (OMP_NUM_THREADS=100000 crashed)
+export OMP_NUM_THREADS=100000
+run sweep --latitude-deg 0,30,60,80 --duration-h 5,10 --heading-deg 0,30 --format json
+unset OMP_NUM_THREADS
+check_status "sweep with OMP_NUM_THREADS=100000" 0 &&
+    if cmp -s "$T/out" "$T/threads_1.json"; then pass; else fail "OMP_NUM_THREADS=100000 changes the output"; fi
 py "grid order and keys" '
 import json, sys
 c = json.load(open(sys.argv[1]))["cases"]

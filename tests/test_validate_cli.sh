@@ -183,6 +183,12 @@ ok "threads 2" validate --runs 6 --seed 3 --duration-h 0.5 --threads 2 --format 
 ok "seed 4" validate --runs 6 --seed 4 --duration-h 0.5 --threads 2 --format json &&
     cp "$T/out" "$T/s4.json"
 if cmp -s "$T/t1.json" "$T/t2.json"; then pass; else fail "1 and 2 threads differ"; fi
+# automatic threads are capped by the machine, whatever the environment asks
+export OMP_NUM_THREADS=100000
+run_in "$T" validate --runs 6 --seed 3 --duration-h 0.5 --format json
+unset OMP_NUM_THREADS
+if [ "$status" -eq 0 ] && cmp -s "$T/out" "$T/t1.json"; then pass; else
+    fail "validate with OMP_NUM_THREADS=100000: status $status" "$(head -2 "$T/err")"; fi
 if cmp -s "$T/t1.json" "$T/s4.json"; then fail "seeds 3 and 4 give the same output"; else pass; fi
 
 # ---- CSV ----

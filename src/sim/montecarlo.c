@@ -455,8 +455,12 @@ arw_status arw_montecarlo_run(arw_montecarlo *mc)
     int stop = 0;
     int nthreads = mc->threads;
 #ifdef _OPENMP
-    if (nthreads <= 0)
+    /* automatic: the machine's cores, whatever OMP_NUM_THREADS says */
+    if (nthreads <= 0) {
         nthreads = omp_get_max_threads();
+        if (nthreads > omp_get_num_procs())
+            nthreads = omp_get_num_procs();
+    }
 #endif
     if (nthreads < 1)
         nthreads = 1;

@@ -438,7 +438,15 @@ arw_status arw_sweep_run(arw_sweep *sw)
         goto nomem;
     sw->n_cases = n;
 #ifdef _OPENMP
+    /* automatic: the machine's cores, whatever OMP_NUM_THREADS says; never
+     * more threads than cases */
     int nt = sw->threads > 0 ? sw->threads : omp_get_max_threads();
+    if (sw->threads <= 0 && nt > omp_get_num_procs())
+        nt = omp_get_num_procs();
+    if ((size_t)nt > n)
+        nt = (int)n;
+    if (nt < 1)
+        nt = 1;
 #pragma omp parallel for schedule(dynamic, 1) num_threads(nt)
 #endif
     for (size_t k = 0; k < n; k++)
