@@ -344,3 +344,29 @@ endif()
 add_library(arwalloc_report STATIC src/report/report_write.c)
 target_compile_options(arwalloc_report PRIVATE ${ARW_WARNINGS})
 target_link_libraries(arwalloc_report PUBLIC arwalloc_json arwalloc_plot arwalloc_static)
+
+# ---- Python module (python/arwalloc: ctypes over libarwalloc.so, numpy) ----
+# Installed under lib/python3/dist-packages (Debian's place for pure Python;
+# CMAKE_INSTALL_LIBDIR may be multiarch, which Python does not search), with
+# _install.py saying where the library is relative to the package, so that
+# an install with --prefix P works wherever P is.
+set(ARW_INSTALL_PYTHONDIR "lib/python3/dist-packages" CACHE STRING
+    "Where the arwalloc Python package is installed (relative to the prefix, or absolute)")
+if(IS_ABSOLUTE "${ARW_INSTALL_PYTHONDIR}" OR IS_ABSOLUTE "${CMAKE_INSTALL_LIBDIR}")
+  set(ARW_PY_LIBDIR "${CMAKE_INSTALL_FULL_LIBDIR}")
+else()
+  file(RELATIVE_PATH ARW_PY_LIBDIR "/prefix/${ARW_INSTALL_PYTHONDIR}/arwalloc"
+       "/prefix/${CMAKE_INSTALL_LIBDIR}")
+endif()
+file(CONFIGURE OUTPUT ${CMAKE_BINARY_DIR}/python/arwalloc/_install.py CONTENT
+     "\"\"\"Where the library of this install is (written by CMake).\"\"\"\nLIBRARY_DIR = \"@ARW_PY_LIBDIR@\"\nLIBRARY_NAME = \"libarwalloc.so.@PROJECT_VERSION_MAJOR@\"\n"
+     @ONLY)
+install(DIRECTORY python/arwalloc DESTINATION ${ARW_INSTALL_PYTHONDIR}
+        FILES_MATCHING PATTERN "*.py" PATTERN "__pycache__" EXCLUDE)
+install(FILES ${CMAKE_BINARY_DIR}/python/arwalloc/_install.py
+        DESTINATION ${ARW_INSTALL_PYTHONDIR}/arwalloc)
+if(ARW_BUILD_TESTS AND NOT ARW_SANITIZE) # python3 cannot load an instrumented library
+  # against the CLI's JSON, and a scratch install; skips only without numpy
+  add_test(NAME test_python COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/tests/test_python.py
+           $<TARGET_FILE:arwalloc> $<TARGET_FILE:arwalloc_cli> ${CMAKE_CURRENT_SOURCE_DIR})
+endif()
