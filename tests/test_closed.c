@@ -226,6 +226,14 @@ static void model_init_rejects_bad_latitude_and_earth(void **state)
     e = arw_earth_default();
     e.rate_rad_per_s = 0.0;
     assert_int_equal(arw_model_init(&m, ARW_MODEL_CLOSED, &e, 0.1), ARW_ERR_OUT_OF_RANGE);
+    e.rate_rad_per_s = 0.99 * ARW_EARTH_MIN_RATE_RAD_PER_S; /* the closed forms cancel below */
+    assert_int_equal(arw_model_init(&m, ARW_MODEL_CLOSED, &e, 0.1), ARW_ERR_OUT_OF_RANGE);
+    e = arw_earth_default();
+    e.radius_m = 1e-300; /* outside 1e5 to 1e9 m */
+    assert_int_equal(arw_model_init(&m, ARW_MODEL_CLOSED, &e, 0.1), ARW_ERR_OUT_OF_RANGE);
+    e = arw_earth_default();
+    e.gravity_mps2 = 1e300; /* outside 0.01 to 100 m/s^2 */
+    assert_int_equal(arw_model_init(&m, ARW_MODEL_CLOSED, &e, 0.1), ARW_ERR_OUT_OF_RANGE);
     e = arw_earth_default();
     e.gravity_mps2 = INFINITY;
     assert_int_equal(arw_model_init(&m, ARW_MODEL_CLOSED, &e, 0.1), ARW_ERR_NOT_FINITE);
@@ -257,6 +265,34 @@ static void overridden_earth_parameters_are_used(void **state)
     double s0[2][ARW_MOMENT_COUNT][3];
     arw_model_sensitivity(&earth, c, t, 2, s0);
     assert_true(arw_rel_diff(s0[1][0][1], sc[1][0][1]) > 0.1);
+}
+
+/* The smallest Earth rate accepted keeps the closed forms within 3e-8 of
+ * the exact model over 30 days at every latitude (measured 2.9e-9; at 1e-9
+ * rad/s the covariance was 1.7e-7 off, at 1e-12 sigma 1e-5, at 1e-30 10^7). */
+static void closed_equals_exact_down_to_the_smallest_earth_rate(void **state)
+{
+    (void)state;
+    const double rates[] = {ARW_EARTH_MIN_RATE_RAD_PER_S, 3e-7, 1e-6, 1e-5};
+    const double lats[] = {1e-3, 10.0, 39.9121, 75.0, 89.0};
+    double t[5] = {36.0, 3600.0, 86400.0, 864000.0, 2592000.0};
+    double c[3][3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}}, k[3] = {1, 1, 1};
+    arw_worst ws = {0.0, ""}, wc = {0.0, ""};
+    for (size_t r = 0; r < sizeof rates / sizeof rates[0]; r++)
+        for (size_t l = 0; l < sizeof lats / sizeof lats[0]; l++) {
+            arw_earth e = arw_earth_default();
+            e.rate_rad_per_s = rates[r];
+            arw_model mc, me;
+            assert_int_equal(arw_model_init(&mc, ARW_MODEL_CLOSED, &e, lats[l] * ARW_DEG_TO_RAD), ARW_OK);
+            assert_int_equal(arw_model_init(&me, ARW_MODEL_EXACT, &e, lats[l] * ARW_DEG_TO_RAD), ARW_OK);
+            double sc[5][ARW_MOMENT_COUNT][3], se[5][ARW_MOMENT_COUNT][3];
+            assert_int_equal(arw_model_sensitivity(&mc, c, t, 5, sc), ARW_OK);
+            assert_int_equal(arw_model_sensitivity(&me, c, t, 5, se), ARW_OK);
+            for (int i = 0; i < 5; i++)
+                compare(sc[i], se[i], k, 3e-8, 3e-8, "small Earth rate", t[i], &ws, &wc);
+        }
+    arw_worst_report(&ws, "closed vs exact at Earth rates 1e-7 to 1e-5 rad/s: sigma", 3e-8);
+    arw_worst_report(&wc, "closed vs exact at Earth rates 1e-7 to 1e-5 rad/s: covariance", 3e-8);
 }
 
 static void paper_model_is_within_half_a_percent_of_exact_after_5h(void **state)
@@ -312,6 +348,7 @@ int main(void)
         cmocka_unit_test(unsorted_times_give_the_same_answers),
         cmocka_unit_test(model_init_rejects_bad_latitude_and_earth),
         cmocka_unit_test(overridden_earth_parameters_are_used),
+        cmocka_unit_test(closed_equals_exact_down_to_the_smallest_earth_rate),
         cmocka_unit_test(paper_model_is_within_half_a_percent_of_exact_after_5h),
     };
     return cmocka_run_group_tests(tests, NULL, print_worst);

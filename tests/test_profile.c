@@ -265,9 +265,10 @@ BAD_FILE(rotation_with_one_position, "bad_rotation_one_position.json", ARW_ERR_I
          "@/bad_rotation_one_position.json: $.attitude.rotation.indexed.positions_deg: 1 "
          "position (at least 2 are needed: the IMU indexes between them)")
 BAD_FILE(earth_rate_above_a_quarter_of_schuler, "bad_earth_rate.json", ARW_ERR_OUT_OF_RANGE,
-         "@/bad_earth_rate.json: $.earth.rate_rad_per_s: 0.001 is out of range (allowed: > 0 and "
-         "<= 0.000309889 rad/s, a quarter of the Schuler rate sqrt(g/R) = 0.00123956 rad/s; the "
-         "model's closed forms need the Earth rate well below it)")
+         "@/bad_earth_rate.json: $.earth.rate_rad_per_s: 0.001 is out of range (allowed: 1e-07 to "
+         "0.000309889 rad/s; the closed forms need the Earth rate at most a quarter of the Schuler "
+         "rate sqrt(g/R) = 0.00123956 rad/s, and lose accuracy below 1e-07: a non-rotating Earth "
+         "is not modelled)")
 BAD_FILE(profile_that_does_not_exist, "nothere.json", ARW_ERR_INVALID_ARGUMENT,
          "@/nothere.json: cannot open: No such file or directory")
 
@@ -434,18 +435,26 @@ BAD_TEXT(duration_over_100000_h, "{\"latitude_deg\": 10, \"duration_h\": 100001}
          ARW_ERR_OUT_OF_RANGE,
          "p.json: $.duration_h: 100001 is out of range (allowed: > 0 and <= 100000 h)")
 BAD_TEXT(earth_radius_zero, HEAD "\"earth\": {\"radius_m\": 0}}", ARW_ERR_OUT_OF_RANGE,
-         "p.json: $.earth.radius_m: 0 is out of range (allowed: > 0 m)")
+         "p.json: $.earth.radius_m: 0 is out of range (allowed: 100000 to 1e+09 m)")
+BAD_TEXT(earth_radius_tiny, HEAD "\"earth\": {\"radius_m\": 1e-300}}", ARW_ERR_OUT_OF_RANGE,
+         "p.json: $.earth.radius_m: 1e-300 is out of range (allowed: 100000 to 1e+09 m)")
 BAD_TEXT(earth_gravity_negative, HEAD "\"earth\": {\"gravity_mps2\": -9.8}}", ARW_ERR_OUT_OF_RANGE,
-         "p.json: $.earth.gravity_mps2: -9.8 is out of range (allowed: > 0 m/s^2)")
-BAD_TEXT(earth_default_rate_too_fast_for_a_big_radius, HEAD "\"earth\": {\"radius_m\": 1e12}}",
-         ARW_ERR_OUT_OF_RANGE,
+         "p.json: $.earth.gravity_mps2: -9.8 is out of range (allowed: 0.01 to 100 m/s^2)")
+BAD_TEXT(earth_gravity_huge, HEAD "\"earth\": {\"gravity_mps2\": 1e300}}", ARW_ERR_OUT_OF_RANGE,
+         "p.json: $.earth.gravity_mps2: 1e+300 is out of range (allowed: 0.01 to 100 m/s^2)")
+BAD_TEXT(earth_default_rate_too_fast_for_a_big_radius,
+         HEAD "\"earth\": {\"radius_m\": 1e9, \"gravity_mps2\": 0.01}}", ARW_ERR_OUT_OF_RANGE,
          "p.json: $.earth: the default Earth rate 7.292115e-05 rad/s is above a quarter of the "
-         "Schuler rate sqrt(g/R) = 3.1305e-06 rad/s for this radius_m and gravity_mps2 (give a "
-         "rate_rad_per_s <= 7.82624e-07 rad/s)")
-BAD_TEXT(earth_schuler_rate_overflows, HEAD "\"earth\": {\"radius_m\": 1e-300, \"gravity_mps2\": 1e300}}",
+         "Schuler rate sqrt(g/R) = 3.16228e-06 rad/s for this radius_m and gravity_mps2 (give a "
+         "rate_rad_per_s <= 7.90569e-07 rad/s)")
+/* The closed forms lose accuracy to cancellation at tiny Earth rates (3.4e10
+ * m for 925 m at 1e-30 rad/s): refused, with the range. */
+BAD_TEXT(earth_rate_too_small_for_the_closed_forms, HEAD "\"earth\": {\"rate_rad_per_s\": 1e-30}}",
          ARW_ERR_OUT_OF_RANGE,
-         "p.json: $.earth: gravity_mps2 1e+300 and radius_m 1e-300 give a Schuler rate sqrt(g/R) "
-         "of inf rad/s (allowed: a finite rate > 0)")
+         "p.json: $.earth.rate_rad_per_s: 1e-30 is out of range (allowed: 1e-07 to 0.000309889 "
+         "rad/s; the closed forms need the Earth rate at most a quarter of the Schuler rate "
+         "sqrt(g/R) = 0.00123956 rad/s, and lose accuracy below 1e-07: a non-rotating Earth is "
+         "not modelled)")
 BAD_TEXT(earth_unknown_member, HEAD "\"earth\": {\"radius\": 6e6}}", ARW_ERR_INVALID_ARGUMENT,
          "p.json: $.earth: unknown key 'radius' (did you mean 'radius_m'?)")
 BAD_TEXT(arw_needs_all_three, HEAD "\"arw_deg_per_sqrt_h\": {\"x\": 0.003, \"y\": 0.003}}",
@@ -1262,7 +1271,9 @@ int main(int argc, char **argv)
         cmocka_unit_test(earth_radius_zero),
         cmocka_unit_test(earth_gravity_negative),
         cmocka_unit_test(earth_default_rate_too_fast_for_a_big_radius),
-        cmocka_unit_test(earth_schuler_rate_overflows),
+        cmocka_unit_test(earth_radius_tiny),
+        cmocka_unit_test(earth_gravity_huge),
+        cmocka_unit_test(earth_rate_too_small_for_the_closed_forms),
         cmocka_unit_test(earth_unknown_member),
         cmocka_unit_test(arw_needs_all_three),
         cmocka_unit_test(arw_negative),

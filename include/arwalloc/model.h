@@ -44,6 +44,20 @@ typedef struct arw_earth {
 
 ARW_API arw_earth arw_earth_default(void);
 
+/* The ranges arw_model_init accepts (and the profile reader names):
+ *   radius_m 1e5 to 1e9 m, gravity_mps2 0.01 to 100 m/s^2, and an Earth rate
+ *   from ARW_EARTH_MIN_RATE_RAD_PER_S to a quarter of the Schuler rate
+ *   sqrt(g/R).  Below 1e-7 rad/s the closed forms lose accuracy to
+ *   cancellation (the east-north covariance 1.7e-7 off at 1e-9 rad/s over
+ *   30 days, sigma 1e-5 off at 1e-12): a non-rotating Earth is not modelled.
+ *   Measured closed against exact over 30 days, latitudes 0 to 89 deg: 3e-9
+ *   relative from 1e-7 to 1e-6 rad/s, 1.5e-13 at the Earth's rate. */
+#define ARW_EARTH_MIN_RATE_RAD_PER_S 1e-7
+#define ARW_EARTH_MIN_RADIUS_M 1e5
+#define ARW_EARTH_MAX_RADIUS_M 1e9
+#define ARW_EARTH_MIN_GRAVITY_MPS2 0.01
+#define ARW_EARTH_MAX_GRAVITY_MPS2 100.0
+
 /* Three fidelity levels.
  *   CLOSED (default): the complete response matrix in closed form, exact modal
  *     frequencies, every output to every axis, cross terms included.
@@ -106,9 +120,9 @@ typedef struct arw_model {
 
 /* Given: kind, earth (NULL for the default), latitude_rad (|L| <= 89 deg).
  * Returned: *model initialised.
- * Status: ARW_ERR_LATITUDE beyond 89 deg; ARW_ERR_NOT_FINITE or
- * ARW_ERR_OUT_OF_RANGE for earth parameters that are not finite and positive
- * (radius, gravity) or not finite and non-negative (rate).  On error *model is
+ * Status: ARW_ERR_LATITUDE beyond 89 deg; ARW_ERR_NOT_FINITE for earth
+ * parameters that are not finite, ARW_ERR_OUT_OF_RANGE for those outside the
+ * ranges above.  On error *model is
  * left unusable. */
 ARW_API arw_status arw_model_init(arw_model *model, arw_model_kind kind,
                                   const arw_earth *earth, double latitude_rad);

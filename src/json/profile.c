@@ -175,9 +175,9 @@ static arw_status read_earth(arw__jctx *c, const cJSON *root, arw_earth *earth)
     if (st != ARW_OK)
         return st;
     if (present) {
-        if (!(v > 0.0))
-            return arw__j_fail(c, ARW_ERR_OUT_OF_RANGE, "%s is out of range (allowed: > 0 m)",
-                        arw__num(v).s);
+        if (!(v >= ARW_EARTH_MIN_RADIUS_M && v <= ARW_EARTH_MAX_RADIUS_M))
+            return arw__j_fail(c, ARW_ERR_OUT_OF_RANGE, "%s is out of range (allowed: %s to %s m)",
+                        arw__num(v).s, num6(ARW_EARTH_MIN_RADIUS_M).s, num6(ARW_EARTH_MAX_RADIUS_M).s);
         earth->radius_m = v;
         arw__j_path_pop(c, m);
     }
@@ -185,9 +185,10 @@ static arw_status read_earth(arw__jctx *c, const cJSON *root, arw_earth *earth)
     if (st != ARW_OK)
         return st;
     if (present) {
-        if (!(v > 0.0))
-            return arw__j_fail(c, ARW_ERR_OUT_OF_RANGE, "%s is out of range (allowed: > 0 m/s^2)",
-                        arw__num(v).s);
+        if (!(v >= ARW_EARTH_MIN_GRAVITY_MPS2 && v <= ARW_EARTH_MAX_GRAVITY_MPS2))
+            return arw__j_fail(c, ARW_ERR_OUT_OF_RANGE, "%s is out of range (allowed: %s to %s m/s^2)",
+                        arw__num(v).s, num6(ARW_EARTH_MIN_GRAVITY_MPS2).s,
+                        num6(ARW_EARTH_MAX_GRAVITY_MPS2).s);
         earth->gravity_mps2 = v;
         arw__j_path_pop(c, m);
     }
@@ -204,12 +205,13 @@ static arw_status read_earth(arw__jctx *c, const cJSON *root, arw_earth *earth)
     if (st != ARW_OK)
         return st;
     if (present) {
-        if (!(v > 0.0 && v <= max_rate))
+        if (!(v >= ARW_EARTH_MIN_RATE_RAD_PER_S && v <= max_rate))
             return arw__j_fail(c, ARW_ERR_OUT_OF_RANGE,
-                        "%s is out of range (allowed: > 0 and <= %s rad/s, a quarter of the "
-                        "Schuler rate sqrt(g/R) = %s rad/s; the model's closed forms need the "
-                        "Earth rate well below it)",
-                        arw__num(v).s, num6(max_rate).s, num6(ws).s);
+                        "%s is out of range (allowed: %s to %s rad/s; the closed forms need the "
+                        "Earth rate at most a quarter of the Schuler rate sqrt(g/R) = %s rad/s, "
+                        "and lose accuracy below %s: a non-rotating Earth is not modelled)",
+                        arw__num(v).s, num6(ARW_EARTH_MIN_RATE_RAD_PER_S).s, num6(max_rate).s,
+                        num6(ws).s, num6(ARW_EARTH_MIN_RATE_RAD_PER_S).s);
         earth->rate_rad_per_s = v;
         arw__j_path_pop(c, m);
     } else if (!(earth->rate_rad_per_s <= max_rate)) {

@@ -56,11 +56,13 @@ arw_status arw_model_init(arw_model *m, arw_model_kind kind, const arw_earth *ea
         return ARW_ERR_NOT_FINITE;
     if (!(fabs(latitude_rad) <= ARW_MAX_LATITUDE_DEG * ARW_DEG_TO_RAD))
         return ARW_ERR_LATITUDE;
-    if (!(e.radius_m > 0.0) || !(e.gravity_mps2 > 0.0))
+    if (!(e.radius_m >= ARW_EARTH_MIN_RADIUS_M && e.radius_m <= ARW_EARTH_MAX_RADIUS_M) ||
+        !(e.gravity_mps2 >= ARW_EARTH_MIN_GRAVITY_MPS2 && e.gravity_mps2 <= ARW_EARTH_MAX_GRAVITY_MPS2))
         return ARW_ERR_OUT_OF_RANGE;
     double ws = sqrt(e.gravity_mps2 / e.radius_m);
-    /* the closed forms need Omega > 0 and well below the Schuler rate */
-    if (!(e.rate_rad_per_s > 0.0) || !(e.rate_rad_per_s <= 0.25 * ws))
+    /* the closed forms need Omega well below the Schuler rate, and not so
+     * small that their terms cancel (model.h) */
+    if (!(e.rate_rad_per_s >= ARW_EARTH_MIN_RATE_RAD_PER_S) || !(e.rate_rad_per_s <= 0.25 * ws))
         return ARW_ERR_OUT_OF_RANGE;
     memset(m, 0, sizeof *m);
     m->kind_ = kind;
