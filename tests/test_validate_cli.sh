@@ -183,6 +183,17 @@ ok "threads 2" validate --runs 6 --seed 3 --duration-h 0.5 --threads 2 --format 
 ok "seed 4" validate --runs 6 --seed 4 --duration-h 0.5 --threads 2 --format json &&
     cp "$T/out" "$T/s4.json"
 if cmp -s "$T/t1.json" "$T/t2.json"; then pass; else fail "1 and 2 threads differ"; fi
+# without a terminal, progress and the time left come as lines (every 10 s;
+# here every 0.001 s), and the output is the same
+run_in "$T" validate --runs 40 --seed 3 --duration-h 3 --threads 1 --format json
+cp "$T/out" "$T/quiet.json"
+export ARWALLOC_PROGRESS_INTERVAL_S=0.001
+run_in "$T" validate --runs 40 --seed 3 --duration-h 3 --threads 1 --format json
+unset ARWALLOC_PROGRESS_INTERVAL_S
+if [ "$status" -eq 0 ] && cmp -s "$T/out" "$T/quiet.json" && [ -s "$T/err" ] &&
+    ! grep -qv '^arwalloc validate: runs [0-9.]* % done, [0-9hmins ]* left$' "$T/err"; then pass; else
+    fail "progress lines without a terminal: status $status" "$(head -3 "$T/err")"; fi
+
 # automatic threads are capped by the machine, whatever the environment asks
 export OMP_NUM_THREADS=100000
 run_in "$T" validate --runs 6 --seed 3 --duration-h 0.5 --format json
@@ -300,7 +311,7 @@ if command -v script >/dev/null 2>&1; then
     fresh_dir
     (cd "$W" && script -qec "'$BIN' validate --runs 20 --duration-h 0.5 -o r.txt" /dev/null) \
         >"$T/tty" 2>&1
-    if tr '\r' '\n' <"$T/tty" | grep -q '^arwalloc validate: runs \[#*\] 100.0 %$'; then pass; else
+    if tr '\r' '\n' <"$T/tty" | grep -q 'arwalloc validate: runs \[#*\] 100.0 %, [0-9hmins ]* left$'; then pass; else
         fail "progress bar on a terminal" "$(od -c "$T/tty" | head -5)"; fi
 fi
 

@@ -11,6 +11,7 @@
 
 #include <float.h>
 #include <math.h>
+#include <time.h>
 #include <signal.h>
 #include <stdbool.h>
 #include <stdint.h>
@@ -138,7 +139,9 @@ static void print_usage(FILE *f)
           "  --force                 allow replacing existing files\n"
           "  -h, --help              show this help\n"
           "\n"
-          "A progress bar goes to stderr when it is a terminal.  Ctrl-C stops the\n"
+          "A progress bar with the time left goes to stderr when it is a terminal,\n"
+          "otherwise a line every 10 s (ARWALLOC_PROGRESS_INTERVAL_S to change it;\n"
+          "none for a shorter run).  Ctrl-C stops the\n"
           "runs; the report then covers the times reached (exit status 1).\n"
           "Exit status: 0 success, 1 runtime failure or interrupted, 2 bad command line.\n",
           f);
@@ -345,12 +348,47 @@ typedef struct progress {
     bool tty;
     const char *label;
     int last_permille;
+    double start_s, last_line_s; /* CLOCK_MONOTONIC */
+    double interval_s;           /* without a terminal: a line this often */
 } progress;
+
+/* Without a terminal: a line every 10 s, or every ARWALLOC_PROGRESS_INTERVAL_S
+ * (a positive number of seconds) when that is set. */
+static double progress_interval_s(void)
+{
+    const char *e = getenv("ARWALLOC_PROGRESS_INTERVAL_S");
+    char *end = NULL;
+    double v = e && *e ? strtod(e, &end) : 0.0;
+    return e && *e && end && *end == '\0' && v > 0.0 && isfinite(v) ? v : 10.0;
+}
+
+static double now_s(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
+/* "1 h 02 min", "3 min 05 s", "12 s" */
+static void eta_text(double s, char *buf, size_t size)
+{
+    if (!(s >= 0.0) || !isfinite(s))
+        snprintf(buf, size, "?");
+    else if (s >= 3600.0)
+        snprintf(buf, size, "%d h %02d min", (int)(s / 3600.0), (int)fmod(s / 60.0, 60.0));
+    else if (s >= 60.0)
+        snprintf(buf, size, "%d min %02d s", (int)(s / 60.0), (int)fmod(s, 60.0));
+    else
+        snprintf(buf, size, "%d s", (int)s);
+}
 
 static int on_progress(void *user, double fraction)
 {
     progress *p = user;
     int permille = (int)(fraction * 1000.0);
+    double t = now_s(), elapsed = t - p->start_s;
+    char eta[32];
+    eta_text(fraction > 0.0 ? elapsed * (1.0 - fraction) / fraction : NAN, eta, sizeof eta);
     if (p->tty && permille != p->last_permille) {
         p->last_permille = permille;
         int filled = permille * 30 / 1000;
@@ -358,7 +396,13 @@ static int on_progress(void *user, double fraction)
         for (int i = 0; i < 30; i++)
             bar[i] = i < filled ? '#' : '.';
         bar[30] = '\0';
-        fprintf(stderr, "\r" PREFIX ": %s [%s] %5.1f %%", p->label, bar, permille / 10.0);
+        fprintf(stderr, "\r\033[K" PREFIX ": %s [%s] %5.1f %%, %s left", p->label, bar,
+                permille / 10.0, eta);
+        fflush(stderr);
+    } else if (!p->tty && t - p->last_line_s >= p->interval_s && fraction < 1.0) {
+        /* a batch job's log: a line every interval, none for a short run */
+        p->last_line_s = t;
+        fprintf(stderr, PREFIX ": %s %.1f %% done, %s left\n", p->label, 100.0 * fraction, eta);
         fflush(stderr);
     }
     return interrupted != 0;
@@ -489,7 +533,8 @@ static cli_exit run_validation(const validate_options *o, const mission_setup *m
     }
     for (size_t k = 0; k < n; k++)
         t_s[k] = o->m.times_h[k] * ARW_HOUR_S;
-    progress pr = {isatty(fileno(stderr)) != 0, label, -1};
+    double t0 = now_s();
+    progress pr = {isatty(fileno(stderr)) != 0, label, -1, t0, t0, progress_interval_s()};
     arw_status st = arw_montecarlo_set_latitude(mc, ms->latitude_rad);
     if (st == ARW_OK)
         st = arw_montecarlo_set_earth(mc, &ms->earth);
