@@ -353,8 +353,9 @@ static void plot_rejects_invalid_descriptions(void **state)
     free(svg);
 }
 
-/* The legend avoids the data: inside, in the emptiest corner; below the
- * plot, in a taller image, when it has more than four entries. */
+/* The legend never covers the data: inside, in a corner it hides no point
+ * in; below the plot, in a taller image, when it has more than four entries
+ * or every corner would hide a point. */
 static void legend_avoids_the_data(void **state)
 {
     (void)state;
@@ -400,6 +401,19 @@ static void legend_avoids_the_data(void **state)
     p.n_series = 5;
     svg = render(&p);
     assert_non_null(strstr(svg, "height=\"494\" viewBox=\"0 0 720 494\""));
+    free(svg);
+
+    /* data in every corner: a short legend goes below too, never over a point */
+    double xc[21], yc[21];
+    for (int i = 0; i < 21; i++) {
+        xc[i] = i / 2.0;
+        yc[i] = i % 2 ? 9.5 : 0.3; /* near the top and the bottom, across the whole width */
+    }
+    arw__svg_series zig = {"zigzag", xc, yc, 21, NULL, NULL, ARW__SVG_POINTS, 0};
+    p = only(&zig);
+    svg = render(&p);
+    assert_null(strstr(svg, "stroke=\"#bbbbbb\""));                 /* no box inside */
+    assert_non_null(strstr(svg, "height=\"430\" viewBox=\"0 0 720 430\"")); /* 400 + 14 + 16 */
     free(svg);
 }
 

@@ -500,8 +500,15 @@ char *arw__svg_render_plot(const arw__svg_plot *p)
     }
     f.ax = make_axis_exact(xmin, xmax);
     f.ay = make_axis(ymin, ymax);
-    /* a long legend goes below the plot, in columns, and the image grows */
+    /* a long legend goes below the plot, in columns, and the image grows;
+     * so does a short one that would hide a point in every corner */
     int below = n_legend > LEGEND_INSIDE_MAX;
+    double corner_x = f.x0 + 10, corner_y = f.y0 + 8;
+    if (!below && n_legend > 0) {
+        double bw = legend_width(p), bh = 8.0 + 16.0 * n_legend;
+        legend_corner(p, &f, bw, bh, &corner_x, &corner_y);
+        below = covered(p, &f, corner_x, corner_y, bw, bh) > 0;
+    }
     /* below: columns as wide as the longest entry, across the whole image */
     double legend_avail = width - 2.0 * LEGEND_SIDE_PX;
     int cols = below ? (int)fmax(1.0, fmin(3.0, floor(legend_avail / legend_width(p)))) : 1;
@@ -542,7 +549,8 @@ char *arw__svg_render_plot(const arw__svg_plot *p)
             lx = LEGEND_SIDE_PX;
             ly = height + 2.0;
         } else {
-            legend_corner(p, &f, lw, 8.0 + 16.0 * n_legend, &lx, &ly);
+            lx = corner_x;
+            ly = corner_y;
             sb_fmt(&b, "<rect x=\"%p\" y=\"%p\" width=\"%p\" height=\"%d\" fill=\"#ffffff\" "
                        "fill-opacity=\"0.85\" stroke=\"#bbbbbb\"/>\n",
                    lx, ly, lw, 8 + 16 * n_legend);
