@@ -129,6 +129,25 @@ for h in (275, 300, 350):
 PY
     fail "attitude plot heading 0 to 360" "$(tail -3 "$T/pyout")"; fi
 
+# ---- user text is literal text in report.md: markup escaped, tables whole ----
+cat >"$W/odd.json" <<'J'
+[{"id": "<b>x|y*z</b>", "quantity": "heading", "limit_deg": 0.05, "at_h": [10]},
+ {"id": "a_b", "quantity": "tilt_east", "limit_arcsec": 40, "at_h": [10]}]
+J
+run allocate --requirements odd.json --report odd
+expect "allocate with odd ids --report" 0
+if python3 - "$W/odd/report.md" >"$T/pyout" 2>&1 <<'PY'; then pass; else
+import re, sys
+md = open(sys.argv[1]).read()
+assert "<b>" not in md and "&lt;b&gt;x\\|y\\*z&lt;/b&gt;" in md, [l for l in md.splitlines() if "x" in l and "y" in l][:3]
+assert "a_b" in md   # an underscore inside a word stays as it is
+for table in re.findall(r"(?:^\|.*\n)+", md, re.M):
+    rows = table.splitlines()
+    cells = [len(re.findall(r"(?<!\\)\|", r)) for r in rows]
+    assert len(set(cells)) == 1, rows
+PY
+    fail "report.md escapes user text" "$(tail -3 "$T/pyout")"; fi
+
 # ---- infeasible: exit 3, and a report that says so ----
 cat >"$W/tight.json" <<'J'
 [{"id": "cep10", "quantity": "position_horizontal", "statistic": "cep", "limit_nmi": 0.01, "at_h": [10]},

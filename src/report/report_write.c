@@ -49,12 +49,32 @@ static void sb_fmt(arw__text *b, const char *fmt, ...)
 }
 
 /* Markdown table cell: escape the pipe. */
+/* User text (ids, labels, grade names, descriptions) as literal Markdown
+ * text: HTML markup as entities, Markdown punctuation backslash-escaped,
+ * control characters as spaces, so a name like "<script>" or "a|b" shows as
+ * written and cannot break a table. */
+static int md_alnum(char c)
+{
+    return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9');
+}
+
 static void sb_md(arw__text *b, const char *t)
 {
+    const char *s0 = t;
     for (; *t; t++) {
-        if (*t == '|')
-            arw__text_str(b, "\\|");
-        else if (*t == '\n' || *t == '\r')
+        unsigned char ch = (unsigned char)*t;
+        /* an underscore inside a word is literal (position_cep stays so) */
+        int word_ = ch == '_' && t > s0 && md_alnum(t[-1]) && md_alnum(t[1]);
+        if (ch == '<')
+            arw__text_str(b, "&lt;");
+        else if (ch == '>')
+            arw__text_str(b, "&gt;");
+        else if (ch == '&')
+            arw__text_str(b, "&amp;");
+        else if (strchr("|\\`*_[]", ch) && ch != '\0' && !word_) {
+            arw__text_str(b, "\\");
+            arw__text_add(b, t, 1);
+        } else if (ch < 0x20 || ch == 0x7f)
             arw__text_str(b, " ");
         else
             arw__text_add(b, t, 1);
