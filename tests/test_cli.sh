@@ -557,6 +557,19 @@ abad "profile without requirements" 2 "$T/in/bare.json: no requirements (give th
     "$T/in/bare.json"
 abad "format" 2 "--format: unknown format 'csv' (allowed: table, json)" --format csv
 
+# raw text never reaches the terminal: an escape sequence in an id is shown
+# as '?', and a message naming a path with a newline stays one line
+printf '[{"id": "\\u001b[2Jx", "quantity": "heading", "limit_deg": 0.05, "at_h": [10]}]\n' >"$T/in/esc.json"
+if ok "an escape sequence in an id" allocate --requirements "$T/in/esc.json"; then
+    if grep -q "$(printf '\033')" "$T/out"; then fail "the table passes an escape sequence through"
+    elif grep -q '?\[2Jx' "$T/out"; then pass; else fail "the id is not shown" "$(cat "$T/out")"; fi
+fi
+nl_path="$T/in/two
+lines.json"
+run_in "$T" predict "$nl_path"
+if [ "$status" -eq 2 ] && [ "$(wc -l <"$T/err")" -eq 1 ] && grep -q "two?lines.json" "$T/err"; then pass; else
+    fail "a path with a newline gives a two-line error" "$(cat "$T/err")"; fi
+
 # the default mission: feasible, and the JSON has the documented keys
 if ok "allocate default" allocate; then
     grep -q '^# result:    feasible$' "$T/out"

@@ -213,8 +213,9 @@ static cli_exit write_result(FILE *f, const alloc_options *o, const arw_allocato
     } else {
         fprintf(f, "# arwalloc %s allocate: least-cost gyro ARW (closed model, exact post-check)\n",
                 arw_version());
+        char t1[80], t2[80], t3[80], t4[80], t5[80];
         for (size_t i = 0; i < o->n_missions; i++)
-            fprintf(f, "# mission:   %s (%.10g deg, %.10g h)\n", mission_label(o, i),
+            fprintf(f, "# mission:   %s (%.10g deg, %.10g h)\n", cli_text(t1, sizeof t1, mission_label(o, i)),
                     arw_mission_latitude_rad(o->missions[i]) / ARW_DEG_TO_RAD,
                     arw_mission_duration_s(o->missions[i]) / ARW_HOUR_S);
         fprintf(f, "# result:    %s\n", feasible ? "feasible" : "INFEASIBLE: no allowed gyros meet every requirement");
@@ -233,11 +234,13 @@ static cli_exit write_result(FILE *f, const alloc_options *o, const arw_allocato
         for (int i = 0; i < 3; i++) {
             double kd = k[i] / ARW_DEG_PER_SQRT_H_TO_RAD_PER_SQRT_S;
             fprintf(f, "%-6c %16.6g %20.6g  %s\n", "xyz"[i], kd,
-                    kd * ARW_DEG_PER_SQRT_H_TO_DEG_PER_H_PER_SQRT_HZ, grade[i] ? grade[i] : "");
+                    kd * ARW_DEG_PER_SQRT_H_TO_DEG_PER_H_PER_SQRT_HZ,
+                    cli_text(t1, sizeof t1, grade[i] ? grade[i] : ""));
         }
         for (size_t q = 0; q < n_alt; q++)
-            fprintf(f, "alternative %zu: %s, %s, %s at cost %.8g\n", q + 1, alt_grade[q][0],
-                    alt_grade[q][1], alt_grade[q][2], alt_cost[q]);
+            fprintf(f, "alternative %zu: %s, %s, %s at cost %.8g\n", q + 1,
+                    cli_text(t1, sizeof t1, alt_grade[q][0]), cli_text(t2, sizeof t2, alt_grade[q][1]),
+                    cli_text(t3, sizeof t3, alt_grade[q][2]), alt_cost[q]);
         fprintf(f, "total cost: %.8g%s\n\n", arw_allocator_cost(a), feasible ? "" : " (the best gyros allowed)");
         fprintf(f, "%-20s %-16s %-20s %-10s %12s %-7s %12s %10s %8s %10s %14s\n", "profile", "id",
                 "quantity", "statistic", "limit", "unit", feasible ? "predicted" : "best", "margin[%]",
@@ -249,8 +252,10 @@ static cli_exit write_result(FILE *f, const alloc_options *o, const arw_allocato
             double margin = feasible ? r->margin_percent : 100.0 * (r->limit - r->best) / r->limit;
             if (fabs(margin) < 5e-4)
                 margin = 0.0;
-            fprintf(f, "%-20s %-16s %-20s %-10s %12.6g %-7s %12.6g %10.3f %8s %10.4g %14.6g\n", r->profile,
-                    r->id, r->quantity, r->statistic, r->limit, r->unit, feasible ? r->predicted : r->best,
+            fprintf(f, "%-20s %-16s %-20s %-10s %12.6g %-7s %12.6g %10.3f %8s %10.4g %14.6g\n",
+                    cli_text(t1, sizeof t1, r->profile), cli_text(t2, sizeof t2, r->id),
+                    cli_text(t3, sizeof t3, r->quantity), cli_text(t4, sizeof t4, r->statistic),
+                    r->limit, cli_text(t5, sizeof t5, r->unit), feasible ? r->predicted : r->best,
                     margin, r->binding ? "yes" : "no", r->worst_time_h, r->cost_per_percent);
         }
     }

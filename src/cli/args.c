@@ -28,6 +28,22 @@ void cli_error_set(cli_error *err, const char *fmt, ...)
     va_start(ap, fmt);
     (void)vsnprintf(err->msg, sizeof err->msg, fmt, ap);
     va_end(ap);
+    /* one line, whatever a path or value held: control characters (a
+     * newline, an escape sequence) as '?' */
+    for (char *p = err->msg; *p; p++)
+        if ((unsigned char)*p < 0x20 || (unsigned char)*p == 0x7f)
+            *p = '?';
+}
+
+const char *cli_text(char *buf, size_t size, const char *text)
+{
+    size_t n = 0;
+    for (; text && text[n] && n + 1 < size; n++) {
+        unsigned char c = (unsigned char)text[n];
+        buf[n] = c < 0x20 || c == 0x7f ? '?' : (char)c;
+    }
+    buf[n] = '\0';
+    return buf;
 }
 
 const char *cli_quote(char buf[CLI_QUOTE_SIZE], const char *text, size_t len)

@@ -107,6 +107,10 @@ typedef struct cli_range {
  * 0 or a subnormal is accepted; -0 becomes 0).
  * Messages: "<opt>: 'abc' is not a number (allowed: <spec->allowed>)",
  * "<opt>: 'inf' is not a finite number (...)", "<opt>: 95 is out of range (...)". */
+/* text for a terminal table: control characters (escape sequences,
+ * newlines) as '?', cut to size - 1 bytes; buf is returned. */
+const char *cli_text(char *buf, size_t size, const char *text);
+
 cli_exit cli_parse_number(const cli_option_spec *spec, const char *text, cli_range range,
                           double *out, cli_error *err);
 
