@@ -70,6 +70,7 @@ set(ARW_LIB_SOURCES
   src/json/csv_attitude.c
   src/alloc/statistics.c
   src/alloc/evaluate.c
+  src/alloc/build.c
   src/json/requirements.c
   src/alloc/allocate.c
   src/report/sha256.c
@@ -236,6 +237,12 @@ if(ARW_BUILD_TESTS)
   if(CMAKE_C_COMPILER_ID MATCHES "GNU|Clang" AND NOT APPLE)
     target_compile_definitions(test_requirements PRIVATE ARW_TEST_WRAP_MALLOC)
     target_link_options(test_requirements PRIVATE
+                        -Wl,--wrap=malloc,--wrap=calloc,--wrap=realloc,--wrap=free)
+  endif()
+  arw_add_test(test_builders)
+  if(CMAKE_C_COMPILER_ID MATCHES "GNU|Clang" AND NOT APPLE)
+    target_compile_definitions(test_builders PRIVATE ARW_TEST_WRAP_MALLOC)
+    target_link_options(test_builders PRIVATE
                         -Wl,--wrap=malloc,--wrap=calloc,--wrap=realloc,--wrap=free)
   endif()
   arw_add_test(test_sweep)

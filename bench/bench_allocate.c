@@ -211,15 +211,13 @@ int main(void)
         fprintf(stderr, "bench_allocate: %s\n", err);
         return 1;
     }
-    char wrapped[4096];
-    snprintf(wrapped, sizeof wrapped, "{\"requirements\": %s}", arw_mission_requirements_json(dm));
     const char *ship_reqs =
         "[{\"id\": \"cep72\", \"quantity\": \"position_horizontal\", \"statistic\": \"cep\", \"limit_nmi\": 1, \"at_h\": [72]},"
         " {\"id\": \"cep_window\", \"quantity\": \"position_horizontal\", \"statistic\": \"drms\", \"limit_nmi\": 1.5, \"window_h\": [0, 72]},"
         " {\"id\": \"vel_window\", \"quantity\": \"velocity_horizontal\", \"limit_mps\": 3, \"window_h\": [24, 72]},"
         " {\"id\": \"hdg72\", \"quantity\": \"heading\", \"limit_deg\": 0.05, \"at_h\": [72]},"
         " {\"id\": \"tilt\", \"quantity\": \"tilt_east\", \"statistic\": \"3sigma\", \"limit_arcsec\": 200, \"at_h\": [24, 48, 72]}]";
-    if (arw_requirements_parse(wrapped, strlen(wrapped), "default", 0, &drs, err, sizeof err) ||
+    if (arw_requirements_parse_mission(dm, "default", &drs, err, sizeof err) ||
         arw_requirements_parse(ship_reqs, strlen(ship_reqs), "ship", 0, &srs, err, sizeof err) ||
         arw_cost_parse(arw_mission_cost_json(dm), strlen(arw_mission_cost_json(dm)), "cost", &cost, err,
                        sizeof err)) {

@@ -60,11 +60,8 @@ int main(void)
         fprintf(stderr, "bench_sweep: %s\n", err);
         return 1;
     }
-    char wrapped[4096];
-    snprintf(wrapped, sizeof wrapped, "{\"requirements\": %s}", arw_mission_requirements_json(m));
     const char *cj = arw_mission_cost_json(m);
-    if (arw_requirements_parse(wrapped, strlen(wrapped), "default", arw_mission_duration_s(m), &rs,
-                               err, sizeof err) ||
+    if (arw_requirements_parse_mission(m, "default", &rs, err, sizeof err) ||
         arw_cost_parse(cj, strlen(cj), "cost", &cost, err, sizeof err)) {
         fprintf(stderr, "bench_sweep: %s\n", err);
         return 1;

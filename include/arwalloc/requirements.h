@@ -7,8 +7,13 @@
  *   {"id": "pos72", "quantity": "position_horizontal", "statistic": "cep",
  *    "limit_nmi": 1.0, "at_h": [72]}
  * Limits are stored in SI (m, m/s, rad) together with the value and unit the
- * user wrote, for reports.  Everything here is immutable after parsing;
- * *_destroy(NULL) is a no-op.
+ * user wrote, for reports.  Sets and cost models come from JSON (the
+ * parsers) or from code (the builders, arw_requirements_create/add and
+ * arw_cost_create); the parsers use the builders, so both accept exactly
+ * the same objects.  A cost model is immutable; a requirement set changes
+ * only through arw_requirements_add (a parsed one is complete).  The builders
+ * copy what they are given (times, grades, names) and keep no pointer to
+ * caller memory.  *_destroy(NULL) is a no-op.
  */
 #ifndef ARWALLOC_REQUIREMENTS_H
 #define ARWALLOC_REQUIREMENTS_H
@@ -16,6 +21,7 @@
 #include <stddef.h>
 
 #include "arwalloc/common.h"
+#include "arwalloc/mission.h"
 #include "arwalloc/model.h"
 
 #ifdef __cplusplus
@@ -87,13 +93,71 @@ typedef struct arw_requirement_set arw_requirement_set;
 ARW_API arw_status arw_requirements_parse(const char *json, size_t len, const char *label,
                                           double duration_s, arw_requirement_set **out,
                                           char *err, size_t err_size);
-/* One line in err naming the first requirement time beyond duration_s. */
+/* The "requirements" member of a mission profile, parsed with the
+ * mission's duration: messages name label and the paths as they are in the
+ * profile ($.requirements[i]...).  A profile without requirements:
+ * ARW_ERR_INVALID_ARGUMENT, "LABEL: $.requirements: missing (...)". */
+ARW_API arw_status arw_requirements_parse_mission(const arw_mission *m, const char *label,
+                                                  arw_requirement_set **out, char *err,
+                                                  size_t err_size);
+/* One line in err naming the first requirement time beyond duration_s
+ * (ARW_ERR_OUT_OF_RANGE), or ARW_ERR_INVALID_ARGUMENT for a set that holds
+ * no requirement (one created in code, nothing added yet).  Parsed
+ * requirements are named by their JSON path and the time as written in h
+ * ("$[0].at_h[1]: 100 is beyond ..."), requirements built in code by their
+ * index and the time in s ("requirements[0].times_s[1]: 360000 is beyond
+ * the mission's 259200 s ..."). */
 ARW_API arw_status arw_requirements_check_duration(const arw_requirement_set *set,
                                                    double duration_s, const char *label,
                                                    char *err, size_t err_size);
 ARW_API size_t arw_requirements_count(const arw_requirement_set *set);
+/* Requirement i (from 0), owned by the set; NULL when i >= count.  The
+ * pointer stays valid until the set is destroyed (adding moves nothing). */
 ARW_API const arw_requirement *arw_requirements_get(const arw_requirement_set *set, size_t i);
 ARW_API void arw_requirements_destroy(arw_requirement_set *set);
+
+/* ---- building a set in code ----
+ *
+ * arw_requirements_create makes an empty set; arw_requirements_add appends
+ * one requirement, validated as the parser validates it (the same ranges).
+ * Add every requirement before the set is used (arw_allocator_add_mission,
+ * arw_sweep_add_base, another thread): both refuse a set with none
+ * (ARW_ERR_INVALID_ARGUMENT; the allocator's message is that of
+ * arw_requirements_check_duration).  On error nothing is created or added,
+ * and err holds one line naming the argument (or member), the value and
+ * what is allowed, e.g. "limit_value: -1 is out of range (allowed: > 0 m)",
+ * "times_s[1]: 288000 is beyond the mission's 259200 s (allowed: 0 to
+ * 259200 s)".  Statuses: ARW_ERR_INVALID_ARGUMENT (NULL, unknown enum or
+ * name, a wrong kind), ARW_ERR_NOT_FINITE (NaN or infinity),
+ * ARW_ERR_OUT_OF_RANGE (a finite value outside its range),
+ * ARW_ERR_NO_MEMORY. */
+
+/* duration_s > 0: the mission duration every time must respect; 0 skips
+ * that check (then arw_requirements_check_duration).  Finite and >= 0. */
+ARW_API arw_status arw_requirements_create(double duration_s, arw_requirement_set **out,
+                                           char *err, size_t err_size);
+/* Appends a copy of *r (its times_s are copied: the caller's array may be
+ * freed after the call).  The members, as arw_requirement above:
+ *   id          "" for none, else at most 63 bytes, unique within the set;
+ *   quantity    an arw_quantity;
+ *   statistic   kind of the quantity's family with its value: K_SIGMA 1, 2
+ *               or 3; PROBABILITY 0 < p < 1; DRMS 1 or 2; CIRCLE
+ *               ARW_STAT_P_CEP or ARW_STAT_P_CEP95.  name "" is filled in
+ *               with the parser's name for it ("2sigma", "p=0.99", "cep");
+ *               any other name must be that one;
+ *   limit_unit  "m", "km", "nmi" (positions), "mps" (velocities), "deg",
+ *               "arcmin", "arcsec", "mrad" (angles);
+ *   limit_value > 0, in limit_unit, as the user wrote it;
+ *   limit_si    > 0 and finite: limit_value in SI (m, m/s, rad), within a
+ *               relative 1e-12 of limit_value times the unit (1852 m for
+ *               "nmi", pi/10800 rad for "arcmin", ...); kept as given;
+ *   window      0: time_count >= 1 times in times_s, each >= 0 s (window_s
+ *               is ignored and stored as 0); 1: window_s [t0, t1] with
+ *               0 <= t0 < t1 (time_count must be 0; times_s is ignored and
+ *               stored as NULL).  Every time at most the set's duration
+ *               when it is > 0. */
+ARW_API arw_status arw_requirements_add(arw_requirement_set *set, const arw_requirement *r,
+                                        char *err, size_t err_size);
 
 /* ---- evaluation ---- */
 
@@ -175,6 +239,27 @@ typedef struct arw_cost_model arw_cost_model;
  * Errors as for requirements. */
 ARW_API arw_status arw_cost_parse(const char *json, size_t len, const char *label,
                                   arw_cost_model **out, char *err, size_t err_size);
+/* A cost model built in code from the cost of each axis (axis[0] x, [1] y,
+ * [2] z) and the ties between them, validated as arw_cost_parse validates
+ * (the ranges above, converted: an ARW of 1e-9 to 1000 deg/sqrt(h) is
+ * 1e-9 to 1000 times ARW_DEG_PER_SQRT_H_TO_RAD_PER_SQRT_S rad/sqrt(s)):
+ *   POWER    reference_arw_rad_per_sqrt_s, reference_cost, exponent;
+ *   CATALOG  grade_count >= 1 grades (copied), each with a name of 1 to 63
+ *            bytes, unique within the axis, an ARW and a cost;
+ *   bounds_rad_per_sqrt_s  {0, INFINITY} for none, else [min, max] with
+ *            min 0 (no lower bound) or an ARW in range, max an ARW in range,
+ *            min <= max.
+ * The members of the other kind are ignored (stored as 0 and NULL).
+ * same_for[i] (NULL: no ties): a number from 0 to 2 per axis; axes with
+ * equal numbers must get the same ARW (arw_cost_same_for() gives the
+ * numbers back in its own form: the smallest axis index of each tie).
+ * Then, as for a parsed model, a catalog axis needs a grade within its
+ * bounds, tied axes bounds that overlap and tied catalog axes a grade ARW
+ * in common within their bounds.  On error *out is NULL and err holds one
+ * line naming the member ("axis[1].grades[0].cost: 2e+15 is out of range
+ * (allowed: 0 to 1e15)"); statuses as for arw_requirements_add. */
+ARW_API arw_status arw_cost_create(const arw_axis_cost axis[3], const int same_for[3],
+                                   arw_cost_model **out, char *err, size_t err_size);
 ARW_API const arw_axis_cost *arw_cost_axis(const arw_cost_model *c, int axis); /* 0 x, 1 y, 2 z */
 /* group[i]: axes with the same group number must get the same ARW (axes not
  * tied have distinct numbers). */

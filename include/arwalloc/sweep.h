@@ -96,8 +96,9 @@ ARW_API arw_sweep *arw_sweep_create(void);
 ARW_API void arw_sweep_destroy(arw_sweep *sw);
 
 /* A base mission (kept pointers): Earth (NULL: default), latitude, history
- * and requirements made for the history's duration.  Cases run over the
- * bases in the order added, then the grid. */
+ * and requirements made for the history's duration (a set with none:
+ * ARW_ERR_INVALID_ARGUMENT).  Cases run over the bases in the order added,
+ * then the grid. */
 ARW_API arw_status arw_sweep_add_base(arw_sweep *sw, const arw_earth *earth, double latitude_rad,
                                       const arw_attitude_history *h,
                                       const arw_requirement_set *reqs);

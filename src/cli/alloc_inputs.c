@@ -73,23 +73,13 @@ cli_exit alloc_inputs_load(const char *const *profiles, size_t n_profiles,
             }
             continue;
         }
-        const char *rj = arw_mission_requirements_json(missions[i]);
-        if (!rj) {
+        if (!arw_mission_requirements_json(missions[i])) {
             cli_error_set(err, "%s: no requirements (give them in the profile's \"requirements\" "
                           "or with --requirements FILE)", label);
             return CLI_EXIT_USAGE;
         }
-        /* wrapped so that messages say $.requirements[i] */
-        size_t n = strlen(rj) + 32;
-        char *wrapped = malloc(n);
-        if (!wrapped) {
-            cli_error_set(err, "out of memory");
-            return CLI_EXIT_FAILURE;
-        }
-        snprintf(wrapped, n, "{\"requirements\": %s}", rj);
-        st = arw_requirements_parse(wrapped, strlen(wrapped), label,
-                                    arw_mission_duration_s(missions[i]), &reqs[i], msg, sizeof msg);
-        free(wrapped);
+        /* messages say $.requirements[i], as in the profile */
+        st = arw_requirements_parse_mission(missions[i], label, &reqs[i], msg, sizeof msg);
         if (st != ARW_OK) {
             cli_error_set(err, "%s", msg);
             return CLI_EXIT_USAGE;

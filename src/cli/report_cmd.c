@@ -337,20 +337,11 @@ static cli_exit load(built *b, const arw_json_inputs *in, cli_error *err)
             st = arw_requirements_check_duration(b->shared, dur, in->requirements->label, msg, sizeof msg);
             b->reqs[i] = b->shared;
         } else {
-            const char *rj = arw_mission_requirements_json(m);
-            if (!rj) {
+            if (!arw_mission_requirements_json(m)) {
                 cli_error_set(err, "%s: no requirements", p->label);
                 return CLI_EXIT_USAGE;
             }
-            size_t len = strlen(rj) + 32;
-            char *wrapped = malloc(len);
-            if (!wrapped) {
-                cli_error_set(err, "out of memory");
-                return CLI_EXIT_FAILURE;
-            }
-            snprintf(wrapped, len, "{\"requirements\": %s}", rj);
-            st = arw_requirements_parse(wrapped, strlen(wrapped), p->label, dur, &b->reqs[i], msg, sizeof msg);
-            free(wrapped);
+            st = arw_requirements_parse_mission(m, p->label, &b->reqs[i], msg, sizeof msg);
         }
         if (st != ARW_OK) {
             cli_error_set(err, "%s", msg);

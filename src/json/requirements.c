@@ -12,6 +12,12 @@
  * Only case-sensitive cJSON lookups; cJSON_IsNumber before valuedouble; no
  * global state is written; every allocation failure returns
  * ARW_ERR_NO_MEMORY with nothing leaked.
+ *
+ * The objects are made by the builders of alloc/build_internal.h, which the
+ * code-facing builders (arw_requirements_add, arw_cost_create) use too: each
+ * value is checked where it is read, with the builders' own predicates (so
+ * that a message gives its JSON path and the value as written), and the
+ * builders check everything again before they store it.
  */
 #include "arwalloc/requirements.h"
 
@@ -24,6 +30,8 @@
 
 #include <cjson/cJSON.h>
 
+#include "alloc/build_internal.h"
+#include "arwalloc/statistics.h"
 #include "json/json_util.h"
 
 /* Largest input, bytes (as ARW_PROFILE_MAX_BYTES). */
@@ -41,8 +49,10 @@ static void ctx_init(arw__jctx *c, const char *label, const char *dflt, char *er
         err[0] = '\0';
 }
 
-/* Passes 1 to 3: *root is the checked tree (path at "$"). */
-static arw_status load_tree(arw__jctx *c, const char *json, size_t len, cJSON **root)
+/* Passes 1 to 3: *root is the checked tree (path at "$", or at "$.member"
+ * for the text of a member of a larger document). */
+static arw_status load_tree(arw__jctx *c, const char *json, size_t len, const char *member,
+                            cJSON **root)
 {
     arw__jsyntax sx;
     *root = NULL;
@@ -76,6 +86,8 @@ static arw_status load_tree(arw__jctx *c, const char *json, size_t len, cJSON **
     }
     free(copy);
     arw__j_path_set_root(c);
+    if (member)
+        arw__j_path_key(c, member);
     arw_status st = arw__j_walk(c, r);
     if (st != ARW_OK) {
         cJSON_Delete(r);
@@ -145,66 +157,15 @@ static arw_status name_member(arw__jctx *c, const cJSON *obj, const char *key, c
 
 /* ---- requirements ---- */
 
-static const char *const quantity_names[ARW_QUANTITY_COUNT] = {
-    "position_east", "position_north", "position_horizontal",
-    "velocity_east", "velocity_north", "velocity_horizontal",
-    "heading",       "tilt_east",      "tilt_north"};
-
 #define QUANTITY_LIST                                                                      \
     "position_east, position_north, position_horizontal, velocity_east, velocity_north, " \
     "velocity_horizontal, heading, tilt_east, tilt_north"
-
-const char *arw_quantity_name(arw_quantity q)
-{
-    return (unsigned)q < ARW_QUANTITY_COUNT ? quantity_names[q] : "unknown";
-}
-
-int arw_quantity_is_horizontal(arw_quantity q)
-{
-    return q == ARW_Q_POSITION_HORIZONTAL || q == ARW_Q_VELOCITY_HORIZONTAL;
-}
-
-/* 0 positions, 1 velocities, 2 angles. */
-static int quantity_kind(arw_quantity q)
-{
-    if (q <= ARW_Q_POSITION_HORIZONTAL)
-        return 0;
-    if (q <= ARW_Q_VELOCITY_HORIZONTAL)
-        return 1;
-    return 2;
-}
-
-typedef struct limit_unit {
-    const char *key, *unit;
-    int kind; /* as quantity_kind */
-    double to_si;
-} limit_unit;
-
-static const limit_unit limit_units[] = {
-    {"limit_m", "m", 0, 1.0},
-    {"limit_km", "km", 0, 1000.0},
-    {"limit_nmi", "nmi", 0, ARW_NMI_M},
-    {"limit_mps", "mps", 1, 1.0},
-    {"limit_deg", "deg", 2, ARW_PI / 180.0},
-    {"limit_arcmin", "arcmin", 2, ARW_PI / 10800.0},
-    {"limit_arcsec", "arcsec", 2, ARW_PI / 648000.0},
-    {"limit_mrad", "mrad", 2, 1e-3}};
-#define LIMIT_UNIT_COUNT (sizeof limit_units / sizeof limit_units[0])
 
 static const char *const kind_limits[3] = {"limit_m, limit_km or limit_nmi", "limit_mps",
                                            "limit_deg, limit_arcmin, limit_arcsec or limit_mrad"};
 static const char *const kind_plural[3] = {"positions", "velocities",
                                            "angles (heading and tilts)"};
 static const char *const kind_si[3] = {"m", "m/s", "rad"};
-
-struct arw_requirement_set {
-    size_t count;
-    arw_requirement *req;
-    double *times_s; /* the pool every times_s points into */
-    double *times_h; /* the same, as written, for messages */
-    size_t *offset;  /* requirement i's times (or window) start at times_*[offset[i]] */
-    int object_form; /* paths "$.requirements[i]" rather than "$[i]" */
-};
 
 static arw_status read_quantity(arw__jctx *c, const cJSON *obj, arw_quantity *q)
 {
@@ -217,7 +178,7 @@ static arw_status read_quantity(arw__jctx *c, const cJSON *obj, arw_quantity *q)
     if (st != ARW_OK)
         return st;
     size_t i = 0;
-    st = name_lookup(c, item->valuestring, quantity_names, ARW_QUANTITY_COUNT, "a quantity",
+    st = name_lookup(c, item->valuestring, arw__quantity_names, ARW_QUANTITY_COUNT, "a quantity",
                      QUANTITY_LIST, &i);
     if (st != ARW_OK)
         return st;
@@ -229,13 +190,6 @@ static arw_status read_quantity(arw__jctx *c, const cJSON *obj, arw_quantity *q)
 #define SCALAR_STATS "\"1sigma\", \"2sigma\", \"3sigma\" or {\"probability\": p}"
 #define HORIZONTAL_STATS "\"drms\", \"2drms\", \"cep\" or \"cep95\""
 
-static void set_stat(arw_statistic *s, arw_statistic_kind kind, double value, const char *name)
-{
-    s->kind = kind;
-    s->value = value;
-    (void)snprintf(s->name, sizeof s->name, "%s", name);
-}
-
 static arw_status read_statistic(arw__jctx *c, const cJSON *obj, arw_quantity q, arw_statistic *s)
 {
     static const char *const scalar[3] = {"1sigma", "2sigma", "3sigma"};
@@ -244,13 +198,13 @@ static arw_status read_statistic(arw__jctx *c, const cJSON *obj, arw_quantity q,
                                        "2drms",  "cep",    "cep95"};
     static const char *const prob_keys[1] = {"probability"};
     int h = arw_quantity_is_horizontal(q);
-    const char *qn = quantity_names[q];
+    const char *qn = arw__quantity_names[q];
     const cJSON *item = arw__j_member(obj, "statistic");
     if (!item) {
         if (h)
-            set_stat(s, ARW_STATISTIC_DRMS, 1.0, "drms");
+            arw__statistic_set(s, ARW_STATISTIC_DRMS, 1.0);
         else
-            set_stat(s, ARW_STATISTIC_K_SIGMA, 1.0, "1sigma");
+            arw__statistic_set(s, ARW_STATISTIC_K_SIGMA, 1.0);
         return ARW_OK;
     }
     size_t mark = arw__j_path_key(c, "statistic");
@@ -269,12 +223,10 @@ static arw_status read_statistic(arw__jctx *c, const cJSON *obj, arw_quantity q,
                            &m2);
         if (st != ARW_OK)
             return st;
-        if (!(p > 0.0 && p < 1.0))
+        if (!arw__rq_probability_ok(p))
             return arw__j_fail(c, ARW_ERR_OUT_OF_RANGE, "%s is out of range (allowed: 0 < p < 1)",
                         arw__num(p).s);
-        s->kind = ARW_STATISTIC_PROBABILITY;
-        s->value = p;
-        (void)snprintf(s->name, sizeof s->name, "p=%.15g", p);
+        arw__statistic_set(s, ARW_STATISTIC_PROBABILITY, p);
         arw__j_path_pop(c, mark);
         return ARW_OK;
     }
@@ -295,32 +247,32 @@ static arw_status read_statistic(arw__jctx *c, const cJSON *obj, arw_quantity q,
     if (st != ARW_OK)
         return st;
     if (h)
-        set_stat(s, i < 2 ? ARW_STATISTIC_DRMS : ARW_STATISTIC_CIRCLE,
-                 i == 0 ? 1.0 : i == 1 ? 2.0 : i == 2 ? 0.5 : 0.95, horiz[i]);
+        arw__statistic_set(s, i < 2 ? ARW_STATISTIC_DRMS : ARW_STATISTIC_CIRCLE,
+                           i == 0 ? 1.0 : i == 1 ? 2.0 : i == 2 ? ARW_STAT_P_CEP : ARW_STAT_P_CEP95);
     else
-        set_stat(s, ARW_STATISTIC_K_SIGMA, (double)(i + 1), scalar[i]);
+        arw__statistic_set(s, ARW_STATISTIC_K_SIGMA, (double)(i + 1));
     arw__j_path_pop(c, mark);
     return ARW_OK;
 }
 
 static arw_status read_limit(arw__jctx *c, const cJSON *obj, arw_requirement *r)
 {
-    int kind = quantity_kind(r->quantity);
-    const char *qn = quantity_names[r->quantity];
-    size_t found[LIMIT_UNIT_COUNT], nfound = 0;
-    for (size_t i = 0; i < LIMIT_UNIT_COUNT; i++)
-        if (arw__j_member(obj, limit_units[i].key))
+    int kind = arw__quantity_kind(r->quantity);
+    const char *qn = arw__quantity_names[r->quantity];
+    size_t found[ARW__LIMIT_UNIT_COUNT], nfound = 0;
+    for (size_t i = 0; i < ARW__LIMIT_UNIT_COUNT; i++)
+        if (arw__j_member(obj, arw__limit_units[i].key))
             found[nfound++] = i;
     if (nfound == 0)
         return arw__j_fail(c, ARW_ERR_INVALID_ARGUMENT, "missing a limit (required: %s for %s)",
                     kind_limits[kind], qn);
     if (nfound == 2)
         return arw__j_fail(c, ARW_ERR_INVALID_ARGUMENT, "two limits, %s and %s (give exactly one)",
-                    limit_units[found[0]].key, limit_units[found[1]].key);
+                    arw__limit_units[found[0]].key, arw__limit_units[found[1]].key);
     if (nfound > 2)
         return arw__j_fail(c, ARW_ERR_INVALID_ARGUMENT, "%zu limits, %s, %s, ... (give exactly one)",
-                    nfound, limit_units[found[0]].key, limit_units[found[1]].key);
-    const limit_unit *u = &limit_units[found[0]];
+                    nfound, arw__limit_units[found[0]].key, arw__limit_units[found[1]].key);
+    const arw__limit_unit *u = &arw__limit_units[found[0]];
     double v = 0.0;
     int present;
     size_t mark;
@@ -330,17 +282,21 @@ static arw_status read_limit(arw__jctx *c, const cJSON *obj, arw_requirement *r)
     if (u->kind != kind)
         return arw__j_fail(c, ARW_ERR_INVALID_ARGUMENT, "%s is for %s; %s takes %s", u->key,
                     kind_plural[u->kind], qn, kind_limits[kind]);
-    if (!(v > 0.0))
+    double si = v * u->to_si;
+    switch (arw__rq_check_limit(v, si)) {
+    case ARW__RQ_OK:
+        break;
+    case ARW__RQ_LIMIT_VALUE:
         return arw__j_fail(c, ARW_ERR_OUT_OF_RANGE, "%s is out of range (allowed: > 0 %s)", arw__num(v).s,
                     u->unit);
-    double si = v * u->to_si;
-    if (!(si > 0.0))
+    case ARW__RQ_LIMIT_SMALL:
         return arw__j_fail(c, ARW_ERR_OUT_OF_RANGE, "%s is out of range (too small: 0 %s as a double)",
                     arw__num(v).s, kind_si[kind]);
-    if (!isfinite(si))
+    default:
         return arw__j_fail(c, ARW_ERR_OUT_OF_RANGE,
                     "%s is out of range (too large: it overflows a double in %s)", arw__num(v).s,
                     kind_si[kind]);
+    }
     r->limit_si = si;
     r->limit_value = v;
     (void)snprintf(r->limit_unit, sizeof r->limit_unit, "%s", u->unit);
@@ -355,16 +311,20 @@ static arw_status time_value(arw__jctx *c, const cJSON *e, double duration_s, do
     if (st != ARW_OK)
         return st;
     double v = e->valuedouble;
-    if (!(v >= 0.0))
+    double s = v * ARW_HOUR_S; /* (v >= 0 exactly when s >= 0) */
+    switch (arw__rq_check_time(s, duration_s)) {
+    case ARW__RQ_OK:
+        break;
+    case ARW__RQ_TIME_NEGATIVE:
         return arw__j_fail(c, ARW_ERR_OUT_OF_RANGE, "%s is out of range (allowed: >= 0 h)", arw__num(v).s);
-    double s = v * ARW_HOUR_S;
-    if (!isfinite(s))
+    case ARW__RQ_TIME_LARGE:
         return arw__j_fail(c, ARW_ERR_OUT_OF_RANGE,
                     "%s is out of range (too large: it overflows a double in s)", arw__num(v).s);
-    if (duration_s > 0.0 && s > duration_s)
+    default:
         return arw__j_fail(c, ARW_ERR_OUT_OF_RANGE,
                     "%s is beyond the mission's %s h (allowed: 0 to %s h)", arw__num(v).s,
                     arw__num(duration_s / ARW_HOUR_S).s, arw__num(duration_s / ARW_HOUR_S).s);
+    }
     *t_h = v;
     *t_s = s;
     return ARW_OK;
@@ -403,7 +363,7 @@ static arw_status read_when(arw__jctx *c, const cJSON *obj, double duration_s, a
             pool_h[k] = th;
             pool_s[k] = ts;
         } else {
-            if (k == 1 && !(th > wh[0]))
+            if (k == 1 && !arw__rq_window_ok(ws[0], ts))
                 return arw__j_fail(c, ARW_ERR_OUT_OF_RANGE,
                             "%s is not after the window's start %s h (allowed: 0 <= t0 < t1)",
                             arw__num(th).s, arw__num(wh[0]).s);
@@ -462,27 +422,44 @@ static arw_status read_requirement(arw__jctx *c, const cJSON *e, double duration
     return st;
 }
 
-void arw_requirements_destroy(arw_requirement_set *set)
+/* The builder refused a requirement the reader accepted: only an id that
+ * an earlier requirement has (the last check), or no memory. */
+static arw_status add_failed(arw__jctx *c, const arw__rq_fail *f, const arw_requirement *r,
+                             const arw_requirement_set *set, int object_form)
 {
-    if (!set)
-        return;
-    free(set->req);
-    free(set->times_s);
-    free(set->times_h);
-    free(set->offset);
-    free(set);
+    if (f->code == ARW__RQ_NO_MEMORY)
+        return arw__j_fail(c, ARW_ERR_NO_MEMORY, "out of memory (%zu requirements)",
+                           arw_requirements_count(set) + 1);
+    if (f->code == ARW__RQ_ID_DUPLICATE) {
+        char shown[QUOTE_SIZE];
+        arw__quote(shown, sizeof shown, r->id, strlen(r->id), QUOTE_MAX, 1);
+        arw__j_path_key(c, "id");
+        return arw__j_fail(c, ARW_ERR_INVALID_ARGUMENT,
+                           "'%s' is also the id of %s[%zu] (ids must be unique)", shown,
+                           object_form ? "$.requirements" : "$", f->index);
+    }
+    char msg[256];
+    arw_status st = arw__rq_fail_text(f, r, set, msg, sizeof msg);
+    return arw__j_fail(c, st, "refused by the requirement builder (%s); the reader should have "
+                       "said why: please report this", msg);
 }
 
+/* member_form: root is the text of a profile's "requirements" member. */
 static arw_status build_requirements(arw__jctx *c, const cJSON *root, double duration_s,
-                                     arw_requirement_set *set)
+                                     int member_form, arw_requirement_set **out)
 {
     static const char *const top_keys[1] = {"requirements"};
     const cJSON *arr = root;
-    if (cJSON_IsObject(root)) {
+    int object_form = member_form;
+    if (member_form) { /* the path is at $.requirements */
+        if (!cJSON_IsArray(root))
+            return arw__j_fail(c, ARW_ERR_INVALID_ARGUMENT, "expected an array of requirements, got %s",
+                        arw__j_type_name(root));
+    } else if (cJSON_IsObject(root)) {
         arw_status st = arw__j_check_keys(c, root, top_keys, 1);
         if (st != ARW_OK)
             return st;
-        set->object_form = 1;
+        object_form = 1;
         arw__j_path_key(c, "requirements");
         arr = arw__j_member(root, "requirements");
         if (!arr)
@@ -499,39 +476,55 @@ static arw_status build_requirements(arw__jctx *c, const cJSON *root, double dur
     size_t n = arw__j_child_count(arr);
     if (n == 0)
         return arw__j_fail(c, ARW_ERR_INVALID_ARGUMENT, "empty (give at least one requirement)");
-    size_t slots = 0;
-    for (const cJSON *e = arr->child; e; e = e->next)
-        slots += time_slots(e);
-    set->req = calloc(n, sizeof *set->req);
-    set->times_s = malloc(slots * sizeof *set->times_s);
-    set->times_h = malloc(slots * sizeof *set->times_h);
-    set->offset = malloc(n * sizeof *set->offset);
-    if (!set->req || !set->times_s || !set->times_h || !set->offset)
-        return arw__j_fail(c, ARW_ERR_NO_MEMORY, "out of memory (%zu requirements)", n);
-    size_t k = 0, used = 0;
-    for (const cJSON *e = arr->child; e; e = e->next, k++) {
-        size_t mark = arw__j_path_index(c, k);
-        arw_requirement *r = &set->req[k];
-        set->offset[k] = used;
-        arw_status st =
-            read_requirement(c, e, duration_s, r, set->times_s + used, set->times_h + used);
-        if (st != ARW_OK)
-            return st;
-        if (r->id[0])
-            for (size_t j = 0; j < k; j++)
-                if (strcmp(set->req[j].id, r->id) == 0) {
-                    char shown[QUOTE_SIZE];
-                    arw__quote(shown, sizeof shown, r->id, strlen(r->id), QUOTE_MAX, 1);
-                    arw__j_path_key(c, "id");
-                    return arw__j_fail(c, ARW_ERR_INVALID_ARGUMENT,
-                                "'%s' is also the id of %s[%zu] (ids must be unique)", shown,
-                                set->object_form ? "$.requirements" : "$", j);
-                }
-        used += time_slots(e);
-        arw__j_path_pop(c, mark);
+    size_t slots = 2; /* the times of the longest requirement, in s and as written */
+    for (const cJSON *e = arr->child; e; e = e->next) {
+        size_t m = time_slots(e);
+        slots = m > slots ? m : slots;
     }
-    set->count = n;
+    arw_requirement_set *set =
+        arw__requirements_new(duration_s, object_form ? ARW__RQ_FORM_OBJECT : ARW__RQ_FORM_ARRAY);
+    double *pool = slots <= SIZE_MAX / (2 * sizeof *pool) ? malloc(2 * slots * sizeof *pool) : NULL;
+    if (!set || !pool) {
+        arw_requirements_destroy(set);
+        free(pool);
+        return arw__j_fail(c, ARW_ERR_NO_MEMORY, "out of memory (%zu requirements)", n);
+    }
+    arw_status st = ARW_OK;
+    size_t k = 0;
+    for (const cJSON *e = arr->child; e && st == ARW_OK; e = e->next, k++) {
+        size_t mark = arw__j_path_index(c, k);
+        arw_requirement r;
+        memset(&r, 0, sizeof r);
+        st = read_requirement(c, e, duration_s, &r, pool, pool + slots);
+        if (st == ARW_OK) {
+            arw__rq_fail f;
+            if (arw__requirements_add(set, &r, pool + slots, &f) != ARW_OK)
+                st = add_failed(c, &f, &r, set, object_form);
+        }
+        if (st == ARW_OK)
+            arw__j_path_pop(c, mark);
+    }
+    free(pool);
+    if (st != ARW_OK) {
+        arw_requirements_destroy(set);
+        return st;
+    }
+    *out = set;
     return ARW_OK;
+}
+
+static arw_status parse_requirements(arw__jctx *c, const char *json, size_t len, double duration_s,
+                                     int member_form, arw_requirement_set **out)
+{
+    cJSON *root = NULL;
+    arw_status st = load_tree(c, json ? json : "", len, member_form ? "requirements" : NULL, &root);
+    if (st != ARW_OK)
+        return st;
+    st = build_requirements(c, root, duration_s, member_form, out);
+    cJSON_Delete(root);
+    if (st == ARW_OK && c->err && c->err_size)
+        c->err[0] = '\0';
+    return st;
 }
 
 arw_status arw_requirements_parse(const char *json, size_t len, const char *label,
@@ -545,89 +538,35 @@ arw_status arw_requirements_parse(const char *json, size_t len, const char *labe
     *out = NULL;
     if (!json && len > 0)
         return arw__j_fail(&c, ARW_ERR_INVALID_ARGUMENT, "no JSON text (json is NULL)");
-    if (isnan(duration_s) || !(duration_s >= 0.0) || isinf(duration_s))
+    if (!arw__rq_duration_ok(duration_s))
         return arw__j_fail(&c, ARW_ERR_OUT_OF_RANGE,
                     "mission duration %s s is out of range (allowed: finite and >= 0; 0 to skip "
                     "the check)",
                     arw__num(duration_s).s);
-    cJSON *root = NULL;
-    arw_status st = load_tree(&c, json ? json : "", len, &root);
-    if (st != ARW_OK)
-        return st;
-    arw_requirement_set *set = calloc(1, sizeof *set);
-    if (!set)
-        st = arw__j_fail(&c, ARW_ERR_NO_MEMORY, "out of memory");
-    else
-        st = build_requirements(&c, root, duration_s, set);
-    cJSON_Delete(root);
-    if (st != ARW_OK) {
-        arw_requirements_destroy(set);
-        return st;
-    }
-    *out = set;
-    if (err && err_size)
-        err[0] = '\0';
-    return ARW_OK;
+    return parse_requirements(&c, json, len, duration_s, 0, out);
 }
 
-arw_status arw_requirements_check_duration(const arw_requirement_set *set, double duration_s,
-                                           const char *label, char *err, size_t err_size)
+arw_status arw_requirements_parse_mission(const arw_mission *m, const char *label,
+                                          arw_requirement_set **out, char *err, size_t err_size)
 {
     arw__jctx c;
-    ctx_init(&c, label, "requirements", err, err_size);
-    if (!set)
-        return arw__j_fail(&c, ARW_ERR_INVALID_ARGUMENT, "no requirements (set is NULL)");
-    if (!(duration_s > 0.0) || isinf(duration_s))
-        return arw__j_fail(&c, ARW_ERR_OUT_OF_RANGE,
-                    "mission duration %s s is out of range (allowed: finite and > 0)",
-                    arw__num(duration_s).s);
-    for (size_t i = 0; i < set->count; i++) {
-        const arw_requirement *r = &set->req[i];
-        size_t n = r->window ? 2 : r->time_count;
-        const double *ts = r->window ? r->window_s : r->times_s;
-        for (size_t j = 0; j < n; j++)
-            if (ts[j] > duration_s) {
-                double h = set->times_h[set->offset[i] + j]; /* as written */
-                arw__j_path_set_root(&c);
-                if (set->object_form)
-                    arw__j_path_key(&c, "requirements");
-                arw__j_path_index(&c, i);
-                arw__j_path_key(&c, r->window ? "window_h" : "at_h");
-                arw__j_path_index(&c, j);
-                return arw__j_fail(&c, ARW_ERR_OUT_OF_RANGE,
-                            "%s is beyond the mission's %s h (allowed: 0 to %s h)", arw__num(h).s,
-                            arw__num(duration_s / ARW_HOUR_S).s, arw__num(duration_s / ARW_HOUR_S).s);
-            }
+    ctx_init(&c, label, "mission", err, err_size);
+    if (!out)
+        return arw__j_fail(&c, ARW_ERR_INVALID_ARGUMENT, "no place for the requirements (out is NULL)");
+    *out = NULL;
+    if (!m)
+        return arw__j_fail(&c, ARW_ERR_INVALID_ARGUMENT, "no mission (m is NULL)");
+    const char *json = arw_mission_requirements_json(m);
+    if (!json) {
+        arw__j_path_set_root(&c);
+        arw__j_path_key(&c, "requirements");
+        return arw__j_fail(&c, ARW_ERR_INVALID_ARGUMENT,
+                           "missing (the profile gives no requirements)");
     }
-    return ARW_OK;
-}
-
-size_t arw_requirements_count(const arw_requirement_set *set)
-{
-    return set ? set->count : 0;
-}
-
-const arw_requirement *arw_requirements_get(const arw_requirement_set *set, size_t i)
-{
-    return set && i < set->count ? &set->req[i] : NULL;
+    return parse_requirements(&c, json, strlen(json), arw_mission_duration_s(m), 1, out);
 }
 
 /* ---- cost ---- */
-
-struct arw_cost_model {
-    arw_axis_cost axis[3];
-    int group[3];
-    arw_grade *owned[4]; /* grade arrays: the shared one, then x, y, z */
-};
-
-void arw_cost_destroy(arw_cost_model *c)
-{
-    if (!c)
-        return;
-    for (int i = 0; i < 4; i++)
-        free(c->owned[i]);
-    free(c);
-}
 
 static const char *const power_keys[3] = {"reference_arw_deg_per_sqrt_h", "reference_cost",
                                           "exponent"};
@@ -639,15 +578,15 @@ static const char *const axis_names[3] = {"x", "y", "z"};
 #define EXPONENT_RANGE "0.01 to 10"
 #define ARW_RANGE "1e-9 to 1000 deg/sqrt(h)"
 
-static int cost_in_range(double v)
+/* An ARW as written (deg/sqrt(h)) -> rad/sqrt(s), in which the builder's
+ * checks are made.  *ok 0 for a value nonzero as written but 0 after the
+ * conversion (far below the range: the checks would take it for "no lower
+ * bound"). */
+static double to_rad(double v_deg_per_sqrt_h, int *ok)
 {
-    return v >= 0.0 && v <= ARW_COST_MAX;
-}
-
-static int arw_in_range(double v_deg_per_sqrt_h)
-{
-    return v_deg_per_sqrt_h >= ARW_COST_ARW_MIN_DEG_PER_SQRT_H &&
-           v_deg_per_sqrt_h <= ARW_COST_ARW_MAX_DEG_PER_SQRT_H;
+    double r = v_deg_per_sqrt_h * ARW_DEG_PER_SQRT_H_TO_RAD_PER_SQRT_S;
+    *ok = !(r == 0.0 && v_deg_per_sqrt_h != 0.0);
+    return r;
 }
 
 /* "arw_bounds_deg_per_sqrt_h": [min, max] -> rad/sqrt(s); absent: *present 0. */
@@ -666,7 +605,7 @@ static arw_status read_bounds(arw__jctx *c, const cJSON *obj, double b[2], int *
     if (n != 2)
         return arw__j_fail(c, ARW_ERR_INVALID_ARGUMENT,
                     "expected 2 numbers [min, max] in deg/sqrt(h), got %zu", n);
-    double v[2] = {0.0, 0.0};
+    double v[2] = {0.0, 0.0}, r[2] = {0.0, 0.0};
     size_t k = 0;
     for (const cJSON *e = arr->child; e; e = e->next, k++) {
         size_t m2 = arw__j_path_index(c, k);
@@ -674,21 +613,23 @@ static arw_status read_bounds(arw__jctx *c, const cJSON *obj, double b[2], int *
         if (st != ARW_OK)
             return st;
         v[k] = e->valuedouble;
-        if (k == 0 && !(v[k] == 0.0 || arw_in_range(v[k])))
+        int ok;
+        r[k] = to_rad(v[k], &ok);
+        if (k == 0 && !(ok && arw__cost_min_ok(r[k])))
             return arw__j_fail(c, ARW_ERR_OUT_OF_RANGE,
                         "%s is out of range (allowed: 0 for no lower bound, or " ARW_RANGE ")",
                         arw__num(v[k]).s);
-        if (k == 1 && !arw_in_range(v[k]))
+        if (k == 1 && !arw__cost_max_ok(r[k]))
             return arw__j_fail(c, ARW_ERR_OUT_OF_RANGE, "%s is out of range (allowed: " ARW_RANGE ")",
                         arw__num(v[k]).s);
         arw__j_path_pop(c, m2);
     }
-    if (v[0] > v[1])
+    if (r[0] > r[1])
         return arw__j_fail(c, ARW_ERR_OUT_OF_RANGE,
                     "the minimum %s is above the maximum %s deg/sqrt(h) (allowed: 0 <= min <= max)",
                     arw__num(v[0]).s, arw__num(v[1]).s);
-    b[0] = v[0] * ARW_DEG_PER_SQRT_H_TO_RAD_PER_SQRT_S;
-    b[1] = v[1] * ARW_DEG_PER_SQRT_H_TO_RAD_PER_SQRT_S;
+    b[0] = r[0];
+    b[1] = r[1];
     *present = 1;
     arw__j_path_pop(c, mark);
     return ARW_OK;
@@ -697,17 +638,19 @@ static arw_status read_bounds(arw__jctx *c, const cJSON *obj, double b[2], int *
 /* An ARW in deg/sqrt(h) at the current path, in ARW_RANGE -> rad/sqrt(s). */
 static arw_status arw_value(arw__jctx *c, double v, double *out)
 {
-    if (!arw_in_range(v))
+    int ok;
+    double r = to_rad(v, &ok);
+    if (!arw__cost_arw_ok(r))
         return arw__j_fail(c, ARW_ERR_OUT_OF_RANGE, "%s is out of range (allowed: " ARW_RANGE ")",
                     arw__num(v).s);
-    *out = v * ARW_DEG_PER_SQRT_H_TO_RAD_PER_SQRT_S;
+    *out = r;
     return ARW_OK;
 }
 
 /* A cost at the current path, in COST_RANGE. */
 static arw_status cost_value(arw__jctx *c, double v)
 {
-    if (!cost_in_range(v))
+    if (!arw__cost_value_ok(v))
         return arw__j_fail(c, ARW_ERR_OUT_OF_RANGE, "%s is out of range (allowed: " COST_RANGE ")",
                     arw__num(v).s);
     return ARW_OK;
@@ -738,7 +681,7 @@ static arw_status read_power(arw__jctx *c, const cJSON *obj, arw_axis_cost *a)
                               &present, &mark);
     if (st != ARW_OK)
         return st;
-    if (!(v >= ARW_COST_EXPONENT_MIN && v <= ARW_COST_EXPONENT_MAX))
+    if (!arw__cost_exponent_ok(v))
         return arw__j_fail(c, ARW_ERR_OUT_OF_RANGE, "%s is out of range (allowed: " EXPONENT_RANGE ")",
                     arw__num(v).s);
     a->exponent = v;
@@ -765,7 +708,7 @@ static arw_status read_catalog(arw__jctx *c, const cJSON *obj, arw_axis_cost *a,
     arw_grade *g = calloc(n, sizeof *g);
     if (!g)
         return arw__j_fail(c, ARW_ERR_NO_MEMORY, "out of memory (%zu grades)", n);
-    *owned = g; /* freed with the model */
+    *owned = g; /* the reader's copy, freed once the model is built */
     size_t k = 0;
     for (const cJSON *e = arr->child; e; e = e->next, k++) {
         size_t m2 = arw__j_path_index(c, k);
@@ -777,15 +720,15 @@ static arw_status read_catalog(arw__jctx *c, const cJSON *obj, arw_axis_cost *a,
                              g[k].name, sizeof g[k].name);
         if (st != ARW_OK)
             return st;
-        for (size_t j = 0; j < k; j++)
-            if (strcmp(g[j].name, g[k].name) == 0) {
-                char shown[QUOTE_SIZE];
-                arw__quote(shown, sizeof shown, g[k].name, strlen(g[k].name), QUOTE_MAX, 1);
-                arw__j_path_key(c, "name");
-                return arw__j_fail(c, ARW_ERR_INVALID_ARGUMENT,
-                            "'%s' is also the name of grade [%zu] (grade names must be unique)",
-                            shown, j);
-            }
+        size_t j = arw__cost_grade_duplicate(g, k);
+        if (j != k) {
+            char shown[QUOTE_SIZE];
+            arw__quote(shown, sizeof shown, g[k].name, strlen(g[k].name), QUOTE_MAX, 1);
+            arw__j_path_key(c, "name");
+            return arw__j_fail(c, ARW_ERR_INVALID_ARGUMENT,
+                        "'%s' is also the name of grade [%zu] (grade names must be unique)",
+                        shown, j);
+        }
         double v = 0.0;
         int present;
         size_t m3;
@@ -912,8 +855,9 @@ static arw_status read_same_for(arw__jctx *c, const cJSON *obj, int group[3])
 
 /* ---- consistency of the whole cost object ----
  *
- * Decisions compare the converted values (rad/sqrt(s)), as the allocator
- * does; messages show the values as written, read back from the tree. */
+ * The builder decides (arw__cost_new, on the converted values, as the
+ * allocator compares them); the messages show the values as written, read
+ * back from the tree. */
 
 /* The object axis i's bounds come from: its own, else the shared ones; NULL
  * when neither gives bounds ([0, +inf]). */
@@ -951,137 +895,108 @@ static void written_bounds(const cJSON *owner, double out[2])
     }
 }
 
-/* Grade k of an axis within that axis's bounds. */
-static int grade_allowed(const arw_axis_cost *a, size_t k)
+/* A catalog axis with no grade within its bounds (f->lo, f->hi: its grades
+ * of least and largest ARW). */
+static arw_status grades_out_of_bounds(arw__jctx *c, const cJSON *root, const cJSON *const ax[3],
+                                       const arw__cost_fail *f)
 {
-    double v = a->grades[k].arw_rad_per_sqrt_s;
-    return v >= a->bounds_rad_per_sqrt_s[0] && v <= a->bounds_rad_per_sqrt_s[1];
-}
-
-/* A catalog axis needs a grade within its bounds. */
-static arw_status check_grades_in_bounds(arw__jctx *c, const cJSON *root, const cJSON *const ax[3],
-                                         const arw_cost_model *m)
-{
-    for (int i = 0; i < 3; i++) {
-        const arw_axis_cost *a = &m->axis[i];
-        if (a->kind != ARW_COST_CATALOG)
-            continue;
-        int any = 0;
-        size_t lo = 0, hi = 0; /* the grades of least and largest ARW */
-        for (size_t k = 0; k < a->grade_count; k++) {
-            any |= grade_allowed(a, k);
-            if (a->grades[k].arw_rad_per_sqrt_s < a->grades[lo].arw_rad_per_sqrt_s)
-                lo = k;
-            if (a->grades[k].arw_rad_per_sqrt_s > a->grades[hi].arw_rad_per_sqrt_s)
-                hi = k;
-        }
-        if (any)
-            continue;
-        const cJSON *gowner = ax[i] ? ax[i] : root;
-        const cJSON *garr = arw__j_member(gowner, "grades");
-        double glo = 0.0, ghi = 0.0, b[2];
-        size_t k = 0;
-        for (const cJSON *e = garr->child; e; e = e->next, k++) {
-            double v = arw__j_member(e, "arw_deg_per_sqrt_h")->valuedouble;
-            if (k == lo)
-                glo = v;
-            if (k == hi)
-                ghi = v;
-        }
-        char gpath[32], bpath[64], range[72];
-        owner_path(NULL, gpath, sizeof gpath, root, gowner, i, "grades");
-        const cJSON *bowner = bounds_owner(root, ax[i]);
-        written_bounds(bowner, b);
-        owner_path(c, bpath, sizeof bpath, root, bowner, i, BOUNDS_KEY);
-        if (lo == hi || glo == ghi)
-            (void)snprintf(range, sizeof range, "%s", arw__num(glo).s);
-        else
-            (void)snprintf(range, sizeof range, "%s to %s", arw__num(glo).s, arw__num(ghi).s);
-        return arw__j_fail(c, ARW_ERR_OUT_OF_RANGE,
-                           "the bounds [%s, %s] deg/sqrt(h) exclude every grade of %s, whose ARW "
-                           "is %s deg/sqrt(h) (widen the bounds to include at least one grade)",
-                           arw__num(b[0]).s, arw__num(b[1]).s, gpath, range);
+    int i = f->axis;
+    const cJSON *gowner = ax[i] ? ax[i] : root;
+    const cJSON *garr = arw__j_member(gowner, "grades");
+    double glo = 0.0, ghi = 0.0, b[2];
+    size_t k = 0;
+    for (const cJSON *e = garr->child; e; e = e->next, k++) {
+        double v = arw__j_member(e, "arw_deg_per_sqrt_h")->valuedouble;
+        if (k == f->lo)
+            glo = v;
+        if (k == f->hi)
+            ghi = v;
     }
-    return ARW_OK;
+    char gpath[32], bpath[64], range[72];
+    owner_path(NULL, gpath, sizeof gpath, root, gowner, i, "grades");
+    const cJSON *bowner = bounds_owner(root, ax[i]);
+    written_bounds(bowner, b);
+    owner_path(c, bpath, sizeof bpath, root, bowner, i, BOUNDS_KEY);
+    if (f->lo == f->hi || glo == ghi)
+        (void)snprintf(range, sizeof range, "%s", arw__num(glo).s);
+    else
+        (void)snprintf(range, sizeof range, "%s to %s", arw__num(glo).s, arw__num(ghi).s);
+    return arw__j_fail(c, ARW_ERR_OUT_OF_RANGE,
+                       "the bounds [%s, %s] deg/sqrt(h) exclude every grade of %s, whose ARW "
+                       "is %s deg/sqrt(h) (widen the bounds to include at least one grade)",
+                       arw__num(b[0]).s, arw__num(b[1]).s, gpath, range);
 }
 
-/* Tied axes need bounds that overlap. */
-static arw_status check_tied_bounds(arw__jctx *c, const cJSON *root, const cJSON *const ax[3],
-                                    const arw_cost_model *m)
+/* Tied axes f->axis, f->axis2 whose bounds do not overlap. */
+static arw_status tied_bounds_apart(arw__jctx *c, const cJSON *root, const cJSON *const ax[3],
+                                    const arw__cost_fail *f)
 {
-    for (int i = 0; i < 3; i++)
-        for (int j = i + 1; j < 3; j++) {
-            if (m->group[i] != m->group[j])
-                continue;
-            const double *bi = m->axis[i].bounds_rad_per_sqrt_s;
-            const double *bj = m->axis[j].bounds_rad_per_sqrt_s;
-            if (fmax(bi[0], bj[0]) <= fmin(bi[1], bj[1]))
-                continue;
-            double wi[2], wj[2];
-            written_bounds(bounds_owner(root, ax[i]), wi);
-            written_bounds(bounds_owner(root, ax[j]), wj);
-            arw__j_path_set_root(c);
-            arw__j_path_key(c, "same_for");
-            return arw__j_fail(c, ARW_ERR_OUT_OF_RANGE,
-                               "the bounds of %s [%s, %s] and %s [%s, %s] deg/sqrt(h) do not "
-                               "overlap (tied axes need a common ARW)",
-                               axis_names[i], arw__num(wi[0]).s, arw__num(wi[1]).s, axis_names[j],
-                               arw__num(wj[0]).s, arw__num(wj[1]).s);
-        }
-    return ARW_OK;
+    int i = f->axis, j = f->axis2;
+    double wi[2], wj[2];
+    written_bounds(bounds_owner(root, ax[i]), wi);
+    written_bounds(bounds_owner(root, ax[j]), wj);
+    arw__j_path_set_root(c);
+    arw__j_path_key(c, "same_for");
+    return arw__j_fail(c, ARW_ERR_OUT_OF_RANGE,
+                       "the bounds of %s [%s, %s] and %s [%s, %s] deg/sqrt(h) do not "
+                       "overlap (tied axes need a common ARW)",
+                       axis_names[i], arw__num(wi[0]).s, arw__num(wi[1]).s, axis_names[j],
+                       arw__num(wj[0]).s, arw__num(wj[1]).s);
 }
 
-/* Tied catalog axes need a grade ARW they all offer within their bounds
- * (exactly equal, as the allocator requires). */
-static arw_status check_tied_grades(arw__jctx *c, const cJSON *root, const cJSON *const ax[3],
-                                    const arw_cost_model *m)
+/* Tied catalog axes f->axes[0 .. n-1] with no grade ARW in common. */
+static arw_status tied_grades_apart(arw__jctx *c, const cJSON *root, const cJSON *const ax[3],
+                                    const arw__cost_fail *f)
 {
-    for (int g = 0; g < 3; g++) {
-        int axes[3], n = 0;
-        for (int i = 0; i < 3; i++)
-            if (m->group[i] == g && m->axis[i].kind == ARW_COST_CATALOG)
-                axes[n++] = i;
-        if (n < 2)
-            continue;
-        const arw_axis_cost *first = &m->axis[axes[0]];
-        int common = 0;
-        for (size_t k = 0; k < first->grade_count && !common; k++) {
-            if (!grade_allowed(first, k))
-                continue;
-            double v = first->grades[k].arw_rad_per_sqrt_s;
-            common = 1;
-            for (int q = 1; q < n && common; q++) {
-                const arw_axis_cost *a = &m->axis[axes[q]];
-                int found = 0;
-                for (size_t l = 0; l < a->grade_count && !found; l++)
-                    found = a->grades[l].arw_rad_per_sqrt_s == v && grade_allowed(a, l);
-                common = found;
-            }
-        }
-        if (common)
-            continue;
-        char list[160], gpath[32];
-        size_t len = 0;
-        for (int q = 0; q < n; q++) {
-            owner_path(NULL, gpath, sizeof gpath, root, ax[axes[q]] ? ax[axes[q]] : root, axes[q],
-                       "grades");
-            int w = snprintf(list + len, sizeof list - len, "%s%s (%s)",
-                             q == 0 ? "" : q == n - 1 ? " and " : ", ", axis_names[axes[q]], gpath);
-            if (w > 0 && (size_t)w < sizeof list - len)
-                len += (size_t)w;
-        }
+    char list[160], gpath[32];
+    size_t len = 0;
+    int n = f->n;
+    for (int q = 0; q < n; q++) {
+        int a = f->axes[q];
+        owner_path(NULL, gpath, sizeof gpath, root, ax[a] ? ax[a] : root, a, "grades");
+        int w = snprintf(list + len, sizeof list - len, "%s%s (%s)",
+                         q == 0 ? "" : q == n - 1 ? " and " : ", ", axis_names[a], gpath);
+        if (w > 0 && (size_t)w < sizeof list - len)
+            len += (size_t)w;
+    }
+    arw__j_path_set_root(c);
+    arw__j_path_key(c, "same_for");
+    return arw__j_fail(c, ARW_ERR_OUT_OF_RANGE,
+                       "the tied axes %s have no grade of the same ARW within their bounds "
+                       "(tied axes need a common ARW: give %s a grade of equal "
+                       "arw_deg_per_sqrt_h within the bounds)",
+                       list, n == 2 ? "both" : "each");
+}
+
+/* The builder refused the model the reader read: the checks of the whole
+ * object (they come last), or no memory. */
+static arw_status cost_new_failed(arw__jctx *c, const cJSON *root, const cJSON *const ax[3],
+                                  const arw__cost_fail *f, const arw_axis_cost axis[3],
+                                  const int group[3])
+{
+    switch (f->code) {
+    case ARW__COST_GRADES_OUT: return grades_out_of_bounds(c, root, ax, f);
+    case ARW__COST_TIED_BOUNDS: return tied_bounds_apart(c, root, ax, f);
+    case ARW__COST_TIED_GRADES: return tied_grades_apart(c, root, ax, f);
+    case ARW__COST_NO_MEMORY:
         arw__j_path_set_root(c);
-        arw__j_path_key(c, "same_for");
-        return arw__j_fail(c, ARW_ERR_OUT_OF_RANGE,
-                           "the tied axes %s have no grade of the same ARW within their bounds "
-                           "(tied axes need a common ARW: give %s a grade of equal "
-                           "arw_deg_per_sqrt_h within the bounds)",
-                           list, n == 2 ? "both" : "each");
+        return arw__j_fail(c, ARW_ERR_NO_MEMORY, "out of memory (building the cost model)");
+    default: {
+        char msg[320];
+        arw_status st = arw__cost_fail_text(f, axis, group, msg, sizeof msg);
+        arw__j_path_set_root(c);
+        return arw__j_fail(c, st, "refused by the cost model builder (%s); the reader should "
+                           "have said why: please report this", msg);
     }
-    return ARW_OK;
+    }
 }
 
-static arw_status build_cost(arw__jctx *c, const cJSON *root, arw_cost_model *m)
+/* The reader's grade arrays: the shared one, then x, y, z. */
+typedef struct cost_read {
+    arw_grade *owned[4];
+} cost_read;
+
+static arw_status build_cost(arw__jctx *c, const cJSON *root, cost_read *rd, arw_cost_model **out)
 {
     static const char *const keys[] = {"model",  "reference_arw_deg_per_sqrt_h", "reference_cost",
                                        "exponent", "grades", BOUNDS_KEY, "x", "y", "z",
@@ -1115,19 +1030,21 @@ static arw_status build_cost(arw__jctx *c, const cJSON *root, arw_cost_model *m)
                         "missing (required: \"power\" or \"catalog\" for the axes without their "
                         "own model, or give all of x, y, z)");
         }
-        st = read_model(c, root, &shared, &m->owned[0]);
+        st = read_model(c, root, &shared, &rd->owned[0]);
         if (st != ARW_OK)
             return st;
     }
     double shared_bounds[2] = {0.0, INFINITY};
-    int present;
+    int present, group[3];
     st = read_bounds(c, root, shared_bounds, &present);
     if (st == ARW_OK)
-        st = read_same_for(c, root, m->group);
+        st = read_same_for(c, root, group);
     if (st != ARW_OK)
         return st;
+    arw_axis_cost axis[3];
+    memset(axis, 0, sizeof axis);
     for (int i = 0; i < 3; i++) {
-        arw_axis_cost *a = &m->axis[i];
+        arw_axis_cost *a = &axis[i];
         if (!ax[i]) {
             *a = shared;
             a->bounds_rad_per_sqrt_s[0] = shared_bounds[0];
@@ -1148,7 +1065,7 @@ static arw_status build_cost(arw__jctx *c, const cJSON *root, arw_cost_model *m)
             }
         st = arw__j_check_keys(c, ax[i], axis_keys, sizeof axis_keys / sizeof axis_keys[0]);
         if (st == ARW_OK)
-            st = read_model(c, ax[i], a, &m->owned[1 + i]);
+            st = read_model(c, ax[i], a, &rd->owned[1 + i]);
         if (st != ARW_OK)
             return st;
         a->bounds_rad_per_sqrt_s[0] = shared_bounds[0];
@@ -1158,12 +1075,10 @@ static arw_status build_cost(arw__jctx *c, const cJSON *root, arw_cost_model *m)
             return st;
         arw__j_path_pop(c, mark);
     }
-    st = check_grades_in_bounds(c, root, ax, m);
-    if (st == ARW_OK)
-        st = check_tied_bounds(c, root, ax, m);
-    if (st == ARW_OK)
-        st = check_tied_grades(c, root, ax, m);
-    return st;
+    arw__cost_fail f;
+    if (arw__cost_new(axis, group, out, &f) != ARW_OK)
+        return cost_new_failed(c, root, ax, &f, axis, group);
+    return ARW_OK;
 }
 
 arw_status arw_cost_parse(const char *json, size_t len, const char *label, arw_cost_model **out,
@@ -1177,34 +1092,21 @@ arw_status arw_cost_parse(const char *json, size_t len, const char *label, arw_c
     if (!json && len > 0)
         return arw__j_fail(&c, ARW_ERR_INVALID_ARGUMENT, "no JSON text (json is NULL)");
     cJSON *root = NULL;
-    arw_status st = load_tree(&c, json ? json : "", len, &root);
+    arw_status st = load_tree(&c, json ? json : "", len, NULL, &root);
     if (st != ARW_OK)
         return st;
-    arw_cost_model *m = calloc(1, sizeof *m);
-    if (!m)
-        st = arw__j_fail(&c, ARW_ERR_NO_MEMORY, "out of memory");
-    else
-        st = build_cost(&c, root, m);
+    cost_read rd;
+    memset(&rd, 0, sizeof rd);
+    st = build_cost(&c, root, &rd, out);
     cJSON_Delete(root);
+    for (int i = 0; i < 4; i++)
+        free(rd.owned[i]);
     if (st != ARW_OK) {
-        arw_cost_destroy(m);
+        arw_cost_destroy(*out);
+        *out = NULL;
         return st;
     }
-    *out = m;
     if (err && err_size)
         err[0] = '\0';
     return ARW_OK;
-}
-
-const arw_axis_cost *arw_cost_axis(const arw_cost_model *c, int axis)
-{
-    return c && axis >= 0 && axis < 3 ? &c->axis[axis] : NULL;
-}
-
-void arw_cost_same_for(const arw_cost_model *c, int group[3])
-{
-    if (!group)
-        return;
-    for (int i = 0; i < 3; i++)
-        group[i] = c ? c->group[i] : i;
 }

@@ -138,76 +138,6 @@ arw_status arw_sweep_apply_history(const arw_attitude_history *base, const arw_s
 
 /* ---- requirements ---- */
 
-/* A growing text buffer. */
-typedef struct text {
-    char *s;
-    size_t len, cap;
-    int failed;
-} text;
-
-static void put(text *t, const char *s, size_t n)
-{
-    if (t->failed)
-        return;
-    if (t->len + n + 1 > t->cap) {
-        size_t cap = t->cap ? t->cap : 256;
-        while (cap < t->len + n + 1)
-            cap *= 2;
-        char *g = realloc(t->s, cap);
-        if (!g) {
-            t->failed = 1;
-            return;
-        }
-        t->s = g;
-        t->cap = cap;
-    }
-    memcpy(t->s + t->len, s, n);
-    t->len += n;
-    t->s[t->len] = '\0';
-}
-
-static void puts_(text *t, const char *s)
-{
-    put(t, s, strlen(s));
-}
-
-/* A JSON string: quotes, backslashes and control bytes escaped. */
-static void put_string(text *t, const char *s)
-{
-    put(t, "\"", 1);
-    for (; *s; s++) {
-        unsigned char c = (unsigned char)*s;
-        char buf[8];
-        if (c == '"' || c == '\\') {
-            buf[0] = '\\';
-            buf[1] = (char)c;
-            put(t, buf, 2);
-        } else if (c < 0x20) {
-            snprintf(buf, sizeof buf, "\\u%04x", c);
-            put(t, buf, 6);
-        } else {
-            put(t, (const char *)&c, 1);
-        }
-    }
-    put(t, "\"", 1);
-}
-
-/* Hours that the parser turns back into exactly time_s (v * 3600). */
-static void put_hours(text *t, double time_s)
-{
-    double v = time_s / ARW_HOUR_S;
-    double cand[3] = {v, nextafter(v, HUGE_VAL), nextafter(v, -HUGE_VAL)};
-    int exact = 0;
-    for (int i = 0; i < 3 && !exact; i++)
-        if (cand[i] * ARW_HOUR_S == time_s) {
-            v = cand[i];
-            exact = 1;
-        }
-    while (!exact && v * ARW_HOUR_S > time_s) /* never beyond the time */
-        v = nextafter(v, -HUGE_VAL);
-    puts_(t, arw__num(v).s);
-}
-
 static int is_end(double t_s, double base_s)
 {
     return fabs(t_s - base_s) <= ARW_SWEEP_END_TOL * base_s;
@@ -221,6 +151,8 @@ static void req_name(const arw_requirement *q, size_t i, char buf[80])
         snprintf(buf, 80, "#%zu", i + 1);
 }
 
+/* The case's copy of base: every requirement as it is, with its times
+ * moved or cut (the rules in sweep.h), built with arw_requirements_add. */
 arw_status arw_sweep_apply_requirements(const arw_requirement_set *base, double base_duration_s,
                                         double duration_s, const char *label,
                                         arw_requirement_set **out, char *err, size_t err_size)
@@ -240,82 +172,68 @@ arw_status arw_sweep_apply_requirements(const arw_requirement_set *base, double 
     }
     if (!label || !label[0])
         label = "requirements";
-    text t = {0};
-    puts_(&t, "{\"requirements\": [");
-    size_t n = arw_requirements_count(base);
-    char name[80];
-    for (size_t i = 0; i < n; i++) {
+    size_t n = arw_requirements_count(base), most = 0;
+    if (n == 0) {
+        arw__set_err(err, err_size, "%s: no requirements (the set is empty)", label);
+        return ARW_ERR_INVALID_ARGUMENT;
+    }
+    for (size_t i = 0; i < n; i++)
+        if (arw_requirements_get(base, i)->time_count > most)
+            most = arw_requirements_get(base, i)->time_count;
+    arw_requirement_set *set = NULL;
+    double *times = most ? malloc(most * sizeof *times) : NULL;
+    char msg[256] = "", name[80] = "";
+    int own = 0; /* err holds this function's own message */
+    arw_status st = (most && !times) ? ARW_ERR_NO_MEMORY
+                                     : arw_requirements_create(duration_s, &set, msg, sizeof msg);
+    for (size_t i = 0; st == ARW_OK && i < n; i++) {
         const arw_requirement *q = arw_requirements_get(base, i);
+        arw_requirement r = *q; /* id, quantity, statistic and limit as they are */
         req_name(q, i, name);
-        if (i)
-            puts_(&t, ", ");
-        puts_(&t, "{");
-        if (q->id[0]) {
-            puts_(&t, "\"id\": ");
-            put_string(&t, q->id);
-            puts_(&t, ", ");
-        }
-        puts_(&t, "\"quantity\": ");
-        put_string(&t, arw_quantity_name(q->quantity));
-        puts_(&t, ", \"statistic\": ");
-        if (q->statistic.kind == ARW_STATISTIC_PROBABILITY) {
-            puts_(&t, "{\"probability\": ");
-            puts_(&t, arw__num(q->statistic.value).s);
-            puts_(&t, "}");
-        } else {
-            put_string(&t, q->statistic.name);
-        }
-        puts_(&t, ", \"limit_");
-        puts_(&t, q->limit_unit);
-        puts_(&t, "\": ");
-        puts_(&t, arw__num(q->limit_value).s);
         if (q->window) {
-            double w0 = q->window_s[0], w1 = q->window_s[1];
-            if (is_end(w1, base_duration_s) || w1 > duration_s)
-                w1 = duration_s;
-            if (!(w0 < w1)) {
+            if (is_end(r.window_s[1], base_duration_s) || r.window_s[1] > duration_s)
+                r.window_s[1] = duration_s;
+            if (!(r.window_s[0] < r.window_s[1])) {
                 arw__set_err(err, err_size, "%s: requirement %s: its window starts at %s h, not before "
                         "the case's end at %s h (allowed: windows that start before the end; "
                         "a window's end is cut to the case's duration)", label, name,
-                        arw__num(w0 / ARW_HOUR_S).s, arw__num(duration_s / ARW_HOUR_S).s);
-                free(t.s);
-                return ARW_ERR_OUT_OF_RANGE;
+                        arw__num(r.window_s[0] / ARW_HOUR_S).s, arw__num(duration_s / ARW_HOUR_S).s);
+                st = ARW_ERR_OUT_OF_RANGE;
+                own = 1;
+                break;
             }
-            puts_(&t, ", \"window_h\": [");
-            put_hours(&t, w0);
-            puts_(&t, ", ");
-            put_hours(&t, w1);
-            puts_(&t, "]");
         } else {
-            puts_(&t, ", \"at_h\": [");
             for (size_t j = 0; j < q->time_count; j++) {
                 double ts = q->times_s[j];
-                if (is_end(ts, base_duration_s))
+                if (is_end(ts, base_duration_s)) {
                     ts = duration_s;
-                else if (ts > duration_s) {
+                } else if (ts > duration_s) {
                     arw__set_err(err, err_size, "%s: requirement %s: at_h %s h is beyond the case's "
                             "%s h (allowed: times up to the duration; a time equal to the base "
                             "duration %s h moves to the case's end)", label, name,
                             arw__num(ts / ARW_HOUR_S).s, arw__num(duration_s / ARW_HOUR_S).s,
                             arw__num(base_duration_s / ARW_HOUR_S).s);
-                    free(t.s);
-                    return ARW_ERR_OUT_OF_RANGE;
+                    st = ARW_ERR_OUT_OF_RANGE;
+                    own = 1;
+                    break;
                 }
-                if (j)
-                    puts_(&t, ", ");
-                put_hours(&t, ts);
+                times[j] = ts;
             }
-            puts_(&t, "]");
+            r.times_s = times;
         }
-        puts_(&t, "}");
+        if (st == ARW_OK)
+            st = arw_requirements_add(set, &r, msg, sizeof msg);
     }
-    puts_(&t, "]}");
-    if (t.failed) {
-        free(t.s);
-        arw__set_err(err, err_size, "out of memory (rewriting the requirements)");
-        return ARW_ERR_NO_MEMORY;
+    free(times);
+    if (st != ARW_OK) {
+        if (st == ARW_ERR_NO_MEMORY)
+            arw__set_err(err, err_size, "%s: out of memory (copying the requirements)", label);
+        else if (!own) /* the builder refused the copy */
+            arw__set_err(err, err_size, "%s: requirement %s: %s", label, name, msg);
+        arw_requirements_destroy(set);
+        return st;
     }
-    arw_status st = arw_requirements_parse(t.s, t.len, label, duration_s, out, err, err_size);
-    free(t.s);
-    return st;
+    arw__set_err(err, err_size, "%s", "");
+    *out = set;
+    return ARW_OK;
 }

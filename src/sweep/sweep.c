@@ -108,7 +108,7 @@ void arw_sweep_destroy(arw_sweep *sw)
 arw_status arw_sweep_add_base(arw_sweep *sw, const arw_earth *earth, double latitude_rad,
                               const arw_attitude_history *h, const arw_requirement_set *reqs)
 {
-    if (!sw || !h || !reqs)
+    if (!sw || !h || !reqs || arw_requirements_count(reqs) == 0)
         return ARW_ERR_INVALID_ARGUMENT;
     if (!isfinite(latitude_rad))
         return ARW_ERR_NOT_FINITE;
@@ -389,7 +389,7 @@ arw_status arw_sweep_run(arw_sweep *sw)
     if (!sw->slots || !sw->cases || !sw->req_offset)
         goto nomem;
     sw->n_slots = sw->n_bases * nd;
-    /* the requirements of every base and duration, here: parsing them is not
+    /* the requirements of every base and duration, here: copying them is not
      * the parallel part */
     for (size_t b = 0; b < sw->n_bases; b++)
         for (size_t d = 0; sw->values[P_DURATION] && d < nd; d++) {
