@@ -259,21 +259,35 @@ static arw_status read_gyros(arw__jctx *c, const cJSON *root, arw_mission *m)
     return ARW_OK;
 }
 
-/* "segments": [{"start_h", "heading_deg", "pitch_deg", "roll_deg"}, ...] */
-static arw_status read_segments(arw__jctx *c, const cJSON *arr, double duration_s,
-                                arw_attitude_history **h)
+/* The words of a list of held attitudes: "segments" (in the mission) or a
+ * pattern's "legs" (in its period). */
+typedef struct held_list_words {
+    const char *array;     /* "an array of segments" */
+    const char *empty;     /* the message for an empty list */
+    const char *noun;      /* "segments", for out of memory */
+    const char *required;  /* start_h's "required: ..." */
+    const char *first;     /* "first segment starts at %s h (...)" */
+    const char *beyond;    /* "%s is not before the end of the %s h mission (...)" */
+} held_list_words;
+
+/* A non-empty JSON array of {"start_h", "heading_deg", "pitch_deg",
+ * "roll_deg"}: the first at 0 h, starts increasing and below limit_s; into
+ * a malloc'd *out of *n entries (NULL on error). */
+static arw_status read_held_list(arw__jctx *c, const cJSON *arr, double limit_s,
+                                 const held_list_words *w, arw_attitude_sample **out, size_t *n)
 {
     static const char *const keys[] = {"start_h", "heading_deg", "pitch_deg", "roll_deg"};
-    arw_status st = arw__j_expect_type(c, arr, cJSON_IsArray(arr), "an array of segments");
+    *out = NULL;
+    *n = 0;
+    arw_status st = arw__j_expect_type(c, arr, cJSON_IsArray(arr), w->array);
     if (st != ARW_OK)
         return st;
-    size_t n = arw__j_child_count(arr);
-    if (n == 0)
-        return arw__j_fail(c, ARW_ERR_INVALID_ARGUMENT,
-                    "empty (give at least 1 segment; the first starts at 0 h)");
-    arw_attitude_sample *seg = malloc(n * sizeof *seg);
+    size_t count = arw__j_child_count(arr);
+    if (count == 0)
+        return arw__j_fail(c, ARW_ERR_INVALID_ARGUMENT, "%s", w->empty);
+    arw_attitude_sample *seg = malloc(count * sizeof *seg);
     if (!seg)
-        return arw__j_fail(c, ARW_ERR_NO_MEMORY, "out of memory (%zu segments)", n);
+        return arw__j_fail(c, ARW_ERR_NO_MEMORY, "out of memory (%zu %s)", count, w->noun);
     size_t k = 0;
     for (const cJSON *e = arr->child; e; e = e->next, k++) {
         size_t mark = arw__j_path_index(c, k);
@@ -281,48 +295,62 @@ static arw_status read_segments(arw__jctx *c, const cJSON *arr, double duration_
         if (st == ARW_OK)
             st = arw__j_check_keys(c, e, keys, 4);
         if (st != ARW_OK)
-            goto cleanup;
+            goto fail;
         double start_h = 0.0;
         int present;
         size_t m2;
-        st = arw__j_number_member(c, e, "start_h", "segment start time in h; the first segment at 0",
-                           &start_h, &present, &m2);
+        st = arw__j_number_member(c, e, "start_h", w->required, &start_h, &present, &m2);
         if (st != ARW_OK)
-            goto cleanup;
+            goto fail;
         double t = start_h * ARW_HOUR_S;
         if (k == 0 && start_h != 0.0) {
-            st = arw__j_fail(c, ARW_ERR_OUT_OF_RANGE,
-                      "first segment starts at %s h (the history must start at time 0)",
-                      arw__num(start_h).s);
-            goto cleanup;
+            st = arw__j_fail(c, ARW_ERR_OUT_OF_RANGE, w->first, arw__num(start_h).s);
+            goto fail;
         }
         if (k > 0 && !(t > seg[k - 1].time_s)) {
             st = arw__j_fail(c, ARW_ERR_OUT_OF_RANGE,
                       "%s is not after the previous start %s h (start times must increase)",
                       arw__num(start_h).s, arw__num(seg[k - 1].time_s / ARW_HOUR_S).s);
-            goto cleanup;
+            goto fail;
         }
-        if (!(t < duration_s)) {
-            st = arw__j_fail(c, ARW_ERR_OUT_OF_RANGE,
-                      "%s is not before the end of the %s h mission (a segment must start "
-                      "before duration_h)",
-                      arw__num(start_h).s, arw__num(duration_s / ARW_HOUR_S).s);
-            goto cleanup;
+        if (!(t < limit_s)) {
+            st = arw__j_fail(c, ARW_ERR_OUT_OF_RANGE, w->beyond, arw__num(start_h).s,
+                             arw__num(limit_s / ARW_HOUR_S).s);
+            goto fail;
         }
         arw__j_path_pop(c, m2);
         seg[k].time_s = t;
         st = angles_member(c, e, &seg[k].heading_rad, &seg[k].pitch_rad, &seg[k].roll_rad);
         if (st != ARW_OK)
-            goto cleanup;
+            goto fail;
         arw__j_path_pop(c, mark);
     }
-    {
+    *out = seg;
+    *n = count;
+    return ARW_OK;
+fail:
+    free(seg);
+    return st;
+}
+
+/* "segments": [{"start_h", "heading_deg", "pitch_deg", "roll_deg"}, ...] */
+static arw_status read_segments(arw__jctx *c, const cJSON *arr, double duration_s,
+                                arw_attitude_history **h)
+{
+    static const held_list_words words = {
+        "an array of segments", "empty (give at least 1 segment; the first starts at 0 h)",
+        "segments", "segment start time in h; the first segment at 0",
+        "first segment starts at %s h (the history must start at time 0)",
+        "%s is not before the end of the %s h mission (a segment must start before duration_h)"};
+    arw_attitude_sample *seg = NULL;
+    size_t n = 0;
+    arw_status st = read_held_list(c, arr, duration_s, &words, &seg, &n);
+    if (st == ARW_OK) {
         char msg[256] = "";
         st = arw_history_from_segments(seg, n, duration_s, h, msg, sizeof msg);
         if (st != ARW_OK)
             st = constructor_failed(c, st, msg);
     }
-cleanup:
     free(seg);
     return st;
 }
@@ -773,7 +801,6 @@ static arw_status read_pattern(arw__jctx *c, const cJSON *obj, double duration_s
                                arw_attitude_history **h)
 {
     static const char *const keys[] = {"period_h", "legs"};
-    static const char *const leg_keys[] = {"start_h", "heading_deg", "pitch_deg", "roll_deg"};
     arw_status st = arw__j_expect_type(c, obj, cJSON_IsObject(obj),
                                        "an object {\"period_h\": P, \"legs\": [...]}");
     if (st == ARW_OK)
@@ -797,63 +824,23 @@ static arw_status read_pattern(arw__jctx *c, const cJSON *obj, double duration_s
     if (!arr)
         return arw__j_fail(c, ARW_ERR_INVALID_ARGUMENT,
                            "missing (required: the legs of one period, [{\"start_h\": 0, ...}, ...])");
-    st = arw__j_expect_type(c, arr, cJSON_IsArray(arr), "an array of legs");
-    if (st != ARW_OK)
-        return st;
-    size_t n = arw__j_child_count(arr);
-    if (n == 0)
-        return arw__j_fail(c, ARW_ERR_INVALID_ARGUMENT, "empty (give at least 1 leg; the first starts at 0 h)");
+    static const held_list_words words = {
+        "an array of legs", "empty (give at least 1 leg; the first starts at 0 h)", "legs",
+        "leg start time in h within the period; the first at 0",
+        "first leg starts at %s h (a period starts with its first leg, at 0)",
+        "%s is not within the %s h period (allowed: 0 <= start_h < period_h)"};
+    size_t n = arr && cJSON_IsArray(arr) ? arw__j_child_count(arr) : 0;
     double periods = ceil(duration_s / period_s);
-    if (!(periods * (double)n <= PATTERN_MAX_SEGMENTS))
+    if (n > 0 && !(periods * (double)n <= PATTERN_MAX_SEGMENTS))
         return arw__j_fail(c, ARW_ERR_OUT_OF_RANGE,
                            "%zu legs every %s h make %.0f segments over the %s h mission (allowed: "
                            "at most %d; lengthen period_h)",
                            n, arw__num(period_h).s, periods * (double)n,
                            arw__num(duration_s / ARW_HOUR_S).s, PATTERN_MAX_SEGMENTS);
-    arw_attitude_sample *leg = malloc(n * sizeof *leg);
-    arw_attitude_sample *seg = NULL;
-    if (!leg)
-        return arw__j_fail(c, ARW_ERR_NO_MEMORY, "out of memory (%zu legs)", n);
-    size_t k = 0;
-    for (const cJSON *e = arr->child; e; e = e->next, k++) {
-        size_t mark = arw__j_path_index(c, k);
-        st = arw__j_expect_type(c, e, cJSON_IsObject(e), "an object {\"start_h\": ...}");
-        if (st == ARW_OK)
-            st = arw__j_check_keys(c, e, leg_keys, 4);
-        if (st != ARW_OK)
-            goto cleanup;
-        double start_h = 0.0;
-        size_t m3;
-        st = arw__j_number_member(c, e, "start_h", "leg start time in h within the period; the first at 0",
-                                  &start_h, &present, &m3);
-        if (st != ARW_OK)
-            goto cleanup;
-        double t = start_h * ARW_HOUR_S;
-        if (k == 0 && start_h != 0.0) {
-            st = arw__j_fail(c, ARW_ERR_OUT_OF_RANGE,
-                             "first leg starts at %s h (a period starts with its first leg, at 0)",
-                             arw__num(start_h).s);
-            goto cleanup;
-        }
-        if (k > 0 && !(t > leg[k - 1].time_s)) {
-            st = arw__j_fail(c, ARW_ERR_OUT_OF_RANGE,
-                             "%s is not after the previous start %s h (start times must increase)",
-                             arw__num(start_h).s, arw__num(leg[k - 1].time_s / ARW_HOUR_S).s);
-            goto cleanup;
-        }
-        if (!(t < period_s)) {
-            st = arw__j_fail(c, ARW_ERR_OUT_OF_RANGE,
-                             "%s is not within the %s h period (allowed: 0 <= start_h < period_h)",
-                             arw__num(start_h).s, arw__num(period_h).s);
-            goto cleanup;
-        }
-        arw__j_path_pop(c, m3);
-        leg[k].time_s = t;
-        st = angles_member(c, e, &leg[k].heading_rad, &leg[k].pitch_rad, &leg[k].roll_rad);
-        if (st != ARW_OK)
-            goto cleanup;
-        arw__j_path_pop(c, mark);
-    }
+    arw_attitude_sample *leg = NULL, *seg = NULL;
+    st = read_held_list(c, arr, period_s, &words, &leg, &n);
+    if (st != ARW_OK)
+        return st;
     arw__j_path_pop(c, m2);
     size_t total = (size_t)periods * n, ns = 0;
     seg = malloc(total * sizeof *seg);
