@@ -3,7 +3,7 @@
 
 _arwalloc_options() {
     case $1 in
-    allocate) echo "--requirements --cost --format --output -o --force --report --help -h" ;;
+    allocate) echo "--requirements --cost --format --output -o --force --report --margin-percent --help -h" ;;
     predict) echo "--latitude-deg --times-h --duration-h --step-min --arw --arw-enu --heading-deg --pitch-deg --roll-deg --model --format --output -o --force --help -h" ;;
     sweep) echo "--latitude-deg --duration-h --heading-deg --rotation --rotation-rate-deg-per-s --requirements --cost --arw --threads --format --output -o --out --force --help -h" ;;
     validate) echo "--latitude-deg --times-h --duration-h --step-min --arw --arw-enu --heading-deg --pitch-deg --roll-deg --model --runs --seed --threads --imu-rate-hz --paper --plot-dir --format --output -o --force --help -h" ;;
@@ -42,7 +42,7 @@ _arwalloc() {
         return 0 ;;
     --latitude-deg | --times-h | --duration-h | --step-min | --arw | --arw-enu | --heading-deg | \
         --pitch-deg | --roll-deg | --rotation-rate-deg-per-s | --threads | --runs | --seed | \
-        --imu-rate-hz)
+        --imu-rate-hz | --margin-percent)
         return 0 ;; # a number: nothing to offer
     esac
     if [[ $cur == -* ]]; then

@@ -41,7 +41,48 @@ def cost_of(model, k):
     return total
 
 
-def allocate(args, what, cost_model=None):
+SIGMA_KEY = {"position_east": "position_east_m", "position_north": "position_north_m",
+             "velocity_east": "velocity_east_mps", "velocity_north": "velocity_north_mps",
+             "heading": "heading_deg", "tilt_east": "tilt_east_deg", "tilt_north": "tilt_north_deg"}
+HORIZ = {"position_horizontal": ("position_east_m", "position_north_m"),
+         "velocity_horizontal": ("velocity_east_mps", "velocity_north_mps")}
+TO_UNIT = {"m": 1.0, "km": 1e-3, "nmi": 1 / 1852.0, "mps": 1.0, "deg": 1.0, "arcmin": 60.0,
+           "arcsec": 3600.0, "mrad": math.pi / 0.18}
+
+
+def stated_margins(res, spec, profile_path, reqs, what):
+    """The margins at the stated ARW against 'arwalloc predict' at those gyros,
+    for the sigma and DRMS requirements at listed times (an independent pass
+    over the attitude history)."""
+    k = spec["arw_deg_per_sqrt_h"]
+    for i, q in enumerate(reqs):
+        stat = q.get("statistic", "drms" if q["quantity"] in HORIZ else "1sigma")
+        mult = {"1sigma": 1, "2sigma": 2, "3sigma": 3, "drms": 1, "2drms": 2}.get(stat) if isinstance(stat, str) else None
+        if mult is None or "at_h" not in q:
+            continue
+        r = subprocess.run([arw, "predict", profile_path, "--arw", "%.17g,%.17g,%.17g" % (k["x"], k["y"], k["z"]),
+                            "--times-h", ",".join("%.17g" % t for t in q["at_h"]), "--format", "json"],
+                           capture_output=True, text=True)
+        check(r.returncode == 0, what + ": predict at the stated ARW: " + r.stderr)
+        if r.returncode != 0:
+            continue
+        sig = json.loads(r.stdout)["sigma"]
+        unit = [u for u in TO_UNIT if "limit_" + u in q][0]
+        scale = TO_UNIT[unit]
+        if q["quantity"] in HORIZ:
+            e, n = HORIZ[q["quantity"]]
+            vals = [math.hypot(a, b) for a, b in zip(sig[e], sig[n])]
+        else:
+            vals = sig[SIGMA_KEY[q["quantity"]]]
+        v = mult * max(vals) * scale
+        got = spec["requirements"][i]["predicted"]
+        check(abs(got - v) <= 1e-8 * v, "%s: %s at the stated ARW %r, predict gives %r" % (what, q.get("id", i), got, v))
+        lim = q["limit_" + unit]
+        check(abs(spec["requirements"][i]["margin_percent"] - 100 * (lim - v) / lim) <= 1e-6,
+              "%s: margin of %s at the stated ARW" % (what, q.get("id", i)))
+
+
+def allocate(args, what, cost_model=None, profile_path=None, requirements_json=None):
     r = subprocess.run([arw, "allocate"] + args + ["--format", "json"], capture_output=True, text=True)
     if r.returncode == 3:
         check(r.stderr.startswith("arwalloc allocate: infeasible: ") and "(best " in r.stderr,
@@ -65,6 +106,19 @@ def allocate(args, what, cost_model=None):
         check(q["predicted"] <= q["limit"] * (1 + 1e-12), "%s: %s met" % (what, q["id"]))
         check(abs(q["margin_percent"] - 100 * (q["limit"] - q["predicted"]) / q["limit"]) <= 1e-9,
               "%s: margin of %s" % (what, q["id"]))
+    spec = res.get("specification")
+    check(spec is not None, what + ": a stated specification")
+    if spec is not None and "grades" not in res:
+        p = spec["design_margin_percent"]
+        for a in "xyz":
+            x = res["arw_deg_per_sqrt_h"][a] * (1 - p / 100)
+            e = math.floor(math.log10(x)) - 1
+            want = math.floor(x / 10 ** e) * 10 ** e
+            got = spec["arw_deg_per_sqrt_h"][a]
+            check(got <= x and abs(got - want) <= 1e-12 * want and len(("%.15g" % (got / 10 ** e)).rstrip("0").rstrip(".")) <= 2,
+                  "%s: stated %s %r from %r (want %r)" % (what, a, got, res["arw_deg_per_sqrt_h"][a], want))
+    if spec is not None and profile_path is not None:
+        stated_margins(res, spec, profile_path, requirements_json, what)
     if cost_model is not None:
         c = cost_of(cost_model, res["arw_deg_per_sqrt_h"])
         if c is not None:
@@ -107,7 +161,7 @@ with tempfile.TemporaryDirectory() as d:
         path = os.path.join(profiles, name)
         prof = json.load(open(path))
         if "requirements" in prof:
-            allocate([path], "bundled %s" % name, prof.get("cost"))
+            allocate([path], "bundled %s" % name, prof.get("cost"), path, prof["requirements"])
             continue
         T = prof["duration_h"]
         rq = [{"id": "pos", "quantity": "position_horizontal", "statistic": "cep",

@@ -144,6 +144,14 @@ typedef struct arw_alloc_optimality {
 /* The certificate of the last successful run (ARW_ERR_STATE before one). */
 ARW_API arw_status arw_allocator_optimality(const arw_allocator *a, arw_alloc_optimality *out);
 
+/* Requirement k (as arw_allocator_requirement numbers them) at other ARW,
+ * after a run: its worst value over its times or window, found as the run
+ * finds it, and where.  For margins at a stated specification.  Does not
+ * change the run's results; safe to call from several threads at once. */
+ARW_API arw_status arw_allocator_evaluate(const arw_allocator *a,
+                                          const double arw_rad_per_sqrt_s[3], size_t k,
+                                          double *value_si, double *worst_time_s);
+
 /* First-order optimality at the solution: the norm of grad cost + sum of
  * multiplier * grad constraint (bounds included), relative to |grad cost|,
  * with every multiplier >= 0 (a feasible run only; NaN otherwise). */

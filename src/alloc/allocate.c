@@ -684,7 +684,7 @@ cleanup:
  * listed times from the constraint points, a window at constant attitude at
  * its end (every variance grows with time there), otherwise the window
  * search; with peaks, also the window's local maxima above the limit. */
-static arw_status requirement_worst(arw_allocator *a, size_t m, size_t r, const double k[3],
+static arw_status requirement_worst(const arw_allocator *a, size_t m, size_t r, const double k[3],
                                     double *v, double *t, size_t max_peaks, double *peak_t,
                                     double *peak_v, size_t *n_peaks)
 {
@@ -1860,6 +1860,23 @@ arw_status arw_allocator_alternative(const arw_allocator *a, size_t k, size_t gr
     memcpy(grade, a->alt_grade[k], sizeof a->alt_grade[k]);
     *cost = a->alt_cost[k];
     return ARW_OK;
+}
+
+arw_status arw_allocator_evaluate(const arw_allocator *a, const double arw_rad_per_sqrt_s[3],
+                                  size_t k, double *value_si, double *worst_time_s)
+{
+    if (!a || !arw_rad_per_sqrt_s || !value_si || !worst_time_s)
+        return ARW_ERR_INVALID_ARGUMENT;
+    if (!a->ran)
+        return ARW_ERR_STATE;
+    if (k >= a->n_results)
+        return ARW_ERR_OUT_OF_RANGE;
+    for (int i = 0; i < 3; i++)
+        if (!isfinite(arw_rad_per_sqrt_s[i]) || !(arw_rad_per_sqrt_s[i] >= 0.0))
+            return ARW_ERR_OUT_OF_RANGE;
+    const arw_alloc_requirement *o = &a->results[k];
+    return requirement_worst(a, o->mission, o->requirement, arw_rad_per_sqrt_s, value_si,
+                             worst_time_s, 0, NULL, NULL, NULL);
 }
 
 double arw_allocator_kkt_residual(const arw_allocator *a)

@@ -25,7 +25,12 @@
 #define PREFIX CLI_PROGRAM " allocate"
 #define MAX_PROFILES ALLOC_MAX_PROFILES
 
-enum { OPT_REQUIREMENTS, OPT_COST, OPT_FORMAT, OPT_OUTPUT, OPT_FORCE, OPT_HELP, OPT_REPORT, OPT_COUNT };
+enum { OPT_REQUIREMENTS, OPT_COST, OPT_FORMAT, OPT_OUTPUT, OPT_FORCE, OPT_HELP, OPT_REPORT,
+       OPT_MARGIN, OPT_COUNT };
+
+/* the design margin of the stated specification, percent of the ARW */
+#define DEFAULT_MARGIN_PERCENT 10.0
+#define MAX_MARGIN_PERCENT 90.0
 
 static const cli_option_spec specs[OPT_COUNT] = {
     [OPT_REQUIREMENTS] = {"--requirements", NULL, true, "a requirements JSON file"},
@@ -35,6 +40,7 @@ static const cli_option_spec specs[OPT_COUNT] = {
     [OPT_FORCE] = {"--force", NULL, false, NULL},
     [OPT_HELP] = {"--help", "-h", false, NULL},
     [OPT_REPORT] = {"--report", NULL, true, "a directory to create"},
+    [OPT_MARGIN] = {"--margin-percent", NULL, true, "0 to 90 % of the ARW"},
 };
 
 typedef struct {
@@ -43,6 +49,7 @@ typedef struct {
     size_t n_profiles;
     const char *requirements_path, *cost_path, *output_path;
     const char *report_dir; /* --report DIR */
+    double margin_percent;  /* --margin-percent P */
     /* loaded */
     arw_mission *missions[MAX_PROFILES];
     arw_requirement_set *reqs[MAX_PROFILES];
@@ -68,6 +75,9 @@ static void print_usage(FILE *f)
           "  -o, --output FILE     write to FILE (atomically) instead of stdout\n"
           "  --force               allow -o to replace an existing FILE (and --report an\n"
           "                        existing report directory)\n"
+          "  --margin-percent P    the design margin of the stated specification: each\n"
+          "                        ARW times (1 - P/100), rounded down to 2 significant\n"
+          "                        digits, is the 'shall not exceed' value (default 10)\n"
           "  --report DIR          also write a requirement report into DIR: report.html,\n"
           "                        report.md, result.json (rebuild with 'arwalloc report'),\n"
           "                        sigma.csv\n"
@@ -90,6 +100,10 @@ static cli_exit take_option(void *ctx, int opt, const char *value, cli_error *er
     case OPT_OUTPUT: o->output_path = value; break;
     case OPT_REPORT: o->report_dir = value; break;
     case OPT_FORCE: o->force = true; break;
+    case OPT_MARGIN: {
+        static const cli_range margin = {0.0, MAX_MARGIN_PERCENT, false};
+        return cli_parse_number(&specs[opt], value, margin, &o->margin_percent, err);
+    }
     case OPT_FORMAT: {
         cli_format f;
         cli_exit st = cli_parse_format(&specs[opt], value, false, &f, err);
@@ -115,6 +129,7 @@ static const cli_parser parser = {specs, OPT_COUNT, OPT_HELP, PREFIX " --help", 
 static cli_exit parse_options(int argc, char **argv, alloc_options *o, cli_error *err)
 {
     memset(o, 0, sizeof *o);
+    o->margin_percent = DEFAULT_MARGIN_PERCENT;
     return cli_args_parse(&parser, argc, argv, o, &o->help, err);
 }
 
@@ -181,7 +196,60 @@ static cli_exit write_result(FILE *f, const alloc_options *o, const arw_allocato
                                k[2] / ARW_DEG_PER_SQRT_H_TO_RAD_PER_SQRT_S},
                               arw_allocator_cost(a), n, rows,
                               {grade[0], grade[1], grade[2]}, n_alt, alt_grade, alt_cost,
+                              -1.0, {0, 0, 0}, NULL, NULL,
                               false, NULL, NULL, NAN, NAN, NAN};
+    /* the stated specification: a feasible power-law answer with the design
+     * margin, each ARW rounded down to 2 significant digits (a catalog's
+     * grades are what suppliers quote: stated as they are) */
+    double *stated_pred = calloc(n ? n : 1, sizeof *stated_pred);
+    double *stated_margin = calloc(n ? n : 1, sizeof *stated_margin);
+    if (!stated_pred || !stated_margin) {
+        free(rows);
+        free(ids);
+        free(stated_pred);
+        free(stated_margin);
+        cli_error_set(err, "out of memory");
+        return CLI_EXIT_FAILURE;
+    }
+    al.design_margin_percent = -1.0;
+    if (feasible) {
+        double ks[3];
+        for (int i = 0; i < 3; i++) {
+            double kd = k[i] / ARW_DEG_PER_SQRT_H_TO_RAD_PER_SQRT_S;
+            double s = grade[0] ? kd : kd * (1.0 - o->margin_percent / 100.0);
+            if (!grade[0] && s > 0.0) {
+                double unit = pow(10.0, floor(log10(s)) - 1.0); /* 2 significant digits */
+                double d = floor(s / unit);
+                s = d * unit;
+                if (s > kd * (1.0 - o->margin_percent / 100.0)) /* round-off in the division */
+                    s = (d - 1.0) * unit;
+            }
+            al.stated_arw_deg_per_sqrt_h[i] = s;
+            ks[i] = s * ARW_DEG_PER_SQRT_H_TO_RAD_PER_SQRT_S;
+        }
+        arw_status se = ARW_OK;
+        for (size_t i = 0; se == ARW_OK && i < n; i++) {
+            double v, t;
+            se = arw_allocator_evaluate(a, ks, i, &v, &t);
+            arw_alloc_requirement r;
+            arw_allocator_requirement(a, i, &r);
+            if (se == ARW_OK) {
+                stated_pred[i] = rows[i].limit * v / r.limit_si;
+                stated_margin[i] = 100.0 * (r.limit_si - v) / r.limit_si;
+            }
+        }
+        if (se != ARW_OK) {
+            free(rows);
+            free(ids);
+            free(stated_pred);
+            free(stated_margin);
+            cli_error_set(err, "evaluating the stated specification: %s", arw_status_to_string(se));
+            return CLI_EXIT_FAILURE;
+        }
+        al.design_margin_percent = grade[0] ? 0.0 : o->margin_percent;
+        al.stated_predicted = stated_pred;
+        al.stated_margin_percent = stated_margin;
+    }
     arw_alloc_optimality opt;
     memset(&opt, 0, sizeof opt);
     if (arw_allocator_optimality(a, &opt) == ARW_OK) {
@@ -241,7 +309,17 @@ static cli_exit write_result(FILE *f, const alloc_options *o, const arw_allocato
             fprintf(f, "alternative %zu: %s, %s, %s at cost %.8g\n", q + 1,
                     cli_text(t1, sizeof t1, alt_grade[q][0]), cli_text(t2, sizeof t2, alt_grade[q][1]),
                     cli_text(t3, sizeof t3, alt_grade[q][2]), alt_cost[q]);
-        fprintf(f, "total cost: %.8g%s\n\n", arw_allocator_cost(a), feasible ? "" : " (the best gyros allowed)");
+        fprintf(f, "total cost: %.8g%s\n", arw_allocator_cost(a), feasible ? "" : " (the best gyros allowed)");
+        if (al.design_margin_percent >= 0.0 && grade[0])
+            fprintf(f, "stated (shall not exceed; the grades as quoted): x %.6g, y %.6g, z %.6g deg/sqrt(h)\n",
+                    al.stated_arw_deg_per_sqrt_h[0], al.stated_arw_deg_per_sqrt_h[1],
+                    al.stated_arw_deg_per_sqrt_h[2]);
+        else if (al.design_margin_percent >= 0.0)
+            fprintf(f, "stated (shall not exceed; %.4g %% design margin, rounded down to 2 significant "
+                       "digits): x %#.2g, y %#.2g, z %#.2g deg/sqrt(h)\n",
+                    al.design_margin_percent, al.stated_arw_deg_per_sqrt_h[0],
+                    al.stated_arw_deg_per_sqrt_h[1], al.stated_arw_deg_per_sqrt_h[2]);
+        fputc('\n', f);
         fprintf(f, "%-20s %-16s %-20s %-10s %12s %-7s %12s %10s %8s %10s %14s\n", "profile", "id",
                 "quantity", "statistic", "limit", "unit", feasible ? "predicted" : "best", "margin[%]",
                 "binding", "worst[h]", "cost/1%tighter");
@@ -257,6 +335,15 @@ static cli_exit write_result(FILE *f, const alloc_options *o, const arw_allocato
                     cli_text(t3, sizeof t3, r->quantity), cli_text(t4, sizeof t4, r->statistic),
                     r->limit, cli_text(t5, sizeof t5, r->unit), feasible ? r->predicted : r->best,
                     margin, r->binding ? "yes" : "no", r->worst_time_h, r->cost_per_percent);
+        }
+        if (al.design_margin_percent >= 0.0) {
+            fprintf(f, "\nat the stated ARW:\n%-20s %-16s %12s %10s\n", "profile", "id", "predicted",
+                    "margin[%]");
+            for (size_t i = 0; i < n; i++) {
+                double m = fabs(stated_margin[i]) < 5e-4 ? 0.0 : stated_margin[i];
+                fprintf(f, "%-20s %-16s %12.6g %10.3f\n", cli_text(t1, sizeof t1, rows[i].profile),
+                        cli_text(t2, sizeof t2, rows[i].id), stated_pred[i], m);
+            }
         }
     }
     if (status == CLI_EXIT_OK && !feasible) {
@@ -281,6 +368,8 @@ static cli_exit write_result(FILE *f, const alloc_options *o, const arw_allocato
     }
     free(rows);
     free(ids);
+    free(stated_pred);
+    free(stated_margin);
     return status;
 }
 

@@ -343,6 +343,37 @@ static arw_status build_allocation(cJSON *root, const arw_json_allocation *al)
                 return st;
         }
     }
+    if (al->design_margin_percent >= 0.0 && al->stated_predicted && al->stated_margin_percent) {
+        cJSON *sp = cJSON_AddObjectToObject(root, "specification");
+        if (!sp)
+            return ARW_ERR_NO_MEMORY;
+        st = add_number(sp, "design_margin_percent", al->design_margin_percent);
+        if (st == ARW_OK)
+            st = add_number(sp, "significant_digits", 2);
+        if (st == ARW_OK)
+            st = add_triple(sp, "arw_deg_per_sqrt_h", body_axis_keys, al->stated_arw_deg_per_sqrt_h);
+        if (st == ARW_OK) {
+            double psd[3];
+            for (int i = 0; i < 3; i++)
+                psd[i] = al->stated_arw_deg_per_sqrt_h[i] * ARW_DEG_PER_SQRT_H_TO_DEG_PER_H_PER_SQRT_HZ;
+            st = add_triple(sp, "arw_deg_per_h_per_sqrt_hz", body_axis_keys, psd);
+        }
+        cJSON *sr = st == ARW_OK ? cJSON_AddArrayToObject(sp, "requirements") : NULL;
+        if (st == ARW_OK && !sr)
+            st = ARW_ERR_NO_MEMORY;
+        for (size_t i = 0; st == ARW_OK && i < al->row_count; i++) {
+            cJSON *o = cJSON_CreateObject();
+            if (!o)
+                return ARW_ERR_NO_MEMORY;
+            cJSON_AddItemToArray(sr, o);
+            st = add_string(o, "profile", al->rows[i].profile);
+            if (st == ARW_OK) st = add_string(o, "id", al->rows[i].id);
+            if (st == ARW_OK) st = add_number(o, "predicted", al->stated_predicted[i]);
+            if (st == ARW_OK) st = add_number(o, "margin_percent", al->stated_margin_percent[i]);
+        }
+        if (st != ARW_OK)
+            return st;
+    }
     cJSON *op = cJSON_AddObjectToObject(root, "optimality");
     if (!op || !cJSON_AddBoolToObject(op, "certified", al->certified ? 1 : 0) ||
         add_string(op, "guarantee", al->guarantee) != ARW_OK ||

@@ -110,6 +110,12 @@ typedef struct arw_json_allocation {
     const double *alternative_cost;
     /* the certificate of the answer (arw_alloc_optimality): NaN numbers
      * are written as null */
+    /* the stated specification: design_margin_percent < 0 (or NaN) for none;
+     * stated_* per row, in the row's unit and in percent */
+    double design_margin_percent;
+    double stated_arw_deg_per_sqrt_h[3];
+    const double *stated_predicted;
+    const double *stated_margin_percent;
     bool certified;
     const char *guarantee;            /* "global", "local", "exhaustive", "infeasible" */
     const char *method;

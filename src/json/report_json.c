@@ -407,6 +407,55 @@ static void parse_allocation(pctx *c, const cJSON *root, arw_json_allocation *al
         }
         rows[k].cost_per_percent = v;
     }
+    /* the stated specification (a feasible result) */
+    al->design_margin_percent = -1.0;
+    const cJSON *sp = cJSON_GetObjectItemCaseSensitive(root, "specification");
+    if (sp) {
+        if (!cJSON_IsObject(sp)) {
+            bad(c, "$.specification", "not an object");
+            return;
+        }
+        al->design_margin_percent = number_of(c, sp, "$.specification", "design_margin_percent");
+        const cJSON *sa = member(c, sp, "$.specification", "arw_deg_per_sqrt_h", cJSON_IsObject, "an object");
+        for (int ax = 0; sa && ax < 3; ax++)
+            al->stated_arw_deg_per_sqrt_h[ax] = number_of(c, sa, "$.specification.arw_deg_per_sqrt_h", axis_keys[ax]);
+        const cJSON *srq = member(c, sp, "$.specification", "requirements", cJSON_IsArray, "an array");
+        if (c->status != ARW_OK)
+            return;
+        if ((size_t)cJSON_GetArraySize(srq) != n) {
+            bad(c, "$.specification.requirements", "%d entries for %zu requirements",
+                cJSON_GetArraySize(srq), n);
+            return;
+        }
+        double *sp_pred = keep(c->st, calloc(n ? n : 1, sizeof *sp_pred));
+        double *sp_margin = keep(c->st, calloc(n ? n : 1, sizeof *sp_margin));
+        if (!sp_pred || !sp_margin) {
+            oom(c);
+            return;
+        }
+        i = 0;
+        cJSON_ArrayForEach(o, srq) {
+            char path[80];
+            snprintf(path, sizeof path, "$.specification.requirements[%zu]", i);
+            if (!cJSON_IsObject(o)) {
+                bad(c, path, "not an object");
+                return;
+            }
+            const char *p = string_of(c, o, path, "profile"), *id = string_of(c, o, path, "id");
+            sp_pred[i] = number_of(c, o, path, "predicted");
+            sp_margin[i] = number_of(c, o, path, "margin_percent");
+            if (c->status != ARW_OK)
+                return;
+            if (strcmp(p, rows[i].profile) != 0 || strcmp(id, rows[i].id) != 0) {
+                bad(c, path, "is \"%s\" of \"%s\", not requirement %zu (\"%s\" of \"%s\")", id, p, i,
+                    rows[i].id, rows[i].profile);
+                return;
+            }
+            i++;
+        }
+        al->stated_predicted = sp_pred;
+        al->stated_margin_percent = sp_margin;
+    }
     const cJSON *g = cJSON_GetObjectItemCaseSensitive(root, "grades");
     if (g) {
         if (!cJSON_IsObject(g))

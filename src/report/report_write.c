@@ -370,6 +370,49 @@ char *arw__report_html(const arw__report_doc *d)
                           "the best allowed; the values are what they achieve.");
     html_optimality(&b, al);
 
+    /* the summary a buyer signs: the stated specification and the margins
+     * it keeps; the evidence follows */
+    if (al->design_margin_percent >= 0.0 && al->stated_predicted) {
+        arw__text_str(&b, "<h2>Summary: the gyro specification</h2>\n<p>Each gyro's ARW shall not "
+                          "exceed the stated value: ");
+        if (al->grade[0])
+            arw__text_str(&b, "the ARW of the grade chosen, as quoted.");
+        else {
+            arw__text_str(&b, "the least-cost ARW less a design margin of ");
+            sb_data(&b, "span", "specification.design_margin_percent", -1, -1, al->design_margin_percent, 4, NULL);
+            arw__text_str(&b, " %, rounded down to 2 significant digits.");
+        }
+        arw__text_str(&b, "</p>\n<table>\n<tr><th>gyro</th><th>shall not exceed (deg/sqrt(h))</th>"
+                          "<th>(deg/h/sqrt(Hz))</th><th>least-cost value (deg/sqrt(h))</th></tr>\n");
+        for (int i = 0; i < 3; i++) {
+            sb_fmt(&b, "<tr><td>%s</td>", axes[i]);
+            sb_data(&b, "td", "specification.arw_deg_per_sqrt_h", -1, i, al->stated_arw_deg_per_sqrt_h[i], 6, NULL);
+            sb_data(&b, "td", "specification.arw_deg_per_h_per_sqrt_hz", -1, i,
+                    al->stated_arw_deg_per_sqrt_h[i] * ARW_DEG_PER_SQRT_H_TO_DEG_PER_H_PER_SQRT_HZ, 6, NULL);
+            sb_data(&b, "td", "arw_deg_per_sqrt_h", -1, i, al->arw_deg_per_sqrt_h[i], 6, NULL);
+            arw__text_str(&b, "</tr>\n");
+        }
+        arw__text_str(&b, "</table>\n<table>\n<tr><th>profile</th><th>id</th><th>limit</th><th>unit</th>"
+                          "<th>at the stated ARW</th><th>margin (%)</th><th>margin at the optimum (%)</th></tr>\n");
+        for (size_t k = 0; k < nr; k++) {
+            arw__text_str(&b, "<tr><td>");
+            arw__text_xml(&b, al->rows[k].profile);
+            arw__text_str(&b, "</td><td>");
+            arw__text_xml(&b, al->rows[k].id);
+            arw__text_str(&b, "</td>");
+            sb_data(&b, "td", "requirements.limit", (long)k, -1, al->rows[k].limit, 10, NULL);
+            arw__text_str(&b, "<td>");
+            arw__text_xml(&b, al->rows[k].unit);
+            arw__text_str(&b, "</td>");
+            sb_data(&b, "td", "specification.requirements.predicted", (long)k, -1, al->stated_predicted[k], 6, NULL);
+            sb_data(&b, "td", "specification.requirements.margin_percent", (long)k, -1,
+                    al->stated_margin_percent[k], PCT, NULL);
+            sb_data(&b, "td", "requirements.margin_percent", (long)k, -1, al->rows[k].margin_percent, PCT, NULL);
+            arw__text_str(&b, "</tr>\n");
+        }
+        arw__text_str(&b, "</table>\n");
+    }
+
     /* mission summary */
     arw__text_str(&b, "<h2>1. Mission</h2>\n<table>\n<tr><th>profile</th><th>latitude (deg)</th>"
                "<th>duration (h)</th><th>description</th></tr>\n");
@@ -619,6 +662,34 @@ char *arw__report_markdown(const arw__report_doc *d)
     optimality_text(v_opt, sizeof v_opt, al);
     arw__text_str(&b, v_opt);
     arw__text_str(&b, "\n\n");
+    if (al->design_margin_percent >= 0.0 && al->stated_predicted) {
+        arw__text_str(&b, "## Summary: the gyro specification\n\nEach gyro's ARW shall not exceed the "
+                          "stated value: ");
+        if (al->grade[0])
+            arw__text_str(&b, "the ARW of the grade chosen, as quoted.\n\n");
+        else
+            sb_fmt(&b, "the least-cost ARW less a design margin of %s %%, rounded down to 2 significant "
+                       "digits.\n\n", num(v1, al->design_margin_percent, 4));
+        arw__text_str(&b, "| gyro | shall not exceed (deg/sqrt(h)) | (deg/h/sqrt(Hz)) | least-cost value "
+                          "(deg/sqrt(h)) |\n|---|---|---|---|\n");
+        for (int i = 0; i < 3; i++)
+            sb_fmt(&b, "| %s | %s | %s | %s |\n", axes[i], num(v1, al->stated_arw_deg_per_sqrt_h[i], 6),
+                   num(v2, al->stated_arw_deg_per_sqrt_h[i] * ARW_DEG_PER_SQRT_H_TO_DEG_PER_H_PER_SQRT_HZ, 6),
+                   num(v3, al->arw_deg_per_sqrt_h[i], 6));
+        arw__text_str(&b, "\n| profile | id | limit | unit | at the stated ARW | margin (%) | margin at the "
+                          "optimum (%) |\n|---|---|---|---|---|---|---|\n");
+        for (size_t k = 0; k < nr; k++) {
+            arw__text_str(&b, "| ");
+            sb_md(&b, al->rows[k].profile);
+            arw__text_str(&b, " | ");
+            sb_md(&b, al->rows[k].id);
+            sb_fmt(&b, " | %s | ", num(v1, al->rows[k].limit, 10));
+            sb_md(&b, al->rows[k].unit);
+            sb_fmt(&b, " | %s | %s | %s |\n", num(v2, al->stated_predicted[k], 6),
+                   num(v3, al->stated_margin_percent[k], PCT), num(v4, al->rows[k].margin_percent, PCT));
+        }
+        arw__text_str(&b, "\n");
+    }
     arw__text_str(&b, "Plots: see report.html.\n\n## 1. Mission\n\n| profile | latitude (deg) | duration (h) | "
                "description |\n|---|---|---|---|\n");
     for (size_t m = 0; m < d->n_missions; m++) {
