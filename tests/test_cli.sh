@@ -556,6 +556,22 @@ echo '{"latitude_deg": 39.9121, "duration_h": 10}' >"$T/in/bare.json"
 abad "profile without requirements" 2 "$T/in/bare.json: no requirements (give them in the profile's \"requirements\" or with --requirements FILE)" \
     "$T/in/bare.json"
 abad "format" 2 "--format: unknown format 'csv' (allowed: table, json)" --format csv
+abad "margin beyond 90 %" 2 "--margin-percent: 95 is out of range (allowed: 0 to 90 % of the ARW)" \
+    --margin-percent 95
+abad "negative margin" 2 "--margin-percent: -1 is out of range (allowed: 0 to 90 % of the ARW)" \
+    --margin-percent -1
+# the stated values follow the margin: 0 % states the optimum rounded down
+if ok "margin 0" allocate --margin-percent 0 --format json; then
+    py "stated values with no margin" '
+import json, math, sys
+r = json.load(open(sys.argv[1]))
+for a in "xyz":
+    k, s = r["arw_deg_per_sqrt_h"][a], r["specification"]["arw_deg_per_sqrt_h"][a]
+    e = math.floor(math.log10(k)) - 1
+    assert s == math.floor(k / 10 ** e) * 10 ** e or abs(s - math.floor(k / 10 ** e) * 10 ** e) < 1e-15, (a, k, s)
+assert r["specification"]["design_margin_percent"] == 0
+' "$T/out"
+fi
 
 # raw text never reaches the terminal: an escape sequence in an id is shown
 # as '?', and a message naming a path with a newline stays one line
