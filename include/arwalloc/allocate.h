@@ -157,7 +157,7 @@ ARW_API arw_status arw_allocator_evaluate(const arw_allocator *a,
  * with every multiplier >= 0 (a feasible run only; NaN otherwise). */
 ARW_API double arw_allocator_kkt_residual(const arw_allocator *a);
 
-/* The last message ("" when none); also the optimiser's warnings. */
+/* The last message ("" when none). */
 ARW_API const char *arw_allocator_errmsg(const arw_allocator *a);
 
 #ifdef __cplusplus

@@ -75,7 +75,7 @@ struct arw_allocator {
     const arw_cost_model *cost;
     /* solution */
     int ran, feasible;
-    double arw[3], total_cost, kkt_residual;
+    double arw[3], total_cost;
     arw_alloc_requirement *results;
     size_t n_results;
     /* problem */
@@ -512,12 +512,9 @@ static arw_status linear_k(const arw_requirement *r, double *kk)
  * horizontal ones). */
 static double quantity_sensitivity(const arw_requirement *r, double s[ARW_MOMENT_COUNT][3], int i)
 {
-    static const int outs[ARW_QUANTITY_COUNT][2] = {
-        {ARW_OUT_POSITION_EAST, -1}, {ARW_OUT_POSITION_NORTH, -1}, {ARW_OUT_POSITION_EAST, ARW_OUT_POSITION_NORTH},
-        {ARW_OUT_VELOCITY_EAST, -1}, {ARW_OUT_VELOCITY_NORTH, -1}, {ARW_OUT_VELOCITY_EAST, ARW_OUT_VELOCITY_NORTH},
-        {ARW_OUT_HEADING, -1},       {ARW_OUT_TILT_EAST, -1},      {ARW_OUT_TILT_NORTH, -1}};
-    const int *o = outs[r->quantity];
-    return s[o[0]][i] + (o[1] >= 0 ? s[o[1]][i] : 0.0);
+    int e, n;
+    arw__quantity_outputs(r->quantity, &e, &n);
+    return s[e][i] + (n != e ? s[n][i] : 0.0);
 }
 
 /* The point's constant terms l_i (linear) and whether it can bind at all
@@ -862,7 +859,6 @@ static int small_solve(int n, double M[NNLS_MAX][NNLS_MAX], double *b, double *x
  * is returned. */
 static double nnls(int n, size_t nc, double (*col)[3], const double *b, double *lam)
 {
-    int in[NNLS_MAX];
     size_t P[NNLS_MAX];
     int np = 0;
     for (size_t c = 0; c < nc; c++)
@@ -871,7 +867,6 @@ static double nnls(int n, size_t nc, double (*col)[3], const double *b, double *
     for (int j = 0; j < n; j++)
         bn += b[j] * b[j];
     bn = sqrt(bn);
-    (void)in;
     for (int outer = 0; outer < 4 * NNLS_MAX; outer++) {
         double r[3];
         for (int j = 0; j < n; j++) {

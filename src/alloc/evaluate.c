@@ -24,6 +24,12 @@ static const int quantity_outputs[ARW_QUANTITY_COUNT][2] = {
     [ARW_Q_TILT_NORTH] = {ARW_OUT_TILT_NORTH, ARW_OUT_TILT_NORTH},
 };
 
+void arw__quantity_outputs(arw_quantity q, int *east, int *north)
+{
+    *east = quantity_outputs[q][0];
+    *north = quantity_outputs[q][1];
+}
+
 static double weighted(double s[ARW_MOMENT_COUNT][3], int m, const double u[3])
 {
     return u[0] * s[m][0] + u[1] * s[m][1] + u[2] * s[m][2];

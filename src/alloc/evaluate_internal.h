@@ -9,6 +9,10 @@
 
 #include "arwalloc/requirements.h"
 
+/* The library outputs behind quantity q: east and north for a horizontal
+ * one, the output twice for a scalar one. */
+void arw__quantity_outputs(arw_quantity q, int *east, int *north);
+
 /* The first sampling of a window (arw_requirement_worst, step 1): returns
  * the number of grid times, and writes them to t unless t is NULL. */
 size_t arw__window_grid(const arw_requirement *r, double *t);

@@ -415,8 +415,6 @@ cli_exit cli_allocate(int argc, char **argv)
         cli_error_set(&err, "%s", arw_allocator_errmsg(a));
         status = CLI_EXIT_FAILURE;
     }
-    if (status == CLI_EXIT_OK && strncmp(arw_allocator_errmsg(a), "warning", 7) == 0)
-        fprintf(stderr, PREFIX ": %s\n", arw_allocator_errmsg(a));
     if (status == CLI_EXIT_OK) {
         status = write_result(out.stream, &opt, a, &err);
         if (status == CLI_EXIT_OK || status == CLI_EXIT_INFEASIBLE) {

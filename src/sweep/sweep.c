@@ -327,7 +327,7 @@ static void allocate_case(const arw_sweep *sw, const base_mission *b, arw_sweep_
     } else {
         c->cost = arw_allocator_cost(a);
         c->outcome = arw_allocator_feasible(a) ? ARW_SWEEP_OK : ARW_SWEEP_INFEASIBLE;
-        case_message(c, "%s", arw_allocator_errmsg(a)); /* a warning, or "" */
+        case_message(c, "%s", arw_allocator_errmsg(a)); /* "" after a certified run */
     }
     arw_allocator_destroy(a);
 }
