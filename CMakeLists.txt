@@ -51,55 +51,64 @@ if(ARW_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
-# ---- library ----
-set(ARW_LIB_SOURCES
-  src/core/status.c
-  src/core/attitude.c
-  src/model/system.c
-  src/model/gram.c
-  src/model/closed.c
-  src/model/expm.c
-  src/model/exact.c
-  src/model/paper.c
-  src/model/model.c
-  src/model/varying.c
-  src/mission/history.c
-  src/predict/predict.c
-  src/json/json_util.c
-  src/json/profile.c
-  src/json/csv_attitude.c
-  src/alloc/statistics.c
-  src/alloc/evaluate.c
-  src/alloc/build.c
-  src/json/requirements.c
-  src/alloc/allocate.c
-  src/report/sha256.c
-  src/report/report.c
-  src/sweep/apply.c
-  src/sweep/sweep.c
-)
-# Monte Carlo validation on a strapdown mechanisation (arwalloc/validate.h)
-list(APPEND ARW_LIB_SOURCES src/sim/rng.c src/sim/chi2.c src/sim/strapdown.c src/sim/montecarlo.c)
-add_library(arwalloc_objects OBJECT ${ARW_LIB_SOURCES})
-# the inner loops of the closed model and the history pass
-set_source_files_properties(src/model/varying.c src/model/gram.c src/model/closed.c
-                            PROPERTIES COMPILE_OPTIONS -O3)
-set_target_properties(arwalloc_objects PROPERTIES POSITION_INDEPENDENT_CODE ON
-                      C_VISIBILITY_PRESET hidden)
-target_compile_options(arwalloc_objects PRIVATE ${ARW_WARNINGS})
-target_compile_definitions(arwalloc_objects PRIVATE ARWALLOC_BUILDING)
-# the profile reader (src/json/) is the library's only user of cJSON
-target_include_directories(arwalloc_objects PRIVATE ${CJSON_INCLUDE_DIRS} ${NLOPT_INCLUDE_DIRS})
-target_include_directories(arwalloc_objects PUBLIC
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
-  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+# ---- library: one target per layer ----
+# Each folder of src/ is a layer and uses only the layers before it in
+# ARW_LAYERS (docs/architecture.md); tests/check_layers.py fails on an
+# include or a symbol that reaches up.  The layers' objects make one shared
+# library (public symbols only) and one static library (every symbol, for
+# the tests and the benchmarks).
+set(ARW_LAYERS core mission model reqs eval alloc report sweep sim io out)
+set(ARW_SRC_core core/status.c core/attitude.c core/earth.c core/sha256.c core/text.c)
+set(ARW_SRC_mission mission/history.c mission/mission.c)
+set(ARW_SRC_model model/system.c model/gram.c model/closed.c model/expm.c model/exact.c
+    model/paper.c model/model.c model/varying.c)
+set(ARW_SRC_reqs reqs/statistics.c reqs/requirements.c reqs/evaluate.c)
+set(ARW_SRC_eval eval/predict.c)
+set(ARW_SRC_alloc alloc/allocate.c)
+set(ARW_SRC_report report/report.c)
+set(ARW_SRC_sweep sweep/apply.c sweep/sweep.c)
+set(ARW_SRC_sim sim/rng.c sim/chi2.c sim/strapdown.c sim/montecarlo.c)
+set(ARW_SRC_io io/json_util.c io/profile.c io/csv_attitude.c io/requirements_json.c)
+set(ARW_SRC_out out/json_out.c out/report_json.c out/sweep_out.c out/validate_out.c
+    out/report_write.c out/svg.c out/svg_text.c)
+# the library proper: every layer but out (the CLI's writers)
+set(ARW_LIB_LAYERS core mission model reqs eval alloc report sweep sim io)
 
-# sweeps run their cases in parallel (OpenMP; Debian's gcc has libgomp)
+# sweeps and Monte Carlo runs are parallel (OpenMP; Debian's gcc has libgomp)
 find_package(OpenMP REQUIRED COMPONENTS C)
+# the inner loops of the closed model, the history pass and the strapdown step
+set_source_files_properties(src/model/varying.c src/model/gram.c src/model/closed.c
+                            src/sim/strapdown.c src/sim/rng.c PROPERTIES COMPILE_OPTIONS -O3)
 set_source_files_properties(src/sweep/sweep.c PROPERTIES COMPILE_OPTIONS "${OpenMP_C_FLAGS}")
+set_source_files_properties(src/sim/montecarlo.c PROPERTIES COMPILE_OPTIONS "${OpenMP_C_FLAGS};-O3")
+
+set(ARW_PREV_LAYER "")
+set(ARW_LIB_OBJECTS "")
+foreach(layer IN LISTS ARW_LAYERS)
+  list(TRANSFORM ARW_SRC_${layer} PREPEND src/ OUTPUT_VARIABLE srcs)
+  add_library(arw_${layer} OBJECT ${srcs})
+  set_target_properties(arw_${layer} PROPERTIES POSITION_INDEPENDENT_CODE ON
+                        C_VISIBILITY_PRESET hidden)
+  target_compile_options(arw_${layer} PRIVATE ${ARW_WARNINGS})
+  target_compile_definitions(arw_${layer} PRIVATE ARWALLOC_BUILDING)
+  # the layer's own and the lower layers' internal headers, for it alone
+  target_include_directories(arw_${layer} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src
+    PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
+  if(ARW_PREV_LAYER)
+    target_link_libraries(arw_${layer} PUBLIC arw_${ARW_PREV_LAYER})
+  endif()
+  set(ARW_PREV_LAYER ${layer})
+endforeach()
+# the readers and writers are the only code that includes cJSON
+target_link_libraries(arw_io PUBLIC PkgConfig::CJSON)
+target_link_libraries(arw_out PUBLIC PkgConfig::CJSON)
+target_include_directories(arw_alloc PRIVATE ${NLOPT_INCLUDE_DIRS})
+foreach(layer IN LISTS ARW_LIB_LAYERS)
+  list(APPEND ARW_LIB_OBJECTS $<TARGET_OBJECTS:arw_${layer}>)
+endforeach()
 
 # The installed shared library (public symbols only) ...
-add_library(arwalloc SHARED $<TARGET_OBJECTS:arwalloc_objects>)
+add_library(arwalloc SHARED ${ARW_LIB_OBJECTS})
 target_link_libraries(arwalloc PRIVATE PkgConfig::CJSON PkgConfig::NLOPT OpenMP::OpenMP_C m)
 target_include_directories(arwalloc PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
@@ -107,27 +116,19 @@ target_include_directories(arwalloc PUBLIC
 set_target_properties(arwalloc PROPERTIES VERSION ${PROJECT_VERSION}
                       SOVERSION ${PROJECT_VERSION_MAJOR} C_VISIBILITY_PRESET hidden)
 add_library(arwalloc::arwalloc ALIAS arwalloc)
-# Monte Carlo runs in parallel (OpenMP, found above); the strapdown step is the inner loop
-set_source_files_properties(src/sim/montecarlo.c PROPERTIES COMPILE_OPTIONS "${OpenMP_C_FLAGS};-O3")
-set_source_files_properties(src/sim/strapdown.c src/sim/rng.c PROPERTIES COMPILE_OPTIONS -O3)
 
-# ... and a static one with every symbol, for the CLI and the tests.
-add_library(arwalloc_static STATIC $<TARGET_OBJECTS:arwalloc_objects>)
+# ... and a static one with every symbol, for the CLI, the tests and the
+# benchmarks.  Its users see the public headers only; those that test
+# internals add arw_internal_headers.
+add_library(arwalloc_static STATIC ${ARW_LIB_OBJECTS})
 target_link_libraries(arwalloc_static PUBLIC PkgConfig::CJSON PkgConfig::NLOPT OpenMP::OpenMP_C m)
-target_include_directories(arwalloc_static PUBLIC
-  ${CMAKE_CURRENT_SOURCE_DIR}/include ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_include_directories(arwalloc_static PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+add_library(arw_internal_headers INTERFACE)
+target_include_directories(arw_internal_headers INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 
-# JSON layer: the only code that includes cJSON.
-add_library(arwalloc_json STATIC src/json/json_out.c src/json/report_json.c src/json/sweep_out.c)
-target_compile_options(arwalloc_json PRIVATE ${ARW_WARNINGS})
-target_link_libraries(arwalloc_json PUBLIC arwalloc_static PkgConfig::CJSON)
-
-# SVG plots for the reports and the validation figures (internal)
-add_library(arwalloc_plot STATIC src/plot/svg.c src/plot/text.c)
-target_compile_options(arwalloc_plot PRIVATE ${ARW_WARNINGS})
-target_include_directories(arwalloc_plot PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(arwalloc_plot PUBLIC m)
-set_target_properties(arwalloc_plot PROPERTIES POSITION_INDEPENDENT_CODE ON)
+# The writers (JSON, CSV, SVG, HTML, Markdown), linked by the CLI
+add_library(arwalloc_out STATIC $<TARGET_OBJECTS:arw_out>)
+target_link_libraries(arwalloc_out PUBLIC arwalloc_static PkgConfig::CJSON m)
 
 # ---- command-line tool ----
 # the default mission of 'arwalloc allocate', compiled into the tool
@@ -153,10 +154,8 @@ add_executable(arwalloc_cli
 target_include_directories(arwalloc_cli PRIVATE ${CMAKE_BINARY_DIR}/generated)
 set_target_properties(arwalloc_cli PROPERTIES OUTPUT_NAME arwalloc)
 target_compile_options(arwalloc_cli PRIVATE ${ARW_WARNINGS})
-target_link_libraries(arwalloc_cli PRIVATE arwalloc_report arwalloc_json arwalloc_static arwalloc_plot)
-# 'arwalloc validate': the command, its JSON writer and its plots
+target_link_libraries(arwalloc_cli PRIVATE arwalloc_out arwalloc_static arw_internal_headers)
 target_sources(arwalloc_cli PRIVATE src/cli/validate_cmd.c)
-target_sources(arwalloc_json PRIVATE src/json/validate_out.c)
 
 # ---- example: public API only, against the shared library ----
 add_executable(example_predict examples/predict_example.c)
@@ -171,27 +170,27 @@ target_link_libraries(make_ship_attitude PRIVATE m)
 # ---- benchmark ----
 add_executable(bench_model bench/bench_model.c)
 target_compile_options(bench_model PRIVATE ${ARW_WARNINGS})
-target_link_libraries(bench_model PRIVATE arwalloc_static)
+target_link_libraries(bench_model PRIVATE arwalloc_static arw_internal_headers)
 add_executable(bench_history bench/bench_history.c)
 target_compile_options(bench_history PRIVATE ${ARW_WARNINGS})
-target_link_libraries(bench_history PRIVATE arwalloc_static)
+target_link_libraries(bench_history PRIVATE arwalloc_static arw_internal_headers)
 add_executable(bench_allocate bench/bench_allocate.c)
 target_compile_options(bench_allocate PRIVATE ${ARW_WARNINGS})
 target_compile_definitions(bench_allocate PRIVATE
                            ARW_PROFILE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/mission_profiles")
-target_link_libraries(bench_allocate PRIVATE arwalloc_static)
+target_link_libraries(bench_allocate PRIVATE arwalloc_static arw_internal_headers)
 add_executable(bench_sweep bench/bench_sweep.c)
 target_compile_options(bench_sweep PRIVATE ${ARW_WARNINGS})
 target_compile_definitions(bench_sweep PRIVATE
                            ARW_PROFILE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/mission_profiles")
-target_link_libraries(bench_sweep PRIVATE arwalloc_static)
+target_link_libraries(bench_sweep PRIVATE arwalloc_static arw_internal_headers)
 add_custom_target(bench COMMAND bench_model COMMAND bench_history COMMAND bench_allocate
                   COMMAND bench_sweep
                   DEPENDS bench_model bench_history bench_allocate bench_sweep USES_TERMINAL)
 # the strapdown Monte Carlo: steps per second per core, speed-up with 2 threads
 add_executable(bench_validate bench/bench_validate.c)
 target_compile_options(bench_validate PRIVATE ${ARW_WARNINGS})
-target_link_libraries(bench_validate PRIVATE arwalloc_static)
+target_link_libraries(bench_validate PRIVATE arwalloc_static arw_internal_headers)
 add_custom_target(bench_validate_run COMMAND bench_validate DEPENDS bench_validate USES_TERMINAL)
 add_dependencies(bench bench_validate_run)
 
@@ -200,13 +199,16 @@ if(ARW_BUILD_TESTS)
   enable_testing()
   add_library(arw_testutil STATIC tests/testutil.c)
   target_compile_options(arw_testutil PRIVATE ${ARW_WARNINGS})
-  target_link_libraries(arw_testutil PUBLIC arwalloc_static PkgConfig::CMOCKA)
+  target_link_libraries(arw_testutil PUBLIC arwalloc_static arw_internal_headers PkgConfig::CMOCKA)
   function(arw_add_test name)
     add_executable(${name} tests/${name}.c)
     target_compile_options(${name} PRIVATE ${ARW_WARNINGS})
     target_link_libraries(${name} PRIVATE arw_testutil)
     add_test(NAME ${name} COMMAND ${name})
   endfunction()
+  # each folder of src/ a layer that uses only those below it
+  add_test(NAME test_layers COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/tests/check_layers.py
+           ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_BINARY_DIR})
   arw_add_test(test_expm)
   arw_add_test(test_gram)
   arw_add_test(test_closed)
@@ -239,6 +241,7 @@ if(ARW_BUILD_TESTS)
     target_link_options(test_requirements PRIVATE
                         -Wl,--wrap=malloc,--wrap=calloc,--wrap=realloc,--wrap=free)
   endif()
+  arw_add_test(test_mission)
   arw_add_test(test_builders)
   if(CMAKE_C_COMPILER_ID MATCHES "GNU|Clang" AND NOT APPLE)
     target_compile_definitions(test_builders PRIVATE ARW_TEST_WRAP_MALLOC)
@@ -255,7 +258,7 @@ if(ARW_BUILD_TESTS)
            $<TARGET_FILE:arwalloc_cli> ${CMAKE_CURRENT_SOURCE_DIR})
   arw_add_test(test_threads)
   arw_add_test(test_svg)
-  target_link_libraries(test_svg PRIVATE arwalloc_plot)
+  target_link_libraries(test_svg PRIVATE arwalloc_out)
   find_package(Threads REQUIRED)
   target_link_libraries(test_threads PRIVATE Threads::Threads)
   target_compile_definitions(test_bundled PRIVATE
@@ -347,10 +350,6 @@ if(ARW_BUILD_TESTS)
            $<TARGET_FILE:arwalloc_cli> ${CMAKE_CURRENT_SOURCE_DIR})
   set_tests_properties(test_report_render PROPERTIES SKIP_RETURN_CODE 77)
 endif()
-# report writers (HTML, Markdown, CSV), linked by the CLI
-add_library(arwalloc_report STATIC src/report/report_write.c)
-target_compile_options(arwalloc_report PRIVATE ${ARW_WARNINGS})
-target_link_libraries(arwalloc_report PUBLIC arwalloc_json arwalloc_plot arwalloc_static)
 
 # ---- Python module (python/arwalloc: ctypes over libarwalloc.so, numpy) ----
 # Installed under lib/python3/dist-packages (Debian's place for pure Python;

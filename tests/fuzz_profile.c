@@ -17,11 +17,9 @@
  *
  * Build and run (clang; from the repository root; the seed corpus is copied
  * so that the fuzzer's new inputs do not land in the repository):
- *   M="closed exact expm gram model paper system"
  *   clang -g -O1 -fsanitize=fuzzer,address,undefined -I include -I src \
- *     tests/fuzz_profile.c src/json/profile.c src/json/csv_attitude.c \
- *     src/mission/history.c src/core/attitude.c src/core/status.c \
- *     $(for f in $M; do printf 'src/model/%s.c ' $f; done) -lcjson -lm -o fuzz_profile
+ *     tests/fuzz_profile.c src/io/json_util.c src/io/profile.c src/io/csv_attitude.c \
+ *     src/mission/*.c src/core/*.c -lcjson -lm -o fuzz_profile
  *   cp -r tests/fuzz_corpus "$TMP/corpus"
  *   ARW_FUZZ_BASE_DIR=tests/profile_cases ./fuzz_profile -max_total_time=30 "$TMP/corpus"
  */
@@ -33,7 +31,7 @@
 #include <cjson/cJSON.h>
 
 #include "arwalloc/mission.h"
-#include "json/profile_internal.h"
+#include "io/io_internal.h"
 
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);
 

@@ -16,6 +16,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "arwalloc/io.h"
 #include "arwalloc/allocate.h"
 #include "arwalloc/requirements.h"
 #include "arwalloc/statistics.h"

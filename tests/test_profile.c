@@ -19,7 +19,7 @@
 #include "arwalloc/arwalloc.h"
 #include "arwalloc/attitude.h"
 #include "arwalloc/mission.h"
-#include "json/profile_internal.h"
+#include "io/io_internal.h"
 #include "testutil.h"
 
 #ifndef ARW_TEST_DATA_DIR

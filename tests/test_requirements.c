@@ -14,6 +14,7 @@
 
 #include <cjson/cJSON.h>
 
+#include "arwalloc/io.h"
 #include "arwalloc/requirements.h"
 #include "arwalloc/statistics.h"
 #include "testutil.h"

@@ -7,7 +7,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "plot/svg.h"
+#include "out/svg.h"
 #include "testutil.h"
 
 /* ---- a small XML well-formedness checker, independent of the writer ---- */

@@ -23,7 +23,8 @@
 #include <stddef.h>
 
 #include "arwalloc/common.h"
-#include "arwalloc/model.h"
+#include "arwalloc/earth.h"
+#include "arwalloc/sha256.h"
 
 #ifdef __cplusplus
 extern "C" {
@@ -103,37 +104,34 @@ ARW_API int arw_history_is_constant(const arw_attitude_history *h, double c_bn[3
 ARW_API arw_status arw_history_dcm(const arw_attitude_history *h, double time_s,
                                    double c_bn[3][3]);
 
-/* Body-gyro sensitivities (as arw_model_sensitivity) for a time-varying
- * attitude: s[k][m][i] = variance of moment m per unit K_i^2 at times_s[k]
- * (0 <= t <= duration).  One pass over the history (Eq. 13 with Eq. 16's
- * time-varying Q).  CLOSED: exact for held attitude; EXACT: Van Loan chained
- * over the held pieces (continuous rotation held at each sub-step's
- * midpoint); PAPER: ARW_ERR_INVALID_ARGUMENT (the paper's Eq. 15 assumes a
- * constant attitude). */
-ARW_API arw_status arw_model_sensitivity_history(const arw_model *model,
-                                                 const arw_attitude_history *h,
-                                                 const double *times_s, size_t n,
-                                                 double (*s)[ARW_MOMENT_COUNT][3]);
+/* ---- missions ---- */
 
-/* ---- mission profiles (JSON, docs/profiles.md, mission_profiles/schema.json) ---- */
-
+/* A mission: where it is flown (latitude, Earth), its attitude history
+ * (whose duration is the mission's) and, optionally, the ARW of its three
+ * body gyros.  Built in code with arw_mission_create, or read from a profile
+ * (JSON, docs/profiles.md, mission_profiles/schema.json) with
+ * arw_mission_load or arw_mission_parse. */
 typedef struct arw_mission arw_mission;
 
-/* Limits on input size. */
-#define ARW_PROFILE_MAX_BYTES (16u * 1024u * 1024u)   /* a profile JSON file */
-#define ARW_SAMPLES_CSV_MAX_BYTES (512u * 1024u * 1024u) /* an attitude CSV */
+/* The longest mission, h. */
+#define ARW_MISSION_MAX_DURATION_H 100000.0
 
-/* Reads and validates a profile.  A relative "samples_csv" path is taken
- * relative to the profile's directory.  On error *out is NULL and err holds
- * one line: "FILE: $.json.path: what is wrong (allowed: ...)" or
- * "FILE:LINE:COLUMN: ..." for malformed JSON, "CSV:LINE: ..." for the CSV. */
-ARW_API arw_status arw_mission_load(const char *path, arw_mission **out, char *err,
-                                    size_t err_size);
-/* The same from memory; label names the input in messages, base_dir resolves
- * a relative "samples_csv" (NULL: the current directory). */
-ARW_API arw_status arw_mission_parse(const char *json, size_t len, const char *label,
-                                     const char *base_dir, arw_mission **out, char *err,
-                                     size_t err_size);
+typedef struct arw_mission_desc {
+    const char *name;        /* NULL or "": none */
+    const char *description; /* NULL or "": none */
+    double latitude_rad;     /* within +-ARW_MAX_LATITUDE_DEG */
+    const arw_earth *earth;  /* NULL: arw_earth_default(); checked by arw_earth_check */
+    const arw_attitude_history *history; /* duration > 0 and <= ARW_MISSION_MAX_DURATION_H */
+    const double *gyros_arw_rad_per_sqrt_s; /* NULL: none; else 3 values, finite and >= 0 */
+} arw_mission_desc;
+
+/* A mission from d; the strings are copied and the history shared (see
+ * arw_history_copy), so d may be freed afterwards.  On error *out is NULL and
+ * err (if not NULL) holds one line naming the member, its value and the
+ * range allowed. */
+ARW_API arw_status arw_mission_create(const arw_mission_desc *d, arw_mission **out, char *err,
+                                      size_t err_size);
+
 ARW_API void arw_mission_destroy(arw_mission *m);
 
 ARW_API const char *arw_mission_name(const arw_mission *m);        /* "" if absent */

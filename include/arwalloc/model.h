@@ -29,34 +29,12 @@
 #include <stddef.h>
 
 #include "arwalloc/common.h"
+#include "arwalloc/earth.h"
+#include "arwalloc/mission.h"
 
 #ifdef __cplusplus
 extern "C" {
 #endif
-
-/* Earth parameters.  arw_earth_default() gives the paper's Section 3 values:
- * R = 6378137 m, g = 9.8 m/s^2, Earth rate 7.292115e-5 rad/s. */
-typedef struct arw_earth {
-    double radius_m;
-    double gravity_mps2;
-    double rate_rad_per_s;
-} arw_earth;
-
-ARW_API arw_earth arw_earth_default(void);
-
-/* The ranges arw_model_init accepts (and the profile reader names):
- *   radius_m 1e5 to 1e9 m, gravity_mps2 0.01 to 100 m/s^2, and an Earth rate
- *   from ARW_EARTH_MIN_RATE_RAD_PER_S to a quarter of the Schuler rate
- *   sqrt(g/R).  Below 1e-7 rad/s the closed forms lose accuracy to
- *   cancellation (the east-north covariance 1.7e-7 off at 1e-9 rad/s over
- *   30 days, sigma 1e-5 off at 1e-12): a non-rotating Earth is not modelled.
- *   Measured closed against exact over 30 days, latitudes 0 to 89 deg: 3e-9
- *   relative from 1e-7 to 1e-6 rad/s, 1.5e-13 at the Earth's rate. */
-#define ARW_EARTH_MIN_RATE_RAD_PER_S 1e-7
-#define ARW_EARTH_MIN_RADIUS_M 1e5
-#define ARW_EARTH_MAX_RADIUS_M 1e9
-#define ARW_EARTH_MIN_GRAVITY_MPS2 0.01
-#define ARW_EARTH_MAX_GRAVITY_MPS2 100.0
 
 /* Three fidelity levels.
  *   CLOSED (default): the complete response matrix in closed form, exact modal
@@ -155,6 +133,18 @@ ARW_API void arw_moments_body_sensitivity(const arw_moments *mom, double c_bn[3]
 
 /* Eq. 8 system matrix at this model's latitude (for callers that want it). */
 ARW_API void arw_model_system_matrix(const arw_model *model, double a[7][7]);
+
+/* Body-gyro sensitivities (as arw_model_sensitivity) for a time-varying
+ * attitude: s[k][m][i] = variance of moment m per unit K_i^2 at times_s[k]
+ * (0 <= t <= duration).  One pass over the history (Eq. 13 with Eq. 16's
+ * time-varying Q).  CLOSED: exact for held attitude; EXACT: Van Loan chained
+ * over the held pieces (continuous rotation held at each sub-step's
+ * midpoint); PAPER: ARW_ERR_INVALID_ARGUMENT (the paper's Eq. 15 assumes a
+ * constant attitude). */
+ARW_API arw_status arw_model_sensitivity_history(const arw_model *model,
+                                                 const arw_attitude_history *h,
+                                                 const double *times_s, size_t n,
+                                                 double (*s)[ARW_MOMENT_COUNT][3]);
 
 #ifdef __cplusplus
 }

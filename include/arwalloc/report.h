@@ -1,11 +1,10 @@
 /*
- * arwalloc/report.h - the content of a requirement report: SHA-256 digests of
- * the inputs, and, for an allocated set of gyros, every requirement's value
- * by the closed and the exact model, each gyro's share of it, what a gyro
- * 10 % worse does to its margin, and the sigma curves over each mission.
+ * arwalloc/report.h - the content of a requirement report: for an allocated
+ * set of gyros, every requirement's value by the closed and the exact model,
+ * each gyro's share of it, what a gyro 10 % worse does to its margin, and the
+ * sigma curves over each mission.
  *
- * SHA-256: arw_sha256 is a caller-owned struct (no pointers inside); its
- * members are private.  The functions cannot fail.
+ * The SHA-256 digests of the inputs are those of arwalloc/sha256.h.
  *
  * arw_report is an opaque handle: create, add missions, run, read, destroy.
  * It copies the attitude histories and keeps pointers to the requirement sets
@@ -17,7 +16,6 @@
 #define ARWALLOC_REPORT_H
 
 #include <stddef.h>
-#include <stdint.h>
 
 #include "arwalloc/attitude.h"
 #include "arwalloc/common.h"
@@ -25,30 +23,11 @@
 #include "arwalloc/model.h"
 #include "arwalloc/predict.h"
 #include "arwalloc/requirements.h"
+#include "arwalloc/sha256.h"
 
 #ifdef __cplusplus
 extern "C" {
 #endif
-
-/* ---- SHA-256 (FIPS 180-4) ---- */
-
-#define ARW_SHA256_BYTES 32
-#define ARW_SHA256_HEX_SIZE 65 /* 64 lower-case hex digits and a NUL */
-
-typedef struct arw_sha256 {
-    uint32_t h_[8];
-    uint64_t length_bytes_;
-    unsigned char block_[64];
-    size_t fill_;
-} arw_sha256;
-
-ARW_API void arw_sha256_init(arw_sha256 *ctx);
-/* Any number of calls, with any split of the message. */
-ARW_API void arw_sha256_update(arw_sha256 *ctx, const void *data, size_t n);
-/* The digest; ctx is wiped and must be initialised again before reuse. */
-ARW_API void arw_sha256_final(arw_sha256 *ctx, unsigned char digest[ARW_SHA256_BYTES]);
-/* The digest of data[0..n) as lower-case hex. */
-ARW_API void arw_sha256_hex(const void *data, size_t n, char hex[ARW_SHA256_HEX_SIZE]);
 
 /* ---- report content ---- */
 

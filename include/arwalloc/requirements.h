@@ -83,23 +83,6 @@ typedef struct arw_requirement {
 
 typedef struct arw_requirement_set arw_requirement_set;
 
-/* Parses a JSON array of requirements (the "requirements" member of a
- * profile, or a --requirements file that holds that array or an object
- * {"requirements": [...]}).  duration_s > 0 is the mission duration that
- * every time must respect (0 to skip that check, for a set meant for several
- * profiles: then arw_requirements_check_duration()).  On error *out is NULL
- * and err holds one line naming label, the JSON path, the value and what is
- * allowed. */
-ARW_API arw_status arw_requirements_parse(const char *json, size_t len, const char *label,
-                                          double duration_s, arw_requirement_set **out,
-                                          char *err, size_t err_size);
-/* The "requirements" member of a mission profile, parsed with the
- * mission's duration: messages name label and the paths as they are in the
- * profile ($.requirements[i]...).  A profile without requirements:
- * ARW_ERR_INVALID_ARGUMENT, "LABEL: $.requirements: missing (...)". */
-ARW_API arw_status arw_requirements_parse_mission(const arw_mission *m, const char *label,
-                                                  arw_requirement_set **out, char *err,
-                                                  size_t err_size);
 /* One line in err naming the first requirement time beyond duration_s
  * (ARW_ERR_OUT_OF_RANGE), or ARW_ERR_INVALID_ARGUMENT for a set that holds
  * no requirement (one created in code, nothing added yet).  Parsed
@@ -224,21 +207,6 @@ typedef struct arw_axis_cost {
 
 typedef struct arw_cost_model arw_cost_model;
 
-/* Parses a "cost" object:
- *   {"model": "power", "reference_arw_deg_per_sqrt_h": 0.01, "reference_cost": 1.0,
- *    "exponent": 1.0}
- *   {"model": "catalog", "grades": [{"name": "FOG-A", "arw_deg_per_sqrt_h": 0.0005,
- *    "cost": 120000}, ...]}
- * with optional per-axis overrides {"x": {...}, "y": {...}, "z": {...}} (each
- * a complete power or catalog object), "arw_bounds_deg_per_sqrt_h": [min,
- * max] (shared, or inside an axis object), and "same_for": ["x", "y"] (or all
- * three): axes that must get the same ARW.  Values outside the ranges above
- * are refused, and so, once the whole object is read, are a catalog axis
- * with no grade within its bounds, tied axes whose bounds do not overlap and
- * tied catalog axes with no grade ARW in common within their bounds.
- * Errors as for requirements. */
-ARW_API arw_status arw_cost_parse(const char *json, size_t len, const char *label,
-                                  arw_cost_model **out, char *err, size_t err_size);
 /* A cost model built in code from the cost of each axis (axis[0] x, [1] y,
  * [2] z) and the ties between them, validated as arw_cost_parse validates
  * (the ranges above, converted: an ARW of 1e-9 to 1000 deg/sqrt(h) is

@@ -30,7 +30,7 @@
 #include <string.h>
 
 #include "alloc/allocate_internal.h"
-#include "alloc/evaluate_internal.h"
+#include "reqs/evaluate_internal.h"
 #include "mission/history_internal.h"
 #include "arwalloc/statistics.h"
 #include "model/model_internal.h"

@@ -20,7 +20,7 @@
 #include "cli/cli.h"
 #include "cli/report_out.h"
 #include "default_mission.h"
-#include "json/json_out.h"
+#include "out/json_out.h"
 
 #define PREFIX CLI_PROGRAM " allocate"
 #define MAX_PROFILES ALLOC_MAX_PROFILES

@@ -17,7 +17,7 @@
 #include "cli/args.h"
 #include "cli/cli.h"
 #include "cli/mission_opts.h"
-#include "json/json_out.h"
+#include "out/json_out.h"
 
 #define PREFIX CLI_PROGRAM " predict"
 

@@ -21,8 +21,8 @@
 #include "cli/cli.h"
 #include "cli/files.h"
 #include "cli/report_out.h"
-#include "json/report_json.h"
-#include "report/report_write.h"
+#include "out/report_json.h"
+#include "out/report_write.h"
 
 #define PREFIX CLI_PROGRAM " report"
 #define MAX_BYTES (64u * 1024u * 1024u)

@@ -18,7 +18,7 @@
 #include <stddef.h>
 
 #include "cli/args.h"
-#include "json/report_json.h"
+#include "out/report_json.h"
 
 /* Before any work: CLI_EXIT_USAGE when dir exists (without force), or is not
  * a report directory (with force), or is not a usable name.  opt names the

@@ -25,9 +25,9 @@
 #include "cli/alloc_inputs.h"
 #include "cli/args.h"
 #include "cli/cli.h"
-#include "json/json_out.h"
-#include "json/sweep_out.h"
-#include "plot/svg.h"
+#include "out/json_out.h"
+#include "out/sweep_out.h"
+#include "out/svg.h"
 
 #define PREFIX CLI_PROGRAM " sweep"
 #define MAX_PROFILES ALLOC_MAX_PROFILES

@@ -27,9 +27,9 @@
 #include "cli/args.h"
 #include "cli/cli.h"
 #include "cli/mission_opts.h"
-#include "json/json_out.h"
-#include "json/validate_out.h"
-#include "plot/svg.h"
+#include "out/json_out.h"
+#include "out/validate_out.h"
+#include "out/svg.h"
 
 #define PREFIX CLI_PROGRAM " validate"
 

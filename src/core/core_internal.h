@@ -15,4 +15,24 @@
 /* Writes a formatted one-line message into err (NULL or size 0: nothing). */
 void arw__set_err(char *err, size_t err_size, const char *fmt, ...) ARW__PRINTF(3, 4);
 
+/* ---- text (text.c) ---- */
+
+/* A number as the shortest of %.15g, %.16g, %.17g that reads back exactly,
+ * with '.' whatever LC_NUMERIC says.  Use as arw__num(v).s inside one full
+ * expression (C11 temporary lifetime). */
+typedef struct arw__numtext {
+    char s[32];
+} arw__numtext;
+arw__numtext arw__num(double v);
+
+/* Text for a message: at most max_bytes of s (len bytes), quotes and
+ * backslashes escaped, control bytes as \xNN, "..." when cut.  utf8_ok: pass
+ * bytes >= 0x80 through (s is valid UTF-8), else escape them too.  out_size
+ * must be at least 4 * max_bytes + 4. */
+void arw__quote(char *out, size_t out_size, const char *s, size_t len, size_t max_bytes,
+                int utf8_ok);
+
+/* strerror_r into buf (the thread-safe strerror); returns buf. */
+const char *arw__errno_text(int errnum, char *buf, size_t size);
+
 #endif

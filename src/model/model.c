@@ -8,13 +8,6 @@
 
 #include "model/model_internal.h"
 
-arw_earth arw_earth_default(void)
-{
-    /* the paper's Section 3 values */
-    arw_earth e = {6378137.0, 9.8, 7.292115e-5};
-    return e;
-}
-
 const char *arw_model_kind_name(arw_model_kind kind)
 {
     switch (kind) {
@@ -51,19 +44,14 @@ arw_status arw_model_init(arw_model *m, arw_model_kind kind, const arw_earth *ea
     if (!m || (unsigned)kind > ARW_MODEL_PAPER)
         return ARW_ERR_INVALID_ARGUMENT;
     arw_earth e = earth ? *earth : arw_earth_default();
-    if (!isfinite(latitude_rad) || !isfinite(e.radius_m) || !isfinite(e.gravity_mps2) ||
-        !isfinite(e.rate_rad_per_s))
+    if (!isfinite(latitude_rad))
         return ARW_ERR_NOT_FINITE;
     if (!(fabs(latitude_rad) <= ARW_MAX_LATITUDE_DEG * ARW_DEG_TO_RAD))
         return ARW_ERR_LATITUDE;
-    if (!(e.radius_m >= ARW_EARTH_MIN_RADIUS_M && e.radius_m <= ARW_EARTH_MAX_RADIUS_M) ||
-        !(e.gravity_mps2 >= ARW_EARTH_MIN_GRAVITY_MPS2 && e.gravity_mps2 <= ARW_EARTH_MAX_GRAVITY_MPS2))
-        return ARW_ERR_OUT_OF_RANGE;
+    arw_status st = arw_earth_check(&e, NULL, 0);
+    if (st != ARW_OK)
+        return st;
     double ws = sqrt(e.gravity_mps2 / e.radius_m);
-    /* the closed forms need Omega well below the Schuler rate, and not so
-     * small that their terms cancel (model.h) */
-    if (!(e.rate_rad_per_s >= ARW_EARTH_MIN_RATE_RAD_PER_S) || !(e.rate_rad_per_s <= 0.25 * ws))
-        return ARW_ERR_OUT_OF_RANGE;
     memset(m, 0, sizeof *m);
     m->kind_ = kind;
     m->earth_ = e;
@@ -76,7 +64,7 @@ arw_status arw_model_init(arw_model *m, arw_model_kind kind, const arw_earth *ea
     m->wf_ = e.rate_rad_per_s * m->sin_l_;
     m->w_ = sqrt(ws * ws + m->wf_ * m->wf_);
     arw_model_system_matrix(m, m->a_);
-    arw_status st = arw__closed_init(m);
+    st = arw__closed_init(m);
     if (st != ARW_OK)
         return st;
     for (int o = 0; o < ARW_OUTPUT_COUNT; o++)

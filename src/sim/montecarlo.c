@@ -104,13 +104,10 @@ arw_status arw_montecarlo_set_earth(arw_montecarlo *mc, const arw_earth *earth)
 {
     if (!mc || !earth)
         return ARW_ERR_INVALID_ARGUMENT;
-    arw_strapdown probe;
-    double c[3][3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
-    arw_status st = arw_strapdown_init(&probe, earth, 0.0, 0.0, c, 1.0);
+    char err[sizeof mc->errmsg];
+    arw_status st = arw_earth_check(earth, err, sizeof err);
     if (st != ARW_OK)
-        return fail(mc, st, "earth parameters rejected: %s (radius_m and gravity_mps2 must "
-                    "be finite and positive, rate_rad_per_s finite and >= 0)",
-                    arw_status_to_string(st));
+        return fail(mc, st, "%s", err);
     invalidate(mc);
     mc->earth = *earth;
     return ARW_OK;

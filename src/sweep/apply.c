@@ -11,7 +11,7 @@
 
 #include "arwalloc/attitude.h"
 #include "arwalloc/sweep.h"
-#include "json/profile_internal.h"
+#include "core/core_internal.h"
 #include "mission/history_internal.h"
 
 /* The held pieces of base that start before end_s, as segments. */

@@ -1,0 +1,131 @@
+/*
+ * out/json_out.h - a prediction report as a plain struct, and its JSON text.
+ *
+ * The JSON layer is the only code that includes <cjson/cJSON.h>.  It never
+ * prints and keeps no state.  Memory: arw_json_prediction_render() returns a
+ * string the caller releases with arw_json_free(); it keeps no pointer to its
+ * input.
+ *
+ * Numbers are written with the fewest of 15, 16 or 17 significant digits that
+ * read back as the same double (cJSON's own printer accepts a 15-digit form
+ * within 1 ulp, which is not exact), with a '.' whatever LC_NUMERIC says.
+ *
+ * The report is in output units already (deg, h, m, m/s): the caller
+ * converts at its edge.  Key names are fixed (scripts depend on them):
+ *
+ *   {"arwalloc_version": "0.1.0", "model": "closed", "latitude_deg": L,
+ *    "arw_deg_per_sqrt_h": {"x", "y", "z"}      (or {"east", "north", "up"}),
+ *    "attitude_deg": {"heading", "pitch", "roll"}  (absent for navigation axes),
+ *    "times_h": [...],
+ *    "sigma": {"position_east_m": [...], ... one array per quantity},
+ *    "covariance": {"position_en_m2": [...], "velocity_en_m2ps2": [...]},
+ *    "share": {"position_east_m": {"x": [...], "y": [...], "z": [...]}, ...}}
+ *
+ * Every array has one entry per report time.
+ */
+#ifndef ARW_JSON_JSON_OUT_H
+#define ARW_JSON_JSON_OUT_H
+
+#include <stdbool.h>
+#include <stddef.h>
+
+#include "arwalloc/common.h"
+
+/* Reported quantities, in CSV column and JSON key order. */
+typedef enum arw_json_quantity {
+    ARW_JSON_POSITION_EAST = 0, /* m */
+    ARW_JSON_POSITION_NORTH,    /* m */
+    ARW_JSON_POSITION_HORIZONTAL, /* m, sqrt(east^2 + north^2) */
+    ARW_JSON_VELOCITY_EAST,     /* m/s */
+    ARW_JSON_VELOCITY_NORTH,    /* m/s */
+    ARW_JSON_VELOCITY_HORIZONTAL, /* m/s */
+    ARW_JSON_HEADING,           /* deg */
+    ARW_JSON_TILT_EAST,         /* deg */
+    ARW_JSON_TILT_NORTH,        /* deg */
+    ARW_JSON_QUANTITY_COUNT
+} arw_json_quantity;
+
+/* "position_east_m", ..., "tilt_north_deg"; "" for other values (never NULL). */
+const char *arw_json_quantity_key(arw_json_quantity q);
+
+/* The errors at one report time. */
+typedef struct arw_json_row {
+    double time_h;
+    double sigma[ARW_JSON_QUANTITY_COUNT];    /* 1-sigma, in the unit the key names */
+    double position_en_m2;                    /* cov(position east, north) */
+    double velocity_en_m2ps2;                 /* cov(velocity east, north) */
+    double share[ARW_JSON_QUANTITY_COUNT][3]; /* fraction of the variance per gyro axis */
+    /* variance per unit ARW^2 of each gyro axis: (key's unit)^2 per (deg/sqrt(h))^2 */
+    double sensitivity[ARW_JSON_QUANTITY_COUNT][3];
+} arw_json_row;
+
+typedef struct arw_json_prediction {
+    const char *model;             /* "closed", "exact" or "paper" */
+    double latitude_deg;
+    bool navigation_axes;          /* ARW on east, north, up instead of body x, y, z */
+    double arw_deg_per_sqrt_h[3];  /* x, y, z (or east, north, up) */
+    double attitude_deg[3];        /* heading, pitch, roll; unused for navigation axes */
+    bool attitude_from_profile;    /* "attitude": "profile" instead of attitude_deg */
+    const char *profile_name;      /* "profile": {"name", "duration_h"} when not NULL */
+    double duration_h;             /* the profile's duration */
+    size_t row_count;
+    const arw_json_row *rows;      /* row_count rows (may be NULL when row_count is 0) */
+} arw_json_prediction;
+
+/* Given pred; returned *text, a NUL-terminated JSON document (no trailing
+ * newline) for the caller to release with arw_json_free().
+ * Status: ARW_ERR_INVALID_ARGUMENT for NULL pointers (or rows NULL with
+ * row_count > 0), ARW_ERR_NOT_FINITE if any number is NaN or infinite (JSON
+ * has no such numbers), ARW_ERR_NO_MEMORY when an allocation fails.  On error
+ * *text is NULL (when text itself is not NULL) and nothing is leaked. */
+arw_status arw_json_prediction_render(const arw_json_prediction *pred, char **text);
+
+/* ---- allocation results ---- */
+
+typedef struct arw_json_alloc_row {
+    const char *profile;      /* the mission's name */
+    const char *id;           /* the requirement's id, or "#N" */
+    const char *quantity;     /* "position_horizontal", ... */
+    const char *statistic;    /* "cep", "1sigma", "p=0.95", ... */
+    double limit, predicted, best; /* in unit */
+    const char *unit;         /* the limit's unit as written: "nmi", "deg", ... */
+    double margin_percent;
+    bool binding;
+    double worst_time_h;
+    double cost_per_percent;  /* cost increase per 1 % tighter limit */
+} arw_json_alloc_row;
+
+typedef struct arw_json_allocation {
+    bool feasible;
+    const char *model;                /* "closed" */
+    double arw_deg_per_sqrt_h[3];     /* x, y, z */
+    double cost;
+    size_t row_count;
+    const arw_json_alloc_row *rows;
+    /* catalog costs: the grade of each axis (NULL for power-law costs) and
+     * the next-best combinations */
+    const char *grade[3];
+    size_t alternative_count;
+    const char *(*alternative_grade)[3];
+    const double *alternative_cost;
+    /* the certificate of the answer (arw_alloc_optimality): NaN numbers
+     * are written as null */
+    /* the stated specification: design_margin_percent < 0 (or NaN) for none;
+     * stated_* per row, in the row's unit and in percent */
+    double design_margin_percent;
+    double stated_arw_deg_per_sqrt_h[3];
+    const double *stated_predicted;
+    const double *stated_margin_percent;
+    bool certified;
+    const char *guarantee;            /* "global", "local", "exhaustive", "infeasible" */
+    const char *method;
+    double kkt_residual, duality_gap, max_violation;
+} arw_json_allocation;
+
+/* As arw_json_prediction_render, for an allocation. */
+arw_status arw_json_allocation_render(const arw_json_allocation *al, char **text);
+
+/* Releases a string from this layer; NULL is a no-op. */
+void arw_json_free(char *text);
+
+#endif

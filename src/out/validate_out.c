@@ -1,0 +1,188 @@
+/*
+ * out/validate_out.c - JSON text of a validation report (cJSON).  Numbers
+ * go in as raw text in the shortest form that reads back exactly, as in
+ * json_out.c.  Every item is attached as it is made, so one cJSON_Delete
+ * frees everything on every path.
+ */
+#include "out/validate_out.h"
+
+#include <inttypes.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include <cjson/cJSON.h>
+
+#define NUMBER_LEN 40
+
+/* The fewest of 15, 16, 17 digits that read back as v; '.' whatever the
+ * locale; "null" for NaN or infinity. */
+static void format_number(char buf[NUMBER_LEN], double v)
+{
+    if (!isfinite(v)) {
+        strcpy(buf, "null");
+        return;
+    }
+    int len = 0;
+    for (int digits = 15; digits <= 17; digits++) {
+        len = snprintf(buf, NUMBER_LEN, "%.*g", digits, v);
+        if (strtod(buf, NULL) == v)
+            break;
+    }
+    for (int i = 0; i < len; i++) {
+        if (buf[i] == ',')
+            buf[i] = '.';
+    }
+}
+
+static bool add_number(cJSON *parent, const char *key, double v)
+{
+    char buf[NUMBER_LEN];
+    format_number(buf, v);
+    return cJSON_AddRawToObject(parent, key, buf) != NULL;
+}
+
+/* An array of n numbers as one raw item. */
+static bool add_array(cJSON *parent, const char *key, const double *v, size_t stride, size_t n)
+{
+    size_t cap = 2 + n * (NUMBER_LEN + 2);
+    char *text = malloc(cap);
+    if (!text)
+        return false;
+    size_t len = 0;
+    text[len++] = '[';
+    for (size_t i = 0; i < n; i++) {
+        char buf[NUMBER_LEN];
+        format_number(buf, v[i * stride]);
+        if (i > 0)
+            text[len++] = ',';
+        size_t l = strlen(buf);
+        memcpy(text + len, buf, l);
+        len += l;
+    }
+    text[len++] = ']';
+    text[len] = '\0';
+    bool ok = cJSON_AddRawToObject(parent, key, text) != NULL;
+    free(text);
+    return ok;
+}
+
+/* {"position_east_m": [...], ...} from rows[n][quantity]. */
+static bool add_sigma_set(cJSON *parent, const char *key, const arw_json_sigma_row *rows, size_t n)
+{
+    cJSON *o = cJSON_AddObjectToObject(parent, key);
+    if (!o)
+        return false;
+    for (int q = 0; q < ARW_JSON_QUANTITY_COUNT; q++) {
+        if (!add_array(o, arw_json_quantity_key((arw_json_quantity)q),
+                       n ? &rows[0][q] : NULL, ARW_JSON_QUANTITY_COUNT, n))
+            return false;
+    }
+    return true;
+}
+
+static bool add_case(cJSON *o, const arw_json_validation *v)
+{
+    if (!cJSON_AddBoolToObject(o, "completed", v->completed))
+        return false;
+    if (!add_array(o, "times_h", v->times_h, 1, v->n))
+        return false;
+    cJSON *mc = cJSON_AddObjectToObject(o, "monte_carlo");
+    if (!mc || !add_sigma_set(mc, "sigma", v->mc_sigma, v->n) ||
+        !add_sigma_set(mc, "lower", v->mc_lower, v->n) ||
+        !add_sigma_set(mc, "upper", v->mc_upper, v->n))
+        return false;
+    cJSON *model = cJSON_AddObjectToObject(o, "model");
+    if (!model || !cJSON_AddStringToObject(model, "name", v->model) ||
+        !add_sigma_set(model, "sigma", v->model_sigma, v->n))
+        return false;
+    if (!add_number(o, "inside_band_fraction", v->inside_band_fraction))
+        return false;
+    if (v->paper_sigma) {
+        cJSON *p = cJSON_AddObjectToObject(o, "paper_model");
+        if (!p || !cJSON_AddStringToObject(p, "name", "paper") ||
+            !add_sigma_set(p, "sigma", v->paper_sigma, v->n) ||
+            !add_number(p, "inside_band_fraction", v->paper_inside_band_fraction))
+            return false;
+    }
+    return true;
+}
+
+static bool add_head(cJSON *root, const arw_json_validation_head *h, bool paper)
+{
+    static const char *const body[3] = {"x", "y", "z"}, *const nav[3] = {"east", "north", "up"};
+    char seed[32];
+    snprintf(seed, sizeof seed, "%" PRIu64, h->seed);
+    if (!cJSON_AddStringToObject(root, "arwalloc_version", ARWALLOC_VERSION_STRING))
+        return false;
+    if (paper && !cJSON_AddBoolToObject(root, "paper", 1))
+        return false;
+    if (!add_number(root, "runs", (double)h->runs) || !cJSON_AddRawToObject(root, "seed", seed) ||
+        !add_number(root, "imu_rate_hz", h->imu_rate_hz) ||
+        !add_number(root, "confidence", h->confidence) ||
+        !add_number(root, "latitude_deg", h->latitude_deg))
+        return false;
+    if (!paper &&
+        !cJSON_AddStringToObject(root, "noise", h->navigation_axes ? "navigation" : "body"))
+        return false;
+    cJSON *k = cJSON_AddObjectToObject(root, "arw_deg_per_sqrt_h");
+    if (!k)
+        return false;
+    for (int i = 0; i < 3; i++) {
+        if (paper) { /* one source at a time, each of this size */
+            if (!add_number(k, nav[i], h->arw_deg_per_sqrt_h[0]))
+                return false;
+        } else if (!add_number(k, h->navigation_axes ? nav[i] : body[i], h->arw_deg_per_sqrt_h[i])) {
+            return false;
+        }
+    }
+    return true;
+}
+
+static arw_status finish(cJSON *root, bool ok, char **text)
+{
+    if (ok) {
+        *text = cJSON_PrintUnformatted(root);
+        ok = *text != NULL;
+    }
+    cJSON_Delete(root);
+    return ok ? ARW_OK : ARW_ERR_NO_MEMORY;
+}
+
+arw_status arw_json_validation_render(const arw_json_validation_head *head,
+                                      const arw_json_validation *v, char **text)
+{
+    if (!text)
+        return ARW_ERR_INVALID_ARGUMENT;
+    *text = NULL;
+    if (!head || !v || (v->n > 0 && (!v->times_h || !v->mc_sigma || !v->mc_lower ||
+                                     !v->mc_upper || !v->model_sigma)))
+        return ARW_ERR_INVALID_ARGUMENT;
+    cJSON *root = cJSON_CreateObject();
+    if (!root)
+        return ARW_ERR_NO_MEMORY;
+    return finish(root, add_head(root, head, false) && add_case(root, v), text);
+}
+
+arw_status arw_json_validation_paper_render(const arw_json_validation_head *head,
+                                            const arw_json_validation cases[3], char **text)
+{
+    static const char *const names[3] = {"east", "north", "up"};
+    if (!text)
+        return ARW_ERR_INVALID_ARGUMENT;
+    *text = NULL;
+    if (!head || !cases)
+        return ARW_ERR_INVALID_ARGUMENT;
+    cJSON *root = cJSON_CreateObject();
+    if (!root)
+        return ARW_ERR_NO_MEMORY;
+    bool ok = add_head(root, head, true);
+    cJSON *c = ok ? cJSON_AddObjectToObject(root, "cases") : NULL;
+    ok = ok && c;
+    for (int i = 0; i < 3 && ok; i++) {
+        cJSON *o = cJSON_AddObjectToObject(c, names[i]);
+        ok = o && add_case(o, &cases[i]);
+    }
+    return finish(root, ok, text);
+}

@@ -1,0 +1,212 @@
+/*
+ * test_mission.c - missions built in code (arw_mission_create) and the
+ * Earth's ranges (arw_earth_check): every member checked with one line that
+ * names it, and a mission built in code is the mission its profile reads as.
+ */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "arwalloc/arwalloc.h"
+#include "testutil.h"
+
+static arw_attitude_history *constant_history(double duration_h)
+{
+    arw_attitude_history *h = NULL;
+    assert_int_equal(arw_history_constant(0.3, 0.02, -0.01, duration_h * ARW_HOUR_S, &h), ARW_OK);
+    return h;
+}
+
+static void test_create_and_read_back(void **state)
+{
+    (void)state;
+    arw_attitude_history *h = constant_history(24.0);
+    arw_earth e = arw_earth_default();
+    e.radius_m = 6.4e6;
+    double gyros[3] = {1e-5, 2e-5, 3e-5};
+    arw_mission_desc d = {"ship", "a day at sea", 0.7, &e, h, gyros};
+    arw_mission *m = NULL;
+    char err[256];
+    assert_int_equal(arw_mission_create(&d, &m, err, sizeof err), ARW_OK);
+    arw_history_destroy(h); /* the mission keeps its own */
+    d.name = "changed";     /* and its own strings */
+    assert_string_equal(arw_mission_name(m), "ship");
+    assert_string_equal(arw_mission_description(m), "a day at sea");
+    assert_true(arw_mission_latitude_rad(m) == 0.7);
+    assert_true(arw_mission_duration_s(m) == 24.0 * ARW_HOUR_S);
+    assert_true(arw_mission_earth(m).radius_m == 6.4e6);
+    double g[3];
+    assert_int_equal(arw_mission_gyros(m, g), 1);
+    assert_memory_equal(g, gyros, sizeof g);
+    assert_true(arw_history_duration_s(arw_mission_history(m)) == 24.0 * ARW_HOUR_S);
+    assert_null(arw_mission_requirements_json(m));
+    assert_string_equal(arw_mission_attitude_csv_path(m), "");
+    arw_mission_destroy(m);
+
+    /* no name, no gyros, the default Earth */
+    h = constant_history(1.0);
+    arw_mission_desc d2 = {NULL, "", -0.2, NULL, h, NULL};
+    assert_int_equal(arw_mission_create(&d2, &m, NULL, 0), ARW_OK);
+    assert_string_equal(arw_mission_name(m), "");
+    assert_int_equal(arw_mission_gyros(m, g), 0);
+    assert_true(arw_mission_earth(m).rate_rad_per_s == arw_earth_default().rate_rad_per_s);
+    arw_mission_destroy(m);
+    arw_history_destroy(h);
+}
+
+/* One bad member: the status, *out NULL, and a line with these words. */
+static void expect_refused(const arw_mission_desc *d, arw_status want, const char *words)
+{
+    arw_mission *m = (arw_mission *)&m; /* not NULL: must be cleared */
+    char err[256];
+    assert_int_equal(arw_mission_create(d, &m, err, sizeof err), want);
+    assert_null(m);
+    if (!strstr(err, words))
+        fail_msg("message \"%s\" lacks \"%s\"", err, words);
+    assert_null(strchr(err, '\n'));
+}
+
+static void test_refused(void **state)
+{
+    (void)state;
+    arw_attitude_history *h = constant_history(2.0);
+    arw_earth e = arw_earth_default();
+    double gyros[3] = {1e-5, -1e-9, 0.0};
+    arw_mission_desc d = {"x", NULL, 0.5, NULL, h, NULL};
+
+    d.latitude_rad = 89.5 * ARW_DEG_TO_RAD;
+    expect_refused(&d, ARW_ERR_LATITUDE, "latitude 89.5 deg is out of range (allowed: -89 to 89 deg");
+    d.latitude_rad = NAN;
+    expect_refused(&d, ARW_ERR_NOT_FINITE, "latitude_rad is nan");
+    d.latitude_rad = 0.5;
+
+    d.gyros_arw_rad_per_sqrt_s = gyros;
+    expect_refused(&d, ARW_ERR_OUT_OF_RANGE, "gyro y ARW -1e-09 rad/sqrt(s) is out of range");
+    gyros[1] = INFINITY;
+    expect_refused(&d, ARW_ERR_NOT_FINITE, "gyro y ARW inf");
+    d.gyros_arw_rad_per_sqrt_s = NULL;
+
+    d.earth = &e;
+    e.rate_rad_per_s = 0.0;
+    expect_refused(&d, ARW_ERR_OUT_OF_RANGE, "earth rate_rad_per_s 0 is out of range (allowed: 1e-07 to");
+    e = arw_earth_default();
+    e.radius_m = 1e4;
+    expect_refused(&d, ARW_ERR_OUT_OF_RANGE, "earth radius_m 10000 is out of range (allowed: 100000 to 1e+09 m)");
+    e = arw_earth_default();
+    e.gravity_mps2 = NAN;
+    expect_refused(&d, ARW_ERR_NOT_FINITE, "earth gravity_mps2 is nan");
+    d.earth = NULL;
+
+    d.history = NULL;
+    expect_refused(&d, ARW_ERR_INVALID_ARGUMENT, "no attitude history given");
+    expect_refused(NULL, ARW_ERR_INVALID_ARGUMENT, "no mission description given");
+    assert_int_equal(arw_mission_create(&d, NULL, NULL, 0), ARW_ERR_INVALID_ARGUMENT);
+
+    arw_attitude_history *longest = NULL;
+    assert_int_equal(arw_history_constant(0, 0, 0, 100001.0 * ARW_HOUR_S, &longest), ARW_OK);
+    d.history = longest;
+    expect_refused(&d, ARW_ERR_OUT_OF_RANGE, "duration 100001 h is out of range (allowed: > 0 and <= 100000 h)");
+    arw_history_destroy(longest);
+    arw_history_destroy(h);
+}
+
+/* The Earth's ranges at their edges, the same for the model and the
+ * predictor. */
+static void test_earth_edges(void **state)
+{
+    (void)state;
+    arw_earth e = arw_earth_default();
+    assert_int_equal(arw_earth_check(&e, NULL, 0), ARW_OK);
+    double ws = sqrt(e.gravity_mps2 / e.radius_m);
+    const struct {
+        double rate, radius, gravity;
+        arw_status want;
+    } cases[] = {
+        {ARW_EARTH_MIN_RATE_RAD_PER_S, 6378137.0, 9.8, ARW_OK},
+        {nextafter(ARW_EARTH_MIN_RATE_RAD_PER_S, 0.0), 6378137.0, 9.8, ARW_ERR_OUT_OF_RANGE},
+        {0.25 * ws, 6378137.0, 9.8, ARW_OK},
+        {nextafter(0.25 * ws, 1.0), 6378137.0, 9.8, ARW_ERR_OUT_OF_RANGE},
+        {7e-5, ARW_EARTH_MIN_RADIUS_M, 9.8, ARW_OK},
+        {7e-5, nextafter(ARW_EARTH_MIN_RADIUS_M, 0.0), 9.8, ARW_ERR_OUT_OF_RANGE},
+        {1e-6, ARW_EARTH_MAX_RADIUS_M, 9.8, ARW_OK},
+        {1e-6, nextafter(ARW_EARTH_MAX_RADIUS_M, 2e9), 9.8, ARW_ERR_OUT_OF_RANGE},
+        {1e-6, 6378137.0, ARW_EARTH_MIN_GRAVITY_MPS2, ARW_OK},
+        {1e-6, 6378137.0, ARW_EARTH_MAX_GRAVITY_MPS2, ARW_OK},
+        {1e-6, 6378137.0, nextafter(ARW_EARTH_MAX_GRAVITY_MPS2, 200.0), ARW_ERR_OUT_OF_RANGE},
+        {INFINITY, 6378137.0, 9.8, ARW_ERR_NOT_FINITE},
+    };
+    for (size_t i = 0; i < sizeof cases / sizeof cases[0]; i++) {
+        arw_earth c = {cases[i].radius, cases[i].gravity, cases[i].rate};
+        arw_status want = cases[i].want;
+        assert_int_equal(arw_earth_check(&c, NULL, 0), want);
+        arw_model m;
+        assert_int_equal(arw_model_init(&m, ARW_MODEL_CLOSED, &c, 0.5), want);
+        arw_predictor *p = arw_predictor_create();
+        assert_non_null(p);
+        assert_int_equal(arw_predictor_set_earth(p, &c), want);
+        arw_predictor_destroy(p);
+        arw_montecarlo *mc = arw_montecarlo_create();
+        assert_non_null(mc);
+        assert_int_equal(arw_montecarlo_set_earth(mc, &c), want);
+        arw_montecarlo_destroy(mc);
+    }
+    assert_int_equal(arw_earth_check(NULL, NULL, 0), ARW_ERR_INVALID_ARGUMENT);
+}
+
+/* A mission built in code from what a profile says is the mission the
+ * profile reads as. */
+static void test_same_as_profile(void **state)
+{
+    (void)state;
+    const char *json = "{\"name\": \"turns\", \"latitude_deg\": 35, \"duration_h\": 3,"
+                       " \"earth\": {\"radius_m\": 6371000},"
+                       " \"arw_deg_per_sqrt_h\": {\"x\": 0.01, \"y\": 0.02, \"z\": 0.03},"
+                       " \"attitude\": {\"segments\": [{\"start_h\": 0, \"heading_deg\": 10},"
+                       " {\"start_h\": 1.5, \"heading_deg\": 100, \"pitch_deg\": 5}]}}";
+    arw_mission *parsed = NULL;
+    char err[256];
+    assert_int_equal(arw_mission_parse(json, strlen(json), "p.json", NULL, &parsed, err, sizeof err),
+                     ARW_OK);
+    arw_attitude_sample seg[2] = {{0.0, 10.0 * ARW_DEG_TO_RAD, 0.0, 0.0},
+                                  {1.5 * ARW_HOUR_S, 100.0 * ARW_DEG_TO_RAD, 5.0 * ARW_DEG_TO_RAD, 0.0}};
+    arw_attitude_history *h = NULL;
+    assert_int_equal(arw_history_from_segments(seg, 2, 3.0 * ARW_HOUR_S, &h, err, sizeof err), ARW_OK);
+    arw_earth e = arw_earth_default();
+    e.radius_m = 6371000.0;
+    const double k = ARW_DEG_PER_SQRT_H_TO_RAD_PER_SQRT_S;
+    double gyros[3] = {0.01 * k, 0.02 * k, 0.03 * k};
+    arw_mission_desc d = {"turns", NULL, 35.0 * ARW_DEG_TO_RAD, &e, h, gyros};
+    arw_mission *built = NULL;
+    assert_int_equal(arw_mission_create(&d, &built, err, sizeof err), ARW_OK);
+    arw_history_destroy(h);
+
+    assert_string_equal(arw_mission_name(built), arw_mission_name(parsed));
+    assert_true(arw_mission_latitude_rad(built) == arw_mission_latitude_rad(parsed));
+    assert_true(arw_mission_duration_s(built) == arw_mission_duration_s(parsed));
+    arw_earth eb = arw_mission_earth(built), ep = arw_mission_earth(parsed);
+    assert_memory_equal(&eb, &ep, sizeof eb);
+    double gb[3], gp[3];
+    assert_int_equal(arw_mission_gyros(built, gb), 1);
+    assert_int_equal(arw_mission_gyros(parsed, gp), 1);
+    assert_memory_equal(gb, gp, sizeof gb);
+    for (double t = 0.0; t <= 3.0 * ARW_HOUR_S; t += 900.0) {
+        double cb[3][3], cp[3][3];
+        assert_int_equal(arw_history_dcm(arw_mission_history(built), t, cb), ARW_OK);
+        assert_int_equal(arw_history_dcm(arw_mission_history(parsed), t, cp), ARW_OK);
+        assert_memory_equal(cb, cp, sizeof cb);
+    }
+    arw_mission_destroy(built);
+    arw_mission_destroy(parsed);
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_create_and_read_back),
+        cmocka_unit_test(test_refused),
+        cmocka_unit_test(test_earth_edges),
+        cmocka_unit_test(test_same_as_profile),
+    };
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}
