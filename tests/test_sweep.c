@@ -548,6 +548,29 @@ static void out_of_memory_is_reported_without_leaks(void **state)
 }
 #endif
 
+/* Every refused call leaves a status and one line naming what and why. */
+static void test_errmsg(void **state)
+{
+    (void)state;
+    arw_sweep *sw = arw_sweep_create();
+    assert_non_null(sw);
+    assert_string_equal(arw_sweep_errmsg(sw), "");
+    assert_int_equal(arw_sweep_run(sw), ARW_ERR_STATE);
+    assert_string_equal(arw_sweep_errmsg(sw), "add a base mission before run");
+    double lat[2] = {0.1, 95.0 * ARW_DEG_TO_RAD};
+    assert_int_equal(arw_sweep_set_values(sw, ARW_SWEEP_LATITUDE, lat, 2), ARW_ERR_LATITUDE);
+    assert_string_equal(arw_sweep_errmsg(sw), "latitude 95 deg (allowed: -89 to 89 deg)");
+    assert_int_equal(arw_sweep_set_threads(sw, 2000), ARW_ERR_OUT_OF_RANGE);
+    assert_string_equal(arw_sweep_errmsg(sw), "threads 2000 (allowed: 0 automatic, 1 to 1024)");
+    double g[3] = {1e-5, -1e-5, 0.0};
+    assert_int_equal(arw_sweep_set_gyros(sw, g), ARW_ERR_OUT_OF_RANGE);
+    assert_string_equal(arw_sweep_errmsg(sw), "gyro y ARW -1e-05 rad/sqrt(s) (allowed: >= 0)");
+    assert_int_equal(arw_sweep_set_rotation_rate(sw, 0.0), ARW_ERR_OUT_OF_RANGE);
+    assert_non_null(strstr(arw_sweep_errmsg(sw), "rotation rate 0 deg/s (allowed: not 0"));
+    arw_sweep_destroy(sw);
+    assert_string_equal(arw_sweep_errmsg(NULL), "no sweep (NULL)");
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -560,6 +583,7 @@ int main(void)
         cmocka_unit_test(a_latitude_sweep_equals_separate_allocations_on_any_thread_count),
         cmocka_unit_test(a_failing_case_does_not_stop_the_others),
         cmocka_unit_test(bad_calls_are_refused),
+        cmocka_unit_test(test_errmsg),
         cmocka_unit_test(out_of_memory_is_reported_without_leaks),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);

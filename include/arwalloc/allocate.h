@@ -16,9 +16,9 @@
  * period, and after each solve every local maximum of each window above its
  * limit (a fine search of the whole window) joins them until none is.
  *
- * The allocator keeps pointers to the requirement sets and the cost model
- * it is given (they must outlive it); it keeps a copy of each history
- * (arw_history_copy: copies share the data).
+ * The allocator copies what it is given: the requirement sets, the cost
+ * model and the histories (arw_history_copy: copies share the data), so
+ * the caller may destroy them as soon as the call returns.
  */
 #ifndef ARWALLOC_ALLOCATE_H
 #define ARWALLOC_ALLOCATE_H
@@ -61,14 +61,15 @@ ARW_API arw_allocator *arw_allocator_create(void);
 ARW_API void arw_allocator_destroy(arw_allocator *a);
 
 /* A mission: Earth (NULL: default), latitude, attitude history (copied) and
- * its requirements (kept; times must lie within the history's duration). */
+ * its requirements (copied; times must lie within the history's duration). */
 ARW_API arw_status arw_allocator_add_mission(arw_allocator *a, const arw_earth *earth,
                                              double latitude_rad, const arw_attitude_history *h,
                                              const arw_requirement_set *reqs);
 /* Power-law costs on every axis, or catalog costs on every axis (discrete
  * grades: the cheapest feasible combination is found exactly, by
  * enumerating the combinations in order of cost; tied axes take grades of
- * equal ARW).  A mix of the two: ARW_ERR_INVALID_ARGUMENT. */
+ * equal ARW).  A mix of the two: ARW_ERR_INVALID_ARGUMENT.  The model is
+ * copied. */
 ARW_API arw_status arw_allocator_set_cost(arw_allocator *a, const arw_cost_model *cost);
 
 /* Solves.  ARW_OK also when the problem is infeasible: see

@@ -7,10 +7,9 @@
  * The SHA-256 digests of the inputs are those of arwalloc/sha256.h.
  *
  * arw_report is an opaque handle: create, add missions, run, read, destroy.
- * It copies the attitude histories and keeps pointers to the requirement sets
- * (they must outlive it).  Arrays it returns are owned by it and valid until
- * the next run or destroy.  A report is not thread safe; distinct reports are
- * independent.  arw_report_destroy(NULL) is a no-op.
+ * It copies the attitude histories and the requirement sets it is given.
+ * Arrays it returns are owned by it and valid until the next run or destroy.
+ * A report is not thread safe; distinct reports are independent.  arw_report_destroy(NULL) is a no-op.
  */
 #ifndef ARWALLOC_REPORT_H
 #define ARWALLOC_REPORT_H
@@ -78,7 +77,7 @@ ARW_API arw_report *arw_report_create(void);
 ARW_API void arw_report_destroy(arw_report *r);
 
 /* As arw_allocator_add_mission: Earth (NULL: default), latitude, history
- * (copied), requirements (kept; times within the history's duration). */
+ * (copied), requirements (copied; times within the history's duration). */
 ARW_API arw_status arw_report_add_mission(arw_report *r, const arw_earth *earth,
                                           double latitude_rad, const arw_attitude_history *h,
                                           const arw_requirement_set *reqs);

@@ -93,6 +93,9 @@ typedef struct arw_requirement_set arw_requirement_set;
 ARW_API arw_status arw_requirements_check_duration(const arw_requirement_set *set,
                                                    double duration_s, const char *label,
                                                    char *err, size_t err_size);
+/* A copy of set (the same requirements, messages and duration check), or
+ * NULL (set NULL, or no memory). */
+ARW_API arw_requirement_set *arw_requirements_copy(const arw_requirement_set *set);
 ARW_API size_t arw_requirements_count(const arw_requirement_set *set);
 /* Requirement i (from 0), owned by the set; NULL when i >= count.  The
  * pointer stays valid until the set is destroyed (adding moves nothing). */
@@ -232,6 +235,8 @@ ARW_API const arw_axis_cost *arw_cost_axis(const arw_cost_model *c, int axis); /
 /* group[i]: axes with the same group number must get the same ARW (axes not
  * tied have distinct numbers). */
 ARW_API void arw_cost_same_for(const arw_cost_model *c, int group[3]);
+/* A copy of c (its grades copied too), or NULL (c NULL, or no memory). */
+ARW_API arw_cost_model *arw_cost_copy(const arw_cost_model *c);
 ARW_API void arw_cost_destroy(arw_cost_model *c);
 
 #ifdef __cplusplus

@@ -144,6 +144,10 @@ typedef struct arw_sweep_case {
     size_t requirement_count;
 } arw_sweep_case;
 
+/* One line on what the last failing call was refused for ("" after a run
+ * that succeeded); the setters and run leave it, and a status, on every
+ * error, as every handle of the library does. */
+ARW_API const char *arw_sweep_errmsg(const arw_sweep *sw);
 ARW_API size_t arw_sweep_case_count(const arw_sweep *sw);
 ARW_API arw_status arw_sweep_get_case(const arw_sweep *sw, size_t k, arw_sweep_case *out);
 /* Requirement j of case k, in the order of its base's set (the limit, id and

@@ -31,9 +31,9 @@
 
 #include "alloc/allocate_internal.h"
 #include "reqs/evaluate_internal.h"
-#include "mission/history_internal.h"
 #include "arwalloc/statistics.h"
-#include "model/model_internal.h"
+#include "eval/mission_eval.h"
+#include "core/core_internal.h"
 
 #define MAX_EXCHANGE_ROUNDS 40
 #define VIOLATION_TOL 1e-10  /* relative, a window's worst value over its limit */
@@ -42,21 +42,7 @@
 #define POSTCHECK_TOL 1e-6   /* closed against exact */
 #define WINDOW_SEED_STEP_S 5070.0 /* a Schuler period */
 
-typedef struct {
-    arw_model closed, exact;
-    arw_attitude_history *h;
-    int constant;      /* the history holds one attitude, c_bn */
-    double c_bn[3][3];
-    const arw_requirement_set *reqs;
-    /* built at run: the closed pass with checkpoints (a varying attitude),
-     * and each window's sensitivities at its grid times (NULL otherwise) */
-    arw__history_eval *ev;
-    double (**grid)[ARW_MOMENT_COUNT][3];
-    /* a history of a few held attitudes (else n_held = 0): the closed
-     * sensitivities by superposition of constant-attitude ones */
-    size_t n_held;
-    arw__piece *held;
-} mission;
+typedef arw__mission_eval mission;
 
 /* One constraint: requirement r of mission m at time t, with the
  * sensitivities there. */
@@ -72,7 +58,7 @@ typedef struct {
 struct arw_allocator {
     mission *missions;
     size_t n_missions;
-    const arw_cost_model *cost;
+    arw_cost_model *cost; /* a copy */
     /* solution */
     int ran, feasible;
     double arw[3], total_cost;
@@ -109,45 +95,21 @@ struct arw_allocator {
     char errmsg[512];
 };
 
-static arw__piece *held_pieces(const arw_attitude_history *h, size_t *n);
-
-static arw_status fail(arw_allocator *a, arw_status st, const char *fmt, ...)
-{
-    va_list ap;
-    va_start(ap, fmt);
-    vsnprintf(a->errmsg, sizeof a->errmsg, fmt, ap);
-    va_end(ap);
-    return st;
-}
+#define fail(h, st, ...) ARW__FAIL((h)->errmsg, (st), __VA_ARGS__)
 
 arw_allocator *arw_allocator_create(void)
 {
     return calloc(1, sizeof(arw_allocator));
 }
 
-/* The run-time caches of a mission (they point into the mission). */
-static void mission_drop_caches(mission *ms)
-{
-    arw__history_eval_destroy(ms->ev);
-    ms->ev = NULL;
-    if (ms->grid) {
-        for (size_t r = 0; r < arw_requirements_count(ms->reqs); r++)
-            free(ms->grid[r]);
-        free(ms->grid);
-        ms->grid = NULL;
-    }
-}
-
 void arw_allocator_destroy(arw_allocator *a)
 {
     if (!a)
         return;
-    for (size_t i = 0; i < a->n_missions; i++) {
-        mission_drop_caches(&a->missions[i]);
-        arw_history_destroy(a->missions[i].h);
-        free(a->missions[i].held);
-    }
+    for (size_t i = 0; i < a->n_missions; i++)
+        arw__mission_eval_release(&a->missions[i]);
     free(a->missions);
+    arw_cost_destroy(a->cost);
     free(a->results);
     free(a->pts);
     free(a->lambda);
@@ -162,33 +124,19 @@ arw_status arw_allocator_add_mission(arw_allocator *a, const arw_earth *earth, d
     if (!a || !h || !reqs)
         return ARW_ERR_INVALID_ARGUMENT;
     mission m;
-    memset(&m, 0, sizeof m);
-    arw_status st = arw_model_init(&m.closed, ARW_MODEL_CLOSED, earth, latitude_rad);
-    if (st == ARW_OK)
-        st = arw_model_init(&m.exact, ARW_MODEL_EXACT, earth, latitude_rad);
-    if (st != ARW_OK)
-        return fail(a, st, "mission %zu: %s", a->n_missions, arw_status_to_string(st));
     char err[256];
-    st = arw_requirements_check_duration(reqs, arw_history_duration_s(h), "requirements", err,
-                                         sizeof err);
+    arw_status st = arw__mission_eval_init(&m, a->n_missions, earth, latitude_rad, h, reqs, err,
+                                           sizeof err);
     if (st != ARW_OK)
         return fail(a, st, "%s", err);
-    m.h = arw_history_copy(h);
-    m.constant = arw_history_is_constant(h, m.c_bn);
-    if (!m.constant)
-        m.held = held_pieces(h, &m.n_held); /* NULL: the checkpointed pass */
     for (size_t i = 0; i < a->n_missions; i++) /* the array may move */
-        mission_drop_caches(&a->missions[i]);
+        arw__mission_eval_drop_caches(&a->missions[i]);
     mission *grown = realloc(a->missions, (a->n_missions + 1) * sizeof *grown);
-    if (!m.h || !grown) {
-        arw_history_destroy(m.h);
-        free(m.held);
-        if (grown)
-            a->missions = grown;
+    if (!grown) {
+        arw__mission_eval_release(&m);
         return fail(a, ARW_ERR_NO_MEMORY, "out of memory adding a mission");
     }
     a->missions = grown;
-    m.reqs = reqs;
     a->missions[a->n_missions++] = m;
     a->ran = 0;
     return ARW_OK;
@@ -204,166 +152,31 @@ arw_status arw_allocator_set_cost(arw_allocator *a, const arw_cost_model *cost)
             return fail(a, ARW_ERR_INVALID_ARGUMENT,
                         "the cost model mixes catalog and power-law axes (allowed: one kind "
                         "for all three)");
-    a->cost = cost;
+    arw_cost_model *copy = arw_cost_copy(cost);
+    if (!copy)
+        return fail(a, ARW_ERR_NO_MEMORY, "out of memory copying the cost model");
+    arw_cost_destroy(a->cost);
+    a->cost = copy;
     a->ran = 0;
     return ARW_OK;
 }
 
 /* ---- sensitivities at the constraint points ---- */
 
-/* The held pieces of h when it has at most MAX_HELD of them and nothing
- * else (else *n = 0 and NULL). */
-#define MAX_HELD 64
-static arw__piece *held_pieces(const arw_attitude_history *h, size_t *n)
-{
-    arw__piece p[MAX_HELD];
-    size_t k = 0, hint = 0;
-    double t = 0.0, d = arw_history_duration_s(h);
-    *n = 0;
-    while (t < d) {
-        if (k == MAX_HELD)
-            return NULL;
-        arw__history_piece_at(h, t, &hint, &p[k]);
-        if (!p[k].held || !(p[k].t1 > t))
-            return NULL;
-        p[k].t0 = t;
-        p[k].t1 = fmin(p[k].t1, d);
-        t = p[k++].t1;
-    }
-    arw__piece *out = malloc((k ? k : 1) * sizeof *out);
-    if (out) {
-        memcpy(out, p, k * sizeof *out);
-        *n = k;
-    }
-    return out;
-}
-
-/* Superposition (variances are linear in the noise intensity Q(tau)):
- *   var(t) = int_0^t F(t - tau) Q(tau) F(t - tau)' dtau
- *          = sum_k V_k(t - a_k) - V_k(t - min(b_k, t))   over pieces a_k < t,
- * V_k(s) the constant-attitude variance at s with piece k's attitude, so
- * each time costs two closed evaluations per piece before it. */
-static arw_status held_sensitivities(const mission *ms, const double *t, size_t n,
-                                     double (*s)[ARW_MOMENT_COUNT][3])
-{
-    double *tt = malloc((2 * n + 1) * sizeof *tt);
-    size_t *who = malloc((2 * n + 1) * sizeof *who);
-    double (*sk)[ARW_MOMENT_COUNT][3] = malloc((2 * n + 1) * sizeof *sk);
-    arw_status st = (!tt || !who || !sk) ? ARW_ERR_NO_MEMORY : ARW_OK;
-    if (st == ARW_OK)
-        memset(s, 0, n * sizeof *s);
-    for (size_t k = 0; st == ARW_OK && k < ms->n_held; k++) {
-        const arw__piece *p = &ms->held[k];
-        size_t q = 0;
-        for (size_t i = 0; i < n; i++)
-            if (t[i] > p->t0) {
-                tt[q] = t[i] - p->t0;
-                who[q++] = i;
-                if (t[i] > p->t1) {
-                    tt[q] = t[i] - p->t1;
-                    who[q++] = n + i; /* subtracted */
-                }
-            }
-        if (q == 0)
-            continue;
-        st = arw_model_sensitivity(&ms->closed, (double (*)[3])p->c_bn, tt, q, sk);
-        for (size_t j = 0; st == ARW_OK && j < q; j++) {
-            size_t i = who[j] % n;
-            double sign = who[j] >= n ? -1.0 : 1.0;
-            for (int o = 0; o < ARW_MOMENT_COUNT; o++)
-                for (int a = 0; a < 3; a++)
-                    s[i][o][a] += sign * sk[j][o][a];
-        }
-    }
-    free(tt);
-    free(who);
-    free(sk);
-    return st;
-}
-
-static arw_status mission_sensitivities(const mission *ms, int exact, const double *t, size_t n,
-                                        double (*s)[ARW_MOMENT_COUNT][3])
-{
-    const arw_model *m = exact ? &ms->exact : &ms->closed;
-    if (ms->constant)
-        return arw_model_sensitivity(m, (double (*)[3])ms->c_bn, t, n, s);
-    if (!exact && ms->n_held > 0)
-        return held_sensitivities(ms, t, n, s);
-    if (!exact && ms->ev)
-        return arw__history_eval_sensitivity(ms->ev, t, n, s);
-    return arw_model_sensitivity_history(m, ms->h, t, n, s);
-}
-
 /* The caches of every mission: the checkpointed closed pass for a varying
- * attitude, then the grid sensitivities of every window (all the windows of
- * a mission in one call). */
+ * attitude, then the grid sensitivities of every window. */
 static arw_status build_caches(arw_allocator *a)
 {
     for (size_t i = 0; i < a->n_missions; i++) {
-        mission *ms = &a->missions[i];
-        arw_status st = ARW_OK;
-        if (!ms->ev && !ms->constant && ms->n_held == 0)
-            st = arw__history_eval_create(&ms->closed, ms->h, &ms->ev);
-        if (st != ARW_OK)
-            return st;
-        if (ms->grid)
-            continue;
-        size_t nr = arw_requirements_count(ms->reqs), total = 0;
-        ms->grid = calloc(nr ? nr : 1, sizeof *ms->grid);
-        if (!ms->grid)
-            return ARW_ERR_NO_MEMORY;
-        if (ms->constant) /* windows are met at their ends: no grid */
-            continue;
-        for (size_t r = 0; r < nr; r++) {
-            const arw_requirement *req = arw_requirements_get(ms->reqs, r);
-            if (req->window)
-                total += arw__window_grid(req, NULL);
-        }
-        if (total == 0)
-            continue;
-        double *t = malloc(total * sizeof *t);
-        double (*s)[ARW_MOMENT_COUNT][3] = malloc(total * sizeof *s);
-        st = (!t || !s) ? ARW_ERR_NO_MEMORY : ARW_OK;
-        size_t k = 0;
-        for (size_t r = 0; st == ARW_OK && r < nr; r++) {
-            const arw_requirement *req = arw_requirements_get(ms->reqs, r);
-            if (req->window)
-                k += arw__window_grid(req, t + k);
-        }
-        if (st == ARW_OK)
-            st = mission_sensitivities(ms, 0, t, total, s);
-        k = 0;
-        for (size_t r = 0; st == ARW_OK && r < nr; r++) {
-            const arw_requirement *req = arw_requirements_get(ms->reqs, r);
-            if (!req->window)
-                continue;
-            size_t n = arw__window_grid(req, NULL);
-            ms->grid[r] = malloc(n * sizeof *ms->grid[r]);
-            if (!ms->grid[r]) {
-                st = ARW_ERR_NO_MEMORY;
-                break;
-            }
-            memcpy(ms->grid[r], s + k, n * sizeof *s);
-            k += n;
-        }
-        free(t);
-        free(s);
+        arw_status st = arw__mission_eval_prepare(&a->missions[i], 1);
         if (st != ARW_OK)
             return st;
     }
     return ARW_OK;
 }
 
-typedef struct {
-    const mission *ms;
-    int exact;
-} sens_ctx;
-
-static arw_status sens_cb(void *ctx, const double *t, size_t n, double (*s)[ARW_MOMENT_COUNT][3])
-{
-    const sens_ctx *c = ctx;
-    return mission_sensitivities(c->ms, c->exact, t, n, s);
-}
+typedef arw__mission_eval_ctx sens_ctx;
+#define sens_cb arw__mission_eval_fn
 
 static arw_status add_point(arw_allocator *a, size_t m, size_t r, double t)
 {
@@ -399,7 +212,7 @@ static arw_status fill_points(arw_allocator *a, size_t from)
                 t[k++] = a->pts[i].t;
         if (k == 0)
             continue;
-        st = mission_sensitivities(&a->missions[m], 0, t, k, s);
+        st = arw__mission_eval_sensitivity(&a->missions[m], 0, t, k, s);
         k = 0;
         for (size_t i = from; st == ARW_OK && i < a->n_pts; i++)
             if (a->pts[i].m == m) {

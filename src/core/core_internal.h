@@ -6,6 +6,8 @@
 
 #include <stddef.h>
 
+#include "arwalloc/common.h"
+
 #if defined(__GNUC__)
 #define ARW__PRINTF(f, a) __attribute__((format(printf, f, a)))
 #else
@@ -14,6 +16,15 @@
 
 /* Writes a formatted one-line message into err (NULL or size 0: nothing). */
 void arw__set_err(char *err, size_t err_size, const char *fmt, ...) ARW__PRINTF(3, 4);
+
+/* The error idiom of every handle: a status returned, and a one-line message
+ * in the handle's errmsg buffer, which its *_errmsg() function returns:
+ *     #define fail(h, st, ...) ARW__FAIL((h)->errmsg, st, __VA_ARGS__)
+ *     return fail(a, ARW_ERR_OUT_OF_RANGE, "runs %zu (allowed: 1 to %d)", n, MAX);
+ * errmsg must be an array.  Returns st. */
+arw_status arw__fail(char *errmsg, size_t size, arw_status st, const char *fmt, ...)
+    ARW__PRINTF(4, 5);
+#define ARW__FAIL(errmsg, st, ...) arw__fail((errmsg), sizeof(errmsg), (st), __VA_ARGS__)
 
 /* ---- text (text.c) ---- */
 

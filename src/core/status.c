@@ -34,3 +34,12 @@ void arw__set_err(char *err, size_t err_size, const char *fmt, ...)
     (void)vsnprintf(err, err_size, fmt, ap);
     va_end(ap);
 }
+
+arw_status arw__fail(char *errmsg, size_t size, arw_status st, const char *fmt, ...)
+{
+    va_list ap;
+    va_start(ap, fmt);
+    (void)vsnprintf(errmsg, size, fmt, ap);
+    va_end(ap);
+    return st;
+}

@@ -12,6 +12,7 @@
 
 #include "arwalloc/attitude.h"
 #include "mission/history_internal.h"
+#include "core/core_internal.h"
 
 struct arw_predictor {
     arw_earth earth;
@@ -26,14 +27,7 @@ struct arw_predictor {
     char errmsg[256];
 };
 
-static arw_status fail(arw_predictor *p, arw_status st, const char *fmt, ...)
-{
-    va_list ap;
-    va_start(ap, fmt);
-    vsnprintf(p->errmsg, sizeof p->errmsg, fmt, ap);
-    va_end(ap);
-    return st;
-}
+#define fail(h, st, ...) ARW__FAIL((h)->errmsg, (st), __VA_ARGS__)
 
 static void invalidate(arw_predictor *p)
 {

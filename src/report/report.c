@@ -1,9 +1,10 @@
 /*
  * report/report.c - the numbers of a requirement report (arwalloc/report.h).
  *
- * For each mission: a CLOSED and an EXACT model at its latitude, and the
- * sensitivities S_mi(t) on a uniform grid (one history pass, Eq. 13 with
- * Eq. 16's time-varying Q).  The variance of every output is linear in
+ * For each mission a mission evaluator (eval/mission_eval.h, the one the
+ * allocator uses): a CLOSED and an EXACT model at its latitude, and the
+ * sensitivities S_mi(t) at the requirement times and on a uniform grid
+ * (Eq. 13 with Eq. 16's time-varying Q).  The variance of every output is linear in
  * u_i = K_i^2, var_m = sum_i u_i S_mi (docs/derivations.md, section 2), so each gyro's share
  * is u_i S_mi / var_m.  The 10 %-worse values are recomputed with
  * arw_requirement_worst (a new search of the times or window), and also
@@ -17,17 +18,14 @@
 
 #include "arwalloc/attitude.h"
 #include "arwalloc/report.h"
-#include "model/model_internal.h"
+#include "eval/mission_eval.h"
+#include "reqs/evaluate_internal.h"
+#include "core/core_internal.h"
 
 typedef struct rep_mission {
-    arw_model closed, exact;
-    arw_attitude_history *h;
-    int constant;      /* the history holds one attitude, c_bn */
-    double c_bn[3][3];
-    const arw_requirement_set *reqs;
+    arw__mission_eval e; /* its models, history, requirements and caches */
     size_t n_points;
     arw_report_point *points;
-    arw__history_eval *ev; /* the closed pass with checkpoints (varying attitude), built at run */
 } rep_mission;
 
 struct arw_report {
@@ -39,14 +37,7 @@ struct arw_report {
     char errmsg[256];
 };
 
-static arw_status fail(arw_report *r, arw_status st, const char *fmt, ...)
-{
-    va_list ap;
-    va_start(ap, fmt);
-    vsnprintf(r->errmsg, sizeof r->errmsg, fmt, ap);
-    va_end(ap);
-    return st;
-}
+#define fail(h, st, ...) ARW__FAIL((h)->errmsg, (st), __VA_ARGS__)
 
 arw_report *arw_report_create(void)
 {
@@ -75,8 +66,7 @@ void arw_report_destroy(arw_report *r)
         return;
     clear_results(r);
     for (size_t m = 0; m < r->n_missions; m++) {
-        arw__history_eval_destroy(r->missions[m].ev);
-        arw_history_destroy(r->missions[m].h);
+        arw__mission_eval_release(&r->missions[m].e);
     }
     free(r->missions);
     free(r);
@@ -89,72 +79,25 @@ arw_status arw_report_add_mission(arw_report *r, const arw_earth *earth, double 
         return ARW_ERR_INVALID_ARGUMENT;
     rep_mission ms;
     memset(&ms, 0, sizeof ms);
-    arw_status st = arw_model_init(&ms.closed, ARW_MODEL_CLOSED, earth, latitude_rad);
-    if (st == ARW_OK)
-        st = arw_model_init(&ms.exact, ARW_MODEL_EXACT, earth, latitude_rad);
+    char err[256];
+    arw_status st = arw__mission_eval_init(&ms.e, r->n_missions, earth, latitude_rad, h, reqs, err,
+                                           sizeof err);
     if (st != ARW_OK)
-        return fail(r, st, "mission %zu: %s", r->n_missions, arw_status_to_string(st));
-    double dur = arw_history_duration_s(h);
-    for (size_t i = 0; i < arw_requirements_count(reqs); i++) {
-        const arw_requirement *q = arw_requirements_get(reqs, i);
-        double last = q->window ? q->window_s[1] : 0.0;
-        for (size_t j = 0; !q->window && j < q->time_count; j++)
-            last = fmax(last, q->times_s[j]);
-        if (!(last <= dur))
-            return fail(r, ARW_ERR_OUT_OF_RANGE,
-                        "mission %zu: requirement %zu reaches %.10g h, beyond the mission's %.10g h",
-                        r->n_missions, i + 1, last / ARW_HOUR_S, dur / ARW_HOUR_S);
-    }
-    ms.h = arw_history_copy(h);
-    ms.constant = arw_history_is_constant(h, ms.c_bn);
-    for (size_t m = 0; m < r->n_missions; m++) { /* they point into the array, which may move */
-        arw__history_eval_destroy(r->missions[m].ev);
-        r->missions[m].ev = NULL;
-    }
-    rep_mission *grown = ms.h ? realloc(r->missions, (r->n_missions + 1) * sizeof *grown) : NULL;
+        return fail(r, st, "%s", err);
+    for (size_t m = 0; m < r->n_missions; m++) /* they point into the array, which may move */
+        arw__mission_eval_drop_caches(&r->missions[m].e);
+    rep_mission *grown = realloc(r->missions, (r->n_missions + 1) * sizeof *grown);
     if (!grown) {
-        arw_history_destroy(ms.h);
+        arw__mission_eval_release(&ms.e);
         return fail(r, ARW_ERR_NO_MEMORY, "out of memory adding a mission");
     }
-    ms.reqs = reqs;
     r->missions = grown;
     r->missions[r->n_missions++] = ms;
     return ARW_OK;
 }
 
-typedef struct {
-    const rep_mission *ms;
-    int exact;
-} sens_ctx;
-
-static arw_status sens_cb(void *ctx, const double *t, size_t n, double (*s)[ARW_MOMENT_COUNT][3])
-{
-    const sens_ctx *c = ctx;
-    const arw_model *m = c->exact ? &c->ms->exact : &c->ms->closed;
-    if (c->ms->constant)
-        return arw_model_sensitivity(m, (double (*)[3])c->ms->c_bn, t, n, s);
-    if (!c->exact && c->ms->ev) /* many scattered times over one history */
-        return arw__history_eval_sensitivity(c->ms->ev, t, n, s);
-    return arw_model_sensitivity_history(m, c->ms->h, t, n, s);
-}
-
-/* Horizontal quantities use east and north. */
-static void quantity_moments(arw_quantity q, int *e, int *n)
-{
-    static const int map[ARW_QUANTITY_COUNT][2] = {
-        {ARW_OUT_POSITION_EAST, ARW_OUT_POSITION_EAST},
-        {ARW_OUT_POSITION_NORTH, ARW_OUT_POSITION_NORTH},
-        {ARW_OUT_POSITION_EAST, ARW_OUT_POSITION_NORTH},
-        {ARW_OUT_VELOCITY_EAST, ARW_OUT_VELOCITY_EAST},
-        {ARW_OUT_VELOCITY_NORTH, ARW_OUT_VELOCITY_NORTH},
-        {ARW_OUT_VELOCITY_EAST, ARW_OUT_VELOCITY_NORTH},
-        {ARW_OUT_HEADING, ARW_OUT_HEADING},
-        {ARW_OUT_TILT_EAST, ARW_OUT_TILT_EAST},
-        {ARW_OUT_TILT_NORTH, ARW_OUT_TILT_NORTH},
-    };
-    *e = map[q][0];
-    *n = map[q][1];
-}
+typedef arw__mission_eval_ctx sens_ctx;
+#define sens_cb arw__mission_eval_fn
 
 static double margin(double limit, double v)
 {
@@ -164,7 +107,7 @@ static double margin(double limit, double v)
 static arw_status run_requirement(arw_report *r, const rep_mission *ms, const arw_requirement *q,
                                   const double k[3], arw_report_row *out)
 {
-    sens_ctx closed = {ms, 0}, exact = {ms, 1};
+    sens_ctx closed = {&ms->e, 0}, exact = {&ms->e, 1};
     out->limit_si = q->limit_si;
     arw_status st = arw_requirement_worst(q, sens_cb, &closed, k, &out->predicted_si,
                                           &out->worst_time_s);
@@ -183,7 +126,7 @@ static arw_status run_requirement(arw_report *r, const rep_mission *ms, const ar
         return fail(r, st, "requirement %zu of mission %zu at %.10g h: %s", out->requirement + 1,
                     out->mission, t / ARW_HOUR_S, arw_status_to_string(st));
     int e, n;
-    quantity_moments(q->quantity, &e, &n);
+    arw__quantity_outputs(q->quantity, &e, &n);
     double part[3], total = 0.0;
     for (int i = 0; i < 3; i++) {
         double u = k[i] * k[i];
@@ -208,7 +151,7 @@ static arw_status run_requirement(arw_report *r, const rep_mission *ms, const ar
 
 static arw_status run_curves(arw_report *r, rep_mission *ms, size_t m, const double k[3], size_t n)
 {
-    double dur = arw_history_duration_s(ms->h);
+    double dur = arw_history_duration_s(ms->e.h);
     double *t = malloc(n * sizeof *t);
     double (*s)[ARW_MOMENT_COUNT][3] = malloc(n * sizeof *s);
     ms->points = calloc(n, sizeof *ms->points);
@@ -219,7 +162,7 @@ static arw_status run_curves(arw_report *r, rep_mission *ms, size_t m, const dou
     }
     for (size_t i = 0; i < n; i++)
         t[i] = i + 1 == n ? dur : dur * (double)i / (double)(n - 1);
-    sens_ctx closed = {ms, 0};
+    sens_ctx closed = {&ms->e, 0};
     st = sens_cb(&closed, t, n, s);
     if (st != ARW_OK) {
         fail(r, st, "mission %zu curves: %s", m, arw_status_to_string(st));
@@ -230,7 +173,7 @@ static arw_status run_curves(arw_report *r, rep_mission *ms, size_t m, const dou
         arw_report_point *p = &ms->points[i];
         double c[3][3];
         p->time_s = t[i];
-        st = arw_history_dcm(ms->h, t[i], c);
+        st = arw_history_dcm(ms->e.h, t[i], c);
         if (st != ARW_OK) {
             fail(r, st, "mission %zu attitude at %.10g h: %s", m, t[i] / ARW_HOUR_S,
                  arw_status_to_string(st));
@@ -243,7 +186,7 @@ static arw_status run_curves(arw_report *r, rep_mission *ms, size_t m, const dou
     for (size_t q = 0; q < r->n_reqs; q++) {
         if (r->reqs[q].mission != m)
             continue;
-        const arw_requirement *rq = arw_requirements_get(ms->reqs, r->reqs[q].requirement);
+        const arw_requirement *rq = arw_requirements_get(ms->e.reqs, r->reqs[q].requirement);
         r->curves[q] = malloc(n * sizeof **r->curves);
         if (!r->curves[q]) {
             st = fail(r, ARW_ERR_NO_MEMORY, "out of memory for the curves");
@@ -282,7 +225,7 @@ arw_status arw_report_run(arw_report *r, const double arw_rad_per_sqrt_s[3], siz
     }
     size_t n = 0;
     for (size_t m = 0; m < r->n_missions; m++)
-        n += arw_requirements_count(r->missions[m].reqs);
+        n += arw_requirements_count(r->missions[m].e.reqs);
     r->reqs = calloc(n ? n : 1, sizeof *r->reqs);
     r->curves = calloc(n ? n : 1, sizeof *r->curves);
     if (!r->reqs || !r->curves) {
@@ -293,8 +236,7 @@ arw_status arw_report_run(arw_report *r, const double arw_rad_per_sqrt_s[3], siz
     arw_status st = ARW_OK;
     for (size_t m = 0; st == ARW_OK && m < r->n_missions; m++) {
         rep_mission *ms = &r->missions[m];
-        if (!ms->ev && !ms->constant)
-            st = arw__history_eval_create(&ms->closed, ms->h, &ms->ev);
+        st = arw__mission_eval_prepare(&ms->e, 0);
         if (st != ARW_OK) {
             clear_results(r);
             return fail(r, st, "mission %zu: %s", m, arw_status_to_string(st));
@@ -303,10 +245,10 @@ arw_status arw_report_run(arw_report *r, const double arw_rad_per_sqrt_s[3], siz
     size_t k = 0;
     for (size_t m = 0; st == ARW_OK && m < r->n_missions; m++) {
         const rep_mission *ms = &r->missions[m];
-        for (size_t i = 0; st == ARW_OK && i < arw_requirements_count(ms->reqs); i++, k++) {
+        for (size_t i = 0; st == ARW_OK && i < arw_requirements_count(ms->e.reqs); i++, k++) {
             r->reqs[k].mission = m;
             r->reqs[k].requirement = i;
-            st = run_requirement(r, ms, arw_requirements_get(ms->reqs, i), arw_rad_per_sqrt_s,
+            st = run_requirement(r, ms, arw_requirements_get(ms->e.reqs, i), arw_rad_per_sqrt_s,
                                  &r->reqs[k]);
         }
     }

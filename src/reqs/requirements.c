@@ -187,6 +187,21 @@ void arw_requirements_destroy(arw_requirement_set *set)
     free(set);
 }
 
+arw_requirement_set *arw_requirements_copy(const arw_requirement_set *set)
+{
+    if (!set)
+        return NULL;
+    arw_requirement_set *c = arw__requirements_new(set->duration_s, set->form);
+    for (size_t i = 0; c && i < set->count; i++) {
+        arw__rq_fail fail;
+        if (arw__requirements_add(c, &set->node[i]->r, set->node[i]->written_h, &fail) != ARW_OK) {
+            arw_requirements_destroy(c);
+            c = NULL;
+        }
+    }
+    return c;
+}
+
 size_t arw_requirements_count(const arw_requirement_set *set)
 {
     return set ? set->count : 0;
@@ -643,6 +658,15 @@ void arw_cost_destroy(arw_cost_model *c)
     for (int i = 0; i < 3; i++)
         free(c->owned[i]);
     free(c);
+}
+
+arw_cost_model *arw_cost_copy(const arw_cost_model *c)
+{
+    arw_cost_model *out = NULL;
+    arw__cost_fail fail;
+    if (c && arw__cost_new(c->axis, c->group, &out, &fail) != ARW_OK)
+        out = NULL;
+    return out;
 }
 
 const arw_axis_cost *arw_cost_axis(const arw_cost_model *c, int axis)

@@ -22,6 +22,7 @@
 #endif
 
 #include "arwalloc/sweep.h"
+#include "core/core_internal.h"
 
 enum { P_LATITUDE, P_DURATION, P_HEADING, P_ROTATION, P_COUNT };
 static const unsigned param_bit[P_COUNT] = {ARW_SWEEP_LATITUDE, ARW_SWEEP_DURATION,
@@ -58,7 +59,10 @@ struct arw_sweep {
     arw_alloc_requirement *reqs;
     req_slot *slots;
     size_t n_slots;
+    char errmsg[256];
 };
+
+#define fail(h, st, ...) ARW__FAIL((h)->errmsg, (st), __VA_ARGS__)
 
 const char *arw_sweep_outcome_name(arw_sweep_outcome o)
 {
@@ -108,17 +112,21 @@ void arw_sweep_destroy(arw_sweep *sw)
 arw_status arw_sweep_add_base(arw_sweep *sw, const arw_earth *earth, double latitude_rad,
                               const arw_attitude_history *h, const arw_requirement_set *reqs)
 {
-    if (!sw || !h || !reqs || arw_requirements_count(reqs) == 0)
+    if (!sw)
         return ARW_ERR_INVALID_ARGUMENT;
+    if (!h || !reqs || arw_requirements_count(reqs) == 0)
+        return fail(sw, ARW_ERR_INVALID_ARGUMENT, "base %zu: no %s", sw->n_bases,
+                    !h ? "attitude history" : "requirements (give at least one)");
     if (!isfinite(latitude_rad))
-        return ARW_ERR_NOT_FINITE;
+        return fail(sw, ARW_ERR_NOT_FINITE, "base %zu: latitude is not finite", sw->n_bases);
     if (!(fabs(latitude_rad) <= ARW_MAX_LATITUDE_DEG * ARW_DEG_TO_RAD))
-        return ARW_ERR_LATITUDE;
+        return fail(sw, ARW_ERR_LATITUDE, "base %zu: latitude %s deg (allowed: -89 to 89 deg)",
+                    sw->n_bases, arw__num(latitude_rad / ARW_DEG_TO_RAD).s);
     if (sw->n_bases == sw->cap_bases) {
         size_t cap = sw->cap_bases ? 2 * sw->cap_bases : 4;
         base_mission *g = realloc(sw->bases, cap * sizeof *g);
         if (!g)
-            return ARW_ERR_NO_MEMORY;
+            return fail(sw, ARW_ERR_NO_MEMORY, "out of memory adding a base mission");
         sw->bases = g;
         sw->cap_bases = cap;
     }
@@ -132,29 +140,34 @@ arw_status arw_sweep_add_base(arw_sweep *sw, const arw_earth *earth, double lati
 
 arw_status arw_sweep_set_values(arw_sweep *sw, unsigned param, const double *values, size_t n)
 {
-    if (!sw || !values || n == 0)
+    if (!sw)
         return ARW_ERR_INVALID_ARGUMENT;
+    if (!values || n == 0)
+        return fail(sw, ARW_ERR_INVALID_ARGUMENT, "no values given (give at least one)");
     int p = 0;
     while (p < P_COUNT && param_bit[p] != param)
         p++;
     if (p == P_COUNT)
-        return ARW_ERR_INVALID_ARGUMENT;
+        return fail(sw, ARW_ERR_INVALID_ARGUMENT, "parameter %u is not one ARW_SWEEP_* bit", param);
     if (n > ARW_SWEEP_MAX_CASES)
-        return ARW_ERR_OUT_OF_RANGE;
+        return fail(sw, ARW_ERR_OUT_OF_RANGE, "%zu values (allowed: at most %zu)", n,
+                    (size_t)ARW_SWEEP_MAX_CASES);
     for (size_t i = 0; i < n; i++) {
         double v = values[i];
         if (!isfinite(v))
-            return ARW_ERR_NOT_FINITE;
+            return fail(sw, ARW_ERR_NOT_FINITE, "value %zu is not finite", i);
         if (p == P_LATITUDE && !(fabs(v) <= ARW_MAX_LATITUDE_DEG * ARW_DEG_TO_RAD))
-            return ARW_ERR_LATITUDE;
+            return fail(sw, ARW_ERR_LATITUDE, "latitude %s deg (allowed: -89 to 89 deg)",
+                        arw__num(v / ARW_DEG_TO_RAD).s);
         if (p == P_DURATION && !(v > 0.0))
-            return ARW_ERR_OUT_OF_RANGE;
+            return fail(sw, ARW_ERR_OUT_OF_RANGE, "duration %s s (allowed: > 0 s)", arw__num(v).s);
         if (p == P_ROTATION && v != 0.0 && v != 1.0)
-            return ARW_ERR_OUT_OF_RANGE;
+            return fail(sw, ARW_ERR_OUT_OF_RANGE, "rotation %s (allowed: 0 off, 1 on)",
+                        arw__num(v).s);
     }
     double *copy = malloc(n * sizeof *copy);
     if (!copy)
-        return ARW_ERR_NO_MEMORY;
+        return fail(sw, ARW_ERR_NO_MEMORY, "out of memory copying %zu values", n);
     memcpy(copy, values, n * sizeof *copy);
     free(sw->values[p]);
     sw->values[p] = copy;
@@ -167,18 +180,22 @@ arw_status arw_sweep_set_rotation_rate(arw_sweep *sw, double rate_rad_per_s)
     if (!sw)
         return ARW_ERR_INVALID_ARGUMENT;
     if (!isfinite(rate_rad_per_s))
-        return ARW_ERR_NOT_FINITE;
+        return fail(sw, ARW_ERR_NOT_FINITE, "rotation rate is not finite");
     if (rate_rad_per_s == 0.0 ||
         !(fabs(rate_rad_per_s) <= ARW_ROTATION_MAX_RATE_DEG_PER_S * ARW_DEG_TO_RAD))
-        return ARW_ERR_OUT_OF_RANGE;
+        return fail(sw, ARW_ERR_OUT_OF_RANGE,
+                    "rotation rate %s deg/s (allowed: not 0, at most %g deg/s either way)",
+                    arw__num(rate_rad_per_s / ARW_DEG_TO_RAD).s, ARW_ROTATION_MAX_RATE_DEG_PER_S);
     sw->rotation_rate_rad_per_s = rate_rad_per_s;
     return ARW_OK;
 }
 
 arw_status arw_sweep_set_cost(arw_sweep *sw, const arw_cost_model *cost)
 {
-    if (!sw || !cost)
+    if (!sw)
         return ARW_ERR_INVALID_ARGUMENT;
+    if (!cost)
+        return fail(sw, ARW_ERR_INVALID_ARGUMENT, "no cost model given");
     sw->cost = cost;
     sw->predict = 0;
     return ARW_OK;
@@ -186,13 +203,16 @@ arw_status arw_sweep_set_cost(arw_sweep *sw, const arw_cost_model *cost)
 
 arw_status arw_sweep_set_gyros(arw_sweep *sw, const double arw_rad_per_sqrt_s[3])
 {
-    if (!sw || !arw_rad_per_sqrt_s)
+    if (!sw)
         return ARW_ERR_INVALID_ARGUMENT;
+    if (!arw_rad_per_sqrt_s)
+        return fail(sw, ARW_ERR_INVALID_ARGUMENT, "no gyros given");
     for (int i = 0; i < 3; i++) {
         if (!isfinite(arw_rad_per_sqrt_s[i]))
-            return ARW_ERR_NOT_FINITE;
+            return fail(sw, ARW_ERR_NOT_FINITE, "gyro %c ARW is not finite", "xyz"[i]);
         if (arw_rad_per_sqrt_s[i] < 0.0)
-            return ARW_ERR_OUT_OF_RANGE;
+            return fail(sw, ARW_ERR_OUT_OF_RANGE, "gyro %c ARW %s rad/sqrt(s) (allowed: >= 0)",
+                        "xyz"[i], arw__num(arw_rad_per_sqrt_s[i]).s);
     }
     memcpy(sw->gyros_rad_per_sqrt_s, arw_rad_per_sqrt_s, sizeof sw->gyros_rad_per_sqrt_s);
     sw->predict = 1;
@@ -204,7 +224,8 @@ arw_status arw_sweep_set_threads(arw_sweep *sw, int threads)
     if (!sw)
         return ARW_ERR_INVALID_ARGUMENT;
     if (threads < 0 || threads > 1024)
-        return ARW_ERR_OUT_OF_RANGE;
+        return fail(sw, ARW_ERR_OUT_OF_RANGE, "threads %d (allowed: 0 automatic, 1 to 1024)",
+                    threads);
     sw->threads = threads;
     return ARW_OK;
 }
@@ -373,13 +394,16 @@ arw_status arw_sweep_run(arw_sweep *sw)
 {
     if (!sw)
         return ARW_ERR_INVALID_ARGUMENT;
+    sw->errmsg[0] = '\0';
     if (sw->n_bases == 0 || (!sw->predict && !sw->cost))
-        return ARW_ERR_STATE;
+        return fail(sw, ARW_ERR_STATE, "%s before run",
+                    sw->n_bases == 0 ? "add a base mission" : "set a cost model or gyros");
     free_results(sw);
     size_t n = sw->n_bases;
     for (int p = 0; p < P_COUNT; p++) {
         if (count_of(sw, p) > ARW_SWEEP_MAX_CASES / n)
-            return ARW_ERR_OUT_OF_RANGE;
+            return fail(sw, ARW_ERR_OUT_OF_RANGE, "more than %zu cases (allowed: at most %zu)",
+                        (size_t)ARW_SWEEP_MAX_CASES, (size_t)ARW_SWEEP_MAX_CASES);
         n *= count_of(sw, p);
     }
     size_t nd = count_of(sw, P_DURATION);
@@ -454,7 +478,12 @@ arw_status arw_sweep_run(arw_sweep *sw)
     return ARW_OK;
 nomem:
     free_results(sw);
-    return ARW_ERR_NO_MEMORY;
+    return fail(sw, ARW_ERR_NO_MEMORY, "out of memory for %zu cases", n);
+}
+
+const char *arw_sweep_errmsg(const arw_sweep *sw)
+{
+    return sw ? sw->errmsg : "no sweep (NULL)";
 }
 
 size_t arw_sweep_case_count(const arw_sweep *sw)
