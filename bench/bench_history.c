@@ -14,6 +14,7 @@
 
 #include "arwalloc/arwalloc.h"
 #include "bench_util.h"
+#include "model/model_internal.h"
 
 
 int main(void)
@@ -43,8 +44,8 @@ int main(void)
         return 1;
     }
     arw_model mc, me;
-    arw_model_init(&mc, ARW_MODEL_CLOSED, NULL, 40.0 * ARW_DEG_TO_RAD);
-    arw_model_init(&me, ARW_MODEL_EXACT, NULL, 40.0 * ARW_DEG_TO_RAD);
+    arw__model_init(&mc, ARW_MODEL_CLOSED, NULL, 40.0 * ARW_DEG_TO_RAD);
+    arw__model_init(&me, ARW_MODEL_EXACT, NULL, 40.0 * ARW_DEG_TO_RAD);
     enum { REPS = 7 };
     double tc[REPS], te[3];
     for (int r = 0; r < REPS; r++) {

@@ -14,6 +14,7 @@
 
 #include "arwalloc/arwalloc.h"
 #include "bench_util.h"
+#include "model/model_internal.h"
 
 
 #define SAMPLES 15
@@ -46,9 +47,9 @@ int main(void)
     double lat = 39.9121 * ARW_DEG_TO_RAD;
     double t0 = bench_now_s();
     for (int r = 0; r < 1000; r++)
-        arw_model_init(&mc, ARW_MODEL_CLOSED, NULL, lat);
+        arw__model_init(&mc, ARW_MODEL_CLOSED, NULL, lat);
     double init_s = (bench_now_s() - t0) / 1000;
-    arw_model_init(&me, ARW_MODEL_EXACT, NULL, lat);
+    arw__model_init(&me, ARW_MODEL_EXACT, NULL, lat);
 
     double t1 = 10.0 * ARW_HOUR_S, s1[1][ARW_MOMENT_COUNT][3];
     double c1 = time_sensitivity(&mc, c, &t1, 1, s1, 20000);

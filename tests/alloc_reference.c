@@ -1,5 +1,6 @@
 /* alloc_reference.c - the independent solver of tests/alloc_reference.h. */
 #include "alloc_reference.h"
+#include "model/model_internal.h"
 
 #include <math.h>
 #include <stdarg.h>
@@ -270,7 +271,7 @@ ref_problem *ref_create(const ref_mission_spec *spec, size_t nm, char *err, size
     for (size_t i = 0; i < nm; i++) {
         rmission *m = &p->m[i];
         const ref_mission_spec *ms = &spec[i];
-        if (arw_model_init(&m->model, ARW_MODEL_CLOSED, NULL, ms->latitude_rad) != ARW_OK) {
+        if (arw__model_init(&m->model, ARW_MODEL_CLOSED, NULL, ms->latitude_rad) != ARW_OK) {
             snprintf(err, err_size, "mission %zu: model init failed", i);
             ref_destroy(p);
             return NULL;

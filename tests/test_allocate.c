@@ -9,6 +9,7 @@
 #include "arwalloc/arwalloc.h"
 #include "alloc/allocate_internal.h"
 #include "testutil.h"
+#include "model/model_internal.h"
 
 #define D2R ARW_DEG_TO_RAD
 #define KU ARW_DEG_PER_SQRT_H_TO_RAD_PER_SQRT_S
@@ -175,7 +176,7 @@ static void check_against_grid(const char *req_json, const char *cost_json, doub
     printf("KKT residual %.3g\n", arw_allocator_kkt_residual(a));
     assert_true(arw_allocator_kkt_residual(a) < 1e-6);
     arw_model m;
-    arw_model_init(&m, ARW_MODEL_CLOSED, NULL, lat_deg * D2R);
+    arw__model_init(&m, ARW_MODEL_CLOSED, NULL, lat_deg * D2R);
     double c[3][3], kg[3];
     arw_attitude_dcm(heading_deg * D2R, 0, 0, c);
     double fg = grid_search(&m, c, rs, cost, kg);
@@ -297,7 +298,7 @@ static void a_window_is_met_at_its_true_maximum(void **state)
     arw_allocator_arw(a, k);
     /* dense sampling of the window at the allocated gyros */
     arw_model m;
-    arw_model_init(&m, ARW_MODEL_CLOSED, NULL, 39.9121 * D2R);
+    arw__model_init(&m, ARW_MODEL_CLOSED, NULL, 39.9121 * D2R);
     static double t[7921], s[7921][ARW_MOMENT_COUNT][3];
     size_t n = 0;
     for (double x = 1800.0; x <= 5760.0 + 1e-9; x += 0.5)
@@ -371,7 +372,7 @@ static void a_catalog_gives_the_cheapest_feasible_combination(void **state)
     assert_int_equal(arw_allocator_grades(a, g), ARW_OK);
     /* brute force over the 64 combinations */
     arw_model m;
-    arw_model_init(&m, ARW_MODEL_CLOSED, NULL, 39.9121 * D2R);
+    arw__model_init(&m, ARW_MODEL_CLOSED, NULL, 39.9121 * D2R);
     double c[3][3], t = 36000.0, s[1][ARW_MOMENT_COUNT][3];
     arw_attitude_dcm(0.4, 0, 0, c);
     arw_model_sensitivity(&m, c, &t, 1, s);
@@ -439,7 +440,7 @@ static double grid_cost(const char *req_at_json, const char *cost_json, double l
     arw_requirement_set *rs = reqs_of(req_at_json);
     arw_cost_model *c = cost_of(cost_json);
     arw_model m;
-    arw_model_init(&m, ARW_MODEL_CLOSED, NULL, lat_deg * D2R);
+    arw__model_init(&m, ARW_MODEL_CLOSED, NULL, lat_deg * D2R);
     double cbn[3][3];
     arw_attitude_dcm(heading_deg * D2R, pitch_deg * D2R, roll_deg * D2R, cbn);
     double f = grid_search(&m, cbn, rs, c, kg);
@@ -551,7 +552,7 @@ static void a_catalog_with_bounds_considers_only_the_grades_inside(void **state)
     double k[3];
     arw_allocator_arw(ac.a, k);
     arw_model m;
-    arw_model_init(&m, ARW_MODEL_CLOSED, NULL, 39.9121 * D2R);
+    arw__model_init(&m, ARW_MODEL_CLOSED, NULL, 39.9121 * D2R);
     double c[3][3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}}, t = 36000.0, s[1][ARW_MOMENT_COUNT][3];
     arw_model_sensitivity(&m, c, &t, 1, s);
     int failing = 0;

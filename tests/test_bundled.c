@@ -7,6 +7,7 @@
 
 #include "arwalloc/arwalloc.h"
 #include "testutil.h"
+#include "model/model_internal.h"
 
 #ifndef ARW_PROFILE_DIR
 #error "ARW_PROFILE_DIR must name mission_profiles/"
@@ -46,7 +47,7 @@ static void run_profile(const bundled *b)
         t[i] = fmin(1800.0 * (double)i, dur);
     arw_earth e = arw_mission_earth(m);
     arw_model mc, me;
-    assert_int_equal(arw_model_init(&mc, ARW_MODEL_CLOSED, &e, arw_mission_latitude_rad(m)), ARW_OK);
+    assert_int_equal(arw__model_init(&mc, ARW_MODEL_CLOSED, &e, arw_mission_latitude_rad(m)), ARW_OK);
     assert_int_equal(arw_model_sensitivity_history(&mc, arw_mission_history(m), t, n, sc), ARW_OK);
     for (size_t i = 1; i < n; i++)
         for (int o = 0; o < ARW_OUTPUT_COUNT; o++) {
@@ -54,7 +55,7 @@ static void run_profile(const bundled *b)
             assert_true(isfinite(v) && v > 0.0);
         }
     if (b->exact_check) {
-        assert_int_equal(arw_model_init(&me, ARW_MODEL_EXACT, &e, arw_mission_latitude_rad(m)), ARW_OK);
+        assert_int_equal(arw__model_init(&me, ARW_MODEL_EXACT, &e, arw_mission_latitude_rad(m)), ARW_OK);
         assert_int_equal(arw_model_sensitivity_history(&me, arw_mission_history(m), t, n, se), ARW_OK);
         for (size_t i = 1; i < n; i++)
             for (int o = 0; o < ARW_OUTPUT_COUNT; o++) {

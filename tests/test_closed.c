@@ -15,6 +15,7 @@
 #include "arwalloc/arwalloc.h"
 #include "measured.h"
 #include "testutil.h"
+#include "model/model_internal.h"
 
 static const double lats_deg[] = {0.0, 1e-6, 10.0, 39.9121, 60.0, 80.0, -45.0, 89.0};
 static const double times_s[] = {1.0,    10.0,    100.0,   800.0,   810.0,    3600.0,
@@ -85,8 +86,8 @@ static void run_case(double heading_deg, double pitch_deg, double roll_deg, cons
                      ARW_OK);
     for (size_t l = 0; l < sizeof lats_deg / sizeof lats_deg[0]; l++) {
         arw_model mc, me;
-        assert_int_equal(arw_model_init(&mc, ARW_MODEL_CLOSED, NULL, lats_deg[l] * ARW_DEG_TO_RAD), ARW_OK);
-        assert_int_equal(arw_model_init(&me, ARW_MODEL_EXACT, NULL, lats_deg[l] * ARW_DEG_TO_RAD), ARW_OK);
+        assert_int_equal(arw__model_init(&mc, ARW_MODEL_CLOSED, NULL, lats_deg[l] * ARW_DEG_TO_RAD), ARW_OK);
+        assert_int_equal(arw__model_init(&me, ARW_MODEL_EXACT, NULL, lats_deg[l] * ARW_DEG_TO_RAD), ARW_OK);
         double sc[NT][ARW_MOMENT_COUNT][3], se[NT][ARW_MOMENT_COUNT][3];
         assert_int_equal(arw_model_sensitivity(&mc, c, times_s, NT, sc), ARW_OK);
         /* the exact model from t = 0 in one Van Loan step per time */
@@ -128,8 +129,8 @@ static void closed_moments_equal_exact_moments(void **state)
     arw_worst w = {0.0, ""};
     for (size_t l = 0; l < sizeof lats_deg / sizeof lats_deg[0]; l++) {
         arw_model mc, me;
-        arw_model_init(&mc, ARW_MODEL_CLOSED, NULL, lats_deg[l] * ARW_DEG_TO_RAD);
-        arw_model_init(&me, ARW_MODEL_EXACT, NULL, lats_deg[l] * ARW_DEG_TO_RAD);
+        arw__model_init(&mc, ARW_MODEL_CLOSED, NULL, lats_deg[l] * ARW_DEG_TO_RAD);
+        arw__model_init(&me, ARW_MODEL_EXACT, NULL, lats_deg[l] * ARW_DEG_TO_RAD);
         arw_moments gc[4], ge[4];
         assert_int_equal(arw_model_moments(&mc, t, 4, gc), ARW_OK);
         assert_int_equal(arw_model_moments(&me, t, 4, ge), ARW_OK);
@@ -161,7 +162,7 @@ static void exact_chained_grid_equals_single_steps(void **state)
     (void)state;
     /* a 1-min grid over 12 h chained, against one step from 0 at a few times */
     arw_model me;
-    arw_model_init(&me, ARW_MODEL_EXACT, NULL, 39.9121 * ARW_DEG_TO_RAD);
+    arw__model_init(&me, ARW_MODEL_EXACT, NULL, 39.9121 * ARW_DEG_TO_RAD);
     static double grid[721], sg[721][ARW_MOMENT_COUNT][3];
     for (int i = 0; i <= 720; i++)
         grid[i] = 60.0 * i;
@@ -192,7 +193,7 @@ static void unsorted_times_give_the_same_answers(void **state)
     arw_worst w = {0.0, ""};
     for (int kind = 0; kind < 3; kind++) {
         arw_model m;
-        assert_int_equal(arw_model_init(&m, (arw_model_kind)kind, NULL, 0.5), ARW_OK);
+        assert_int_equal(arw__model_init(&m, (arw_model_kind)kind, NULL, 0.5), ARW_OK);
         double s[3][ARW_MOMENT_COUNT][3], s2[3][ARW_MOMENT_COUNT][3];
         assert_int_equal(arw_model_sensitivity(&m, c, t, 3, s), ARW_OK);
         assert_int_equal(arw_model_sensitivity(&m, c, ts, 3, s2), ARW_OK);
@@ -212,34 +213,59 @@ static void unsorted_times_give_the_same_answers(void **state)
                   w.err);
 }
 
+/* arw_model_create: the status, and a model only on success. */
+static void expect_create(arw_model_kind kind, const arw_earth *e, double lat, arw_status want)
+{
+    arw_model *m = (arw_model *)&want; /* not NULL: must be set */
+    assert_int_equal(arw_model_create(kind, e, lat, &m), want);
+    if (want == ARW_OK) {
+        assert_non_null(m);
+        assert_int_equal(arw_model_kind_of(m), kind);
+        assert_true(arw_model_latitude_rad(m) == lat);
+        arw_earth got = arw_model_earth(m), given = e ? *e : arw_earth_default();
+        assert_memory_equal(&got, &given, sizeof got);
+    } else {
+        assert_null(m);
+    }
+    arw_model_destroy(m);
+}
+
 static void model_init_rejects_bad_latitude_and_earth(void **state)
 {
     (void)state;
-    arw_model m;
-    assert_int_equal(arw_model_init(&m, ARW_MODEL_CLOSED, NULL, 89.5 * ARW_DEG_TO_RAD), ARW_ERR_LATITUDE);
-    assert_int_equal(arw_model_init(&m, ARW_MODEL_CLOSED, NULL, -90.0 * ARW_DEG_TO_RAD), ARW_ERR_LATITUDE);
-    assert_int_equal(arw_model_init(&m, ARW_MODEL_CLOSED, NULL, NAN), ARW_ERR_NOT_FINITE);
-    assert_int_equal(arw_model_init(&m, ARW_MODEL_CLOSED, NULL, 89.0 * ARW_DEG_TO_RAD), ARW_OK);
+    expect_create(ARW_MODEL_CLOSED, NULL, 89.5 * ARW_DEG_TO_RAD, ARW_ERR_LATITUDE);
+    expect_create(ARW_MODEL_CLOSED, NULL, -90.0 * ARW_DEG_TO_RAD, ARW_ERR_LATITUDE);
+    expect_create(ARW_MODEL_CLOSED, NULL, NAN, ARW_ERR_NOT_FINITE);
+    expect_create(ARW_MODEL_CLOSED, NULL, 89.0 * ARW_DEG_TO_RAD, ARW_OK);
+    expect_create(ARW_MODEL_PAPER, NULL, -0.3, ARW_OK);
+    expect_create((arw_model_kind)7, NULL, 0.1, ARW_ERR_INVALID_ARGUMENT);
     arw_earth e = arw_earth_default();
     e.radius_m = -1.0;
-    assert_int_equal(arw_model_init(&m, ARW_MODEL_CLOSED, &e, 0.1), ARW_ERR_OUT_OF_RANGE);
+    expect_create(ARW_MODEL_CLOSED, &e, 0.1, ARW_ERR_OUT_OF_RANGE);
     e = arw_earth_default();
     e.rate_rad_per_s = 0.0;
-    assert_int_equal(arw_model_init(&m, ARW_MODEL_CLOSED, &e, 0.1), ARW_ERR_OUT_OF_RANGE);
+    expect_create(ARW_MODEL_CLOSED, &e, 0.1, ARW_ERR_OUT_OF_RANGE);
     e.rate_rad_per_s = 0.99 * ARW_EARTH_MIN_RATE_RAD_PER_S; /* the closed forms cancel below */
-    assert_int_equal(arw_model_init(&m, ARW_MODEL_CLOSED, &e, 0.1), ARW_ERR_OUT_OF_RANGE);
+    expect_create(ARW_MODEL_EXACT, &e, 0.1, ARW_ERR_OUT_OF_RANGE);
     e = arw_earth_default();
     e.radius_m = 1e-300; /* outside 1e5 to 1e9 m */
-    assert_int_equal(arw_model_init(&m, ARW_MODEL_CLOSED, &e, 0.1), ARW_ERR_OUT_OF_RANGE);
+    expect_create(ARW_MODEL_CLOSED, &e, 0.1, ARW_ERR_OUT_OF_RANGE);
     e = arw_earth_default();
     e.gravity_mps2 = 1e300; /* outside 0.01 to 100 m/s^2 */
-    assert_int_equal(arw_model_init(&m, ARW_MODEL_CLOSED, &e, 0.1), ARW_ERR_OUT_OF_RANGE);
+    expect_create(ARW_MODEL_CLOSED, &e, 0.1, ARW_ERR_OUT_OF_RANGE);
     e = arw_earth_default();
     e.gravity_mps2 = INFINITY;
-    assert_int_equal(arw_model_init(&m, ARW_MODEL_CLOSED, &e, 0.1), ARW_ERR_NOT_FINITE);
+    expect_create(ARW_MODEL_CLOSED, &e, 0.1, ARW_ERR_NOT_FINITE);
+    e = arw_earth_default();
+    e.radius_m = 6.0e6;
+    expect_create(ARW_MODEL_EXACT, &e, 0.2, ARW_OK);
+    assert_int_equal(arw_model_create(ARW_MODEL_CLOSED, NULL, 0.1, NULL), ARW_ERR_INVALID_ARGUMENT);
     double t = -1.0, s[1][ARW_MOMENT_COUNT][3], c[3][3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
-    arw_model_init(&m, ARW_MODEL_CLOSED, NULL, 0.1);
-    assert_int_equal(arw_model_sensitivity(&m, c, &t, 1, s), ARW_ERR_OUT_OF_RANGE);
+    arw_model *m = NULL;
+    assert_int_equal(arw_model_create(ARW_MODEL_CLOSED, NULL, 0.1, &m), ARW_OK);
+    assert_int_equal(arw_model_sensitivity(m, c, &t, 1, s), ARW_ERR_OUT_OF_RANGE);
+    arw_model_destroy(m);
+    arw_model_destroy(NULL);
 }
 
 static void overridden_earth_parameters_are_used(void **state)
@@ -248,8 +274,8 @@ static void overridden_earth_parameters_are_used(void **state)
     /* a different planet: closed and exact must still agree */
     arw_earth e = {3389500.0, 3.71, 7.088e-5};
     arw_model mc, me;
-    assert_int_equal(arw_model_init(&mc, ARW_MODEL_CLOSED, &e, 0.6), ARW_OK);
-    assert_int_equal(arw_model_init(&me, ARW_MODEL_EXACT, &e, 0.6), ARW_OK);
+    assert_int_equal(arw__model_init(&mc, ARW_MODEL_CLOSED, &e, 0.6), ARW_OK);
+    assert_int_equal(arw__model_init(&me, ARW_MODEL_EXACT, &e, 0.6), ARW_OK);
     double t[2] = {3600.0, 36000.0}, sc[2][ARW_MOMENT_COUNT][3], se[2][ARW_MOMENT_COUNT][3];
     double c[3][3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}}, k[3] = {1, 1, 1};
     assert_int_equal(arw_model_sensitivity(&mc, c, t, 2, sc), ARW_OK);
@@ -261,7 +287,7 @@ static void overridden_earth_parameters_are_used(void **state)
     arw_worst_report(&wc, "closed vs exact on another planet: covariance", TOL_MARS_COV);
     /* and they differ from Earth's */
     arw_model earth;
-    arw_model_init(&earth, ARW_MODEL_CLOSED, NULL, 0.6);
+    arw__model_init(&earth, ARW_MODEL_CLOSED, NULL, 0.6);
     double s0[2][ARW_MOMENT_COUNT][3];
     arw_model_sensitivity(&earth, c, t, 2, s0);
     assert_true(arw_rel_diff(s0[1][0][1], sc[1][0][1]) > 0.1);
@@ -283,8 +309,8 @@ static void closed_equals_exact_down_to_the_smallest_earth_rate(void **state)
             arw_earth e = arw_earth_default();
             e.rate_rad_per_s = rates[r];
             arw_model mc, me;
-            assert_int_equal(arw_model_init(&mc, ARW_MODEL_CLOSED, &e, lats[l] * ARW_DEG_TO_RAD), ARW_OK);
-            assert_int_equal(arw_model_init(&me, ARW_MODEL_EXACT, &e, lats[l] * ARW_DEG_TO_RAD), ARW_OK);
+            assert_int_equal(arw__model_init(&mc, ARW_MODEL_CLOSED, &e, lats[l] * ARW_DEG_TO_RAD), ARW_OK);
+            assert_int_equal(arw__model_init(&me, ARW_MODEL_EXACT, &e, lats[l] * ARW_DEG_TO_RAD), ARW_OK);
             double sc[5][ARW_MOMENT_COUNT][3], se[5][ARW_MOMENT_COUNT][3];
             assert_int_equal(arw_model_sensitivity(&mc, c, t, 5, sc), ARW_OK);
             assert_int_equal(arw_model_sensitivity(&me, c, t, 5, se), ARW_OK);
@@ -300,8 +326,8 @@ static void paper_model_is_within_half_a_percent_of_exact_after_5h(void **state)
     (void)state;
     /* every response the paper prints, 5 h to 72 h every 10 min, L = 39.9121 */
     arw_model mp, me;
-    arw_model_init(&mp, ARW_MODEL_PAPER, NULL, 39.9121 * ARW_DEG_TO_RAD);
-    arw_model_init(&me, ARW_MODEL_EXACT, NULL, 39.9121 * ARW_DEG_TO_RAD);
+    arw__model_init(&mp, ARW_MODEL_PAPER, NULL, 39.9121 * ARW_DEG_TO_RAD);
+    arw__model_init(&me, ARW_MODEL_EXACT, NULL, 39.9121 * ARW_DEG_TO_RAD);
     static double t[403];
     static arw_moments gp[403], ge[403];
     for (int i = 0; i < 403; i++)

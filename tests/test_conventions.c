@@ -7,6 +7,7 @@
 #include "arwalloc/arwalloc.h"
 #include "measured.h"
 #include "testutil.h"
+#include "model/model_internal.h"
 
 /* Tolerances: about ten times the worst measured; each test prints its
  * worst.  Measured (GCC 12 -O2, GCC -O0 with the sanitizers, clang 14 -O2,
@@ -132,7 +133,7 @@ static void heading_90_swaps_the_roles_of_the_x_and_y_gyros(void **state)
     arw_worst w = {0.0, ""};
     for (int kind = 0; kind < 3; kind++) {
         arw_model m;
-        assert_int_equal(arw_model_init(&m, (arw_model_kind)kind, NULL, 39.9121 * ARW_DEG_TO_RAD),
+        assert_int_equal(arw__model_init(&m, (arw_model_kind)kind, NULL, 39.9121 * ARW_DEG_TO_RAD),
                          ARW_OK);
         double c0[3][3], c90[3][3], s0[3][ARW_MOMENT_COUNT][3], s90[3][ARW_MOMENT_COUNT][3];
         arw_attitude_dcm(0, 0, 0, c0);
@@ -205,7 +206,7 @@ static void short_time_limits_follow_eq5_and_eq8(void **state)
     /* For t << Schuler period: psi = integral w, so var(tilt) = K^2 t (Eq. 5);
      * dv = g x psi gives var(dv) = g^2 K^2 t^3 / 3; position var = g^2 K^2 t^5/20. */
     arw_model m;
-    arw_model_init(&m, ARW_MODEL_CLOSED, NULL, 39.9121 * ARW_DEG_TO_RAD);
+    arw__model_init(&m, ARW_MODEL_CLOSED, NULL, 39.9121 * ARW_DEG_TO_RAD);
     /* t = 0.2 s: the Schuler feedback changes these by (ws t)^2 ~ 6e-8 */
     double c[3][3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}}, t = 0.2, s[1][ARW_MOMENT_COUNT][3];
     assert_int_equal(arw_model_sensitivity(&m, c, &t, 1, s), ARW_OK);

@@ -6,6 +6,7 @@
 #include "arwalloc/arwalloc.h"
 #include "arwalloc/requirements.h"
 #include "testutil.h"
+#include "model/model_internal.h"
 
 static arw_requirement make_req(arw_quantity q, arw_statistic_kind kind, double value)
 {
@@ -74,7 +75,7 @@ static void window_maximum_matches_dense_sampling(void **state)
     arw_attitude_history *h = NULL;
     assert_int_equal(arw_history_from_segments(seg, 4, 4 * 3600.0, &h, NULL, 0), ARW_OK);
     static model_ctx mc;
-    arw_model_init(&mc.m, ARW_MODEL_CLOSED, NULL, 39.9121 * ARW_DEG_TO_RAD);
+    arw__model_init(&mc.m, ARW_MODEL_CLOSED, NULL, 39.9121 * ARW_DEG_TO_RAD);
     mc.h = h;
     const double k[3] = {1e-5, 1e-4, 1e-5};
     const arw_quantity qs[3] = {ARW_Q_POSITION_EAST, ARW_Q_POSITION_HORIZONTAL, ARW_Q_VELOCITY_EAST};
@@ -121,7 +122,7 @@ static void listed_times_give_the_largest_value(void **state)
 {
     (void)state;
     static model_ctx mc;
-    arw_model_init(&mc.m, ARW_MODEL_CLOSED, NULL, 0.5);
+    arw__model_init(&mc.m, ARW_MODEL_CLOSED, NULL, 0.5);
     arw_attitude_dcm(0, 0, 0, mc.c);
     mc.h = NULL;
     const double times[3] = {7200.0, 3600.0, 100.0};

@@ -142,7 +142,7 @@ static void test_eq8_matrix_equals_the_library_matrix(void **state)
             const double lat = lats_deg[l] * ARW_DEG_TO_RAD;
             arw_model m;
             double lib[7][7], ref[7][7];
-            assert_int_equal(arw_model_init(&m, ARW_MODEL_EXACT, &planets[p], lat), ARW_OK);
+            assert_int_equal(arw__model_init(&m, ARW_MODEL_EXACT, &planets[p], lat), ARW_OK);
             arw_model_system_matrix(&m, lib);
             eq8_reference_matrix(lat, planets[p].radius_m, planets[p].gravity_mps2,
                                  planets[p].rate_rad_per_s, ref);

@@ -69,8 +69,8 @@ static void run_vs_exact(const arw_attitude_history *h, double lat_deg, const do
                          const double k[3], double tol, const char *label)
 {
     arw_model mc, me;
-    assert_int_equal(arw_model_init(&mc, ARW_MODEL_CLOSED, NULL, lat_deg * D2R), ARW_OK);
-    assert_int_equal(arw_model_init(&me, ARW_MODEL_EXACT, NULL, lat_deg * D2R), ARW_OK);
+    assert_int_equal(arw__model_init(&mc, ARW_MODEL_CLOSED, NULL, lat_deg * D2R), ARW_OK);
+    assert_int_equal(arw__model_init(&me, ARW_MODEL_EXACT, NULL, lat_deg * D2R), ARW_OK);
     double (*sc)[ARW_MOMENT_COUNT][3] = malloc(n * sizeof *sc);
     double (*se)[ARW_MOMENT_COUNT][3] = malloc(n * sizeof *se);
     assert_non_null(sc);
@@ -159,7 +159,7 @@ static void constant_attitude_as_1000_segments_equals_one_attitude(void **state)
     arw_attitude_history *h = NULL;
     assert_int_equal(arw_history_from_segments(seg, 1000, dur, &h, NULL, 0), ARW_OK);
     arw_model m;
-    arw_model_init(&m, ARW_MODEL_CLOSED, NULL, 39.9121 * D2R);
+    arw__model_init(&m, ARW_MODEL_CLOSED, NULL, 39.9121 * D2R);
     double t[5] = {100.0, 3600.0, 10 * 3600.0, 30 * 3600.0 + 17.0, dur};
     double sh[5][ARW_MOMENT_COUNT][3], s1[5][ARW_MOMENT_COUNT][3], c[3][3];
     arw_attitude_dcm(30 * D2R, 10 * D2R, -5 * D2R, c);
@@ -185,7 +185,7 @@ static void a_90_deg_heading_change_swaps_x_and_y(void **state)
     arw_history_from_segments(a, 3, 24 * 3600.0, &ha, NULL, 0);
     arw_history_from_segments(b, 3, 24 * 3600.0, &hb, NULL, 0);
     arw_model m;
-    arw_model_init(&m, ARW_MODEL_CLOSED, NULL, 50 * D2R);
+    arw__model_init(&m, ARW_MODEL_CLOSED, NULL, 50 * D2R);
     double t[3] = {3 * 3600.0, 8 * 3600.0, 24 * 3600.0}, sa[3][ARW_MOMENT_COUNT][3], sb[3][ARW_MOMENT_COUNT][3];
     assert_int_equal(arw_model_sensitivity_history(&m, ha, t, 3, sa), ARW_OK);
     assert_int_equal(arw_model_sensitivity_history(&m, hb, t, 3, sb), ARW_OK);
@@ -221,7 +221,7 @@ static void fast_rotation_averages_the_horizontal_gyros(void **state)
     arw_attitude_history *h = NULL;
     assert_int_equal(arw_history_from_rotation(&r, 2 * 3600.0, &h, NULL, 0), ARW_OK);
     arw_model m;
-    arw_model_init(&m, ARW_MODEL_CLOSED, NULL, 39.9121 * D2R);
+    arw__model_init(&m, ARW_MODEL_CLOSED, NULL, 39.9121 * D2R);
     double t[2] = {3600.0, 7200.0}, sr[2][ARW_MOMENT_COUNT][3], sf[2][ARW_MOMENT_COUNT][3];
     double c[3][3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
     assert_int_equal(arw_model_sensitivity_history(&m, h, t, 2, sr), ARW_OK);
@@ -319,7 +319,7 @@ static void exact_chain_over_equal_steps_equals_one_attitude(void **state)
     arw_attitude_history *h = NULL;
     assert_int_equal(arw_history_from_samples(s, n, (double)n, &h, NULL, 0), ARW_OK);
     arw_model me;
-    assert_int_equal(arw_model_init(&me, ARW_MODEL_EXACT, NULL, 39.9121 * D2R), ARW_OK);
+    assert_int_equal(arw__model_init(&me, ARW_MODEL_EXACT, NULL, 39.9121 * D2R), ARW_OK);
     /* inside and at the ends of blocks of 64 steps, and off the 1 s grid */
     double t[7] = {10.0, 64.0, 100.5, 2000.0, 4321.25, 9000.0, 10000.0}, c[3][3];
     double sh[7][ARW_MOMENT_COUNT][3], s1[7][ARW_MOMENT_COUNT][3];
@@ -339,7 +339,7 @@ static void exact_chain_over_equal_steps_equals_one_attitude(void **state)
 static void check_checkpointed(const arw_attitude_history *h, double lat_deg, const char *label)
 {
     arw_model mc;
-    assert_int_equal(arw_model_init(&mc, ARW_MODEL_CLOSED, NULL, lat_deg * D2R), ARW_OK);
+    assert_int_equal(arw__model_init(&mc, ARW_MODEL_CLOSED, NULL, lat_deg * D2R), ARW_OK);
     double dur = arw_history_duration_s(h);
     enum { N = 40 };
     double t[N];
@@ -397,7 +397,7 @@ static void checkpointed_pass_equals_the_one_pass(void **state)
     /* a closed model only */
     arw_model me;
     arw__history_eval *ev = (arw__history_eval *)1;
-    assert_int_equal(arw_model_init(&me, ARW_MODEL_EXACT, NULL, 0.5), ARW_OK);
+    assert_int_equal(arw__model_init(&me, ARW_MODEL_EXACT, NULL, 0.5), ARW_OK);
     assert_int_equal(arw_history_constant(0, 0, 0, 100.0, &h), ARW_OK);
     assert_int_equal(arw__history_eval_create(&me, h, &ev), ARW_ERR_INVALID_ARGUMENT);
     assert_null(ev);
@@ -442,10 +442,10 @@ static void bad_histories_and_times_are_rejected(void **state)
     assert_string_equal(err, "segment 2 at 5 s is not after segment 1 at 5 s (times must increase)");
     assert_int_equal(arw_history_constant(0, 0, 0, 3600.0, &h), ARW_OK);
     arw_model m;
-    arw_model_init(&m, ARW_MODEL_CLOSED, NULL, 0.7);
+    arw__model_init(&m, ARW_MODEL_CLOSED, NULL, 0.7);
     double t = 4000.0, s[1][ARW_MOMENT_COUNT][3];
     assert_int_equal(arw_model_sensitivity_history(&m, h, &t, 1, s), ARW_ERR_OUT_OF_RANGE);
-    arw_model_init(&m, ARW_MODEL_PAPER, NULL, 0.7);
+    arw__model_init(&m, ARW_MODEL_PAPER, NULL, 0.7);
     t = 100.0;
     assert_int_equal(arw_model_sensitivity_history(&m, h, &t, 1, s), ARW_ERR_INVALID_ARGUMENT);
     double cc[3][3];

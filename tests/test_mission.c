@@ -140,8 +140,10 @@ static void test_earth_edges(void **state)
         arw_earth c = {cases[i].radius, cases[i].gravity, cases[i].rate};
         arw_status want = cases[i].want;
         assert_int_equal(arw_earth_check(&c, NULL, 0), want);
-        arw_model m;
-        assert_int_equal(arw_model_init(&m, ARW_MODEL_CLOSED, &c, 0.5), want);
+        arw_model *m = (arw_model *)&c; /* not NULL: must be set */
+        assert_int_equal(arw_model_create(ARW_MODEL_CLOSED, &c, 0.5, &m), want);
+        assert_true((m != NULL) == (want == ARW_OK));
+        arw_model_destroy(m);
         arw_predictor *p = arw_predictor_create();
         assert_non_null(p);
         assert_int_equal(arw_predictor_set_earth(p, &c), want);

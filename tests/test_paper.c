@@ -70,7 +70,7 @@ static paper_case paper_model(double lat_deg)
     paper_case p;
     const arw_earth earth = {EARTH_R_M, EARTH_G_MPS2, EARTH_RATE_RAD_PER_S};
     p.lat = lat_deg * ARW_DEG_TO_RAD;
-    assert_int_equal(arw_model_init(&p.m, ARW_MODEL_PAPER, &earth, p.lat), ARW_OK);
+    assert_int_equal(arw__model_init(&p.m, ARW_MODEL_PAPER, &earth, p.lat), ARW_OK);
     p.R = EARTH_R_M;
     p.g = EARTH_G_MPS2;
     p.wE = EARTH_RATE_RAD_PER_S;

@@ -4,6 +4,7 @@
 
 #include "arwalloc/arwalloc.h"
 #include "testutil.h"
+#include "model/model_internal.h"
 
 /* closed vs exact through the predictor: about ten times the 6.6e-14
  * measured (GCC 12 -O2, GCC -O0 with the sanitizers, clang 14 -O2, -O3 and
@@ -52,7 +53,7 @@ static void setters_reject_bad_values_and_keep_the_old_ones(void **state)
     arw_predictor_set_times(p, &t, 1);
     assert_int_equal(arw_predictor_run(p), ARW_OK);
     arw_model m;
-    arw_model_init(&m, ARW_MODEL_CLOSED, NULL, 39.9121 * ARW_DEG_TO_RAD);
+    arw__model_init(&m, ARW_MODEL_CLOSED, NULL, 39.9121 * ARW_DEG_TO_RAD);
     double c[3][3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}}, s1[1][ARW_MOMENT_COUNT][3], s2[ARW_MOMENT_COUNT][3];
     arw_model_sensitivity(&m, c, &t, 1, s1);
     arw_predictor_sensitivity(p, 0, s2);

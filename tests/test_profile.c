@@ -20,6 +20,7 @@
 #include "arwalloc/attitude.h"
 #include "arwalloc/mission.h"
 #include "io/io_internal.h"
+#include "model/model_internal.h"
 #include "testutil.h"
 
 #ifndef ARW_TEST_DATA_DIR
@@ -923,7 +924,7 @@ static void minimal_profile_gets_the_defaults(void **state)
     check_held(h, 36 * 3600.0, 0, 0, 0);
     check_held(h, 72 * 3600.0, 0, 0, 0);
     arw_model model;
-    assert_int_equal(arw_model_init(&model, ARW_MODEL_CLOSED, &e, arw_mission_latitude_rad(m)),
+    assert_int_equal(arw__model_init(&model, ARW_MODEL_CLOSED, &e, arw_mission_latitude_rad(m)),
                      ARW_OK);
     arw_mission_destroy(m);
 }
@@ -1068,7 +1069,7 @@ static void full_profile_round_trips(void **state)
     cJSON_Delete(cost);
 
     arw_model model;
-    assert_int_equal(arw_model_init(&model, ARW_MODEL_CLOSED, &e, arw_mission_latitude_rad(m)),
+    assert_int_equal(arw__model_init(&model, ARW_MODEL_CLOSED, &e, arw_mission_latitude_rad(m)),
                      ARW_OK);
     arw_mission_destroy(m);
 }
@@ -1088,7 +1089,7 @@ static void limits_match_the_model(void **state)
     arw_mission *m = parse_ok(json);
     arw_earth e = arw_mission_earth(m);
     arw_model model;
-    assert_int_equal(arw_model_init(&model, ARW_MODEL_CLOSED, &e, arw_mission_latitude_rad(m)),
+    assert_int_equal(arw__model_init(&model, ARW_MODEL_CLOSED, &e, arw_mission_latitude_rad(m)),
                      ARW_OK);
     arw_mission_destroy(m);
     m = parse_ok(HEAD "\"attitude\": {\"segments\": [{\"start_h\": 0, \"pitch_deg\": 90}, "

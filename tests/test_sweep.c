@@ -5,6 +5,7 @@
 #include <stdio.h>
 #include <string.h>
 
+#include "model/model_internal.h"
 #include "arwalloc/arwalloc.h"
 #include "testutil.h"
 
@@ -396,7 +397,7 @@ static void a_failing_case_does_not_stop_the_others(void **state)
         assert_true(isnan(c.cost));
         /* the heading requirement at the end, against a direct evaluation */
         arw_model m;
-        assert_int_equal(arw_model_init(&m, ARW_MODEL_CLOSED, NULL, 0.5), ARW_OK);
+        assert_int_equal(arw__model_init(&m, ARW_MODEL_CLOSED, NULL, 0.5), ARW_OK);
         arw_attitude_history *hc = NULL;
         assert_int_equal(arw_sweep_apply_history(h, &c.point, 0.1, &hc, NULL, 0), ARW_OK);
         double t = dur[i], s[1][ARW_MOMENT_COUNT][3];

@@ -34,13 +34,13 @@ static void shared_objects_give_the_same_answers_in_parallel(void **state)
     arw_attitude_sample seg[3] = {{0, 0, 0, 0}, {3600.0, 1.0, 0.1, 0}, {9000.0, 2.0, 0, -0.1}};
     arw_attitude_history *h = NULL;
     assert_int_equal(arw_history_from_segments(seg, 3, 6 * 3600.0, &h, NULL, 0), ARW_OK);
-    arw_model m;
-    assert_int_equal(arw_model_init(&m, ARW_MODEL_CLOSED, NULL, 0.7), ARW_OK);
+    arw_model *m = NULL;
+    assert_int_equal(arw_model_create(ARW_MODEL_CLOSED, NULL, 0.7, &m), ARW_OK);
     double t[NT];
     for (int i = 0; i < NT; i++)
         t[i] = 450.0 * i;
     static job ref, jobs[NTHREADS];
-    ref.model = &m;
+    ref.model = m;
     ref.history = h;
     ref.times = t;
     ref.st = ARW_OK;
@@ -58,6 +58,7 @@ static void shared_objects_give_the_same_answers_in_parallel(void **state)
         assert_memory_equal(jobs[k].s, ref.s, sizeof ref.s);
     }
     arw_history_destroy(h);
+    arw_model_destroy(m);
 }
 
 int main(void)

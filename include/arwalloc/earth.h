@@ -23,7 +23,7 @@ typedef struct arw_earth {
 
 ARW_API arw_earth arw_earth_default(void);
 
-/* The ranges arw_earth_check accepts (and so arw_model_init, the predictor,
+/* The ranges arw_earth_check accepts (and so arw_model_create, the predictor,
  * the Monte Carlo and the profile reader):
  *   radius_m 1e5 to 1e9 m, gravity_mps2 0.01 to 100 m/s^2, and an Earth rate
  *   from ARW_EARTH_MIN_RATE_RAD_PER_S to a quarter of the Schuler rate

@@ -82,28 +82,22 @@ typedef struct arw_moments {
     double gamma[ARW_MOMENT_COUNT][3][3];
 } arw_moments;
 
-/* Private layout; see arw_model_init(). */
-#define ARW_TAYLOR_TERMS 26
-typedef struct arw_model {
-    arw_model_kind kind_;
-    arw_earth earth_;
-    double lat_rad_, sin_l_, cos_l_, tan_l_;
-    double omega_, ws_, wf_, w_;             /* Earth, Schuler, Foucault rates; W = sqrt(ws^2+wf^2) */
-    double a_[7][7];                          /* Eq. 8 system matrix */
-    double coef_[ARW_OUTPUT_COUNT][3][7];     /* F in the 7-function modal basis */
-    double taylor_[ARW_OUTPUT_COUNT][3][ARW_TAYLOR_TERMS]; /* F = sum f_n s^n, small s */
-    double phi_[7][7][7];                     /* exp(A s) = sum_j phi_[j] basis_j(s) */
-    unsigned printed_mask_[ARW_OUTPUT_COUNT]; /* PAPER: bit a set where Eq. 14 prints F_{m,a} */
-} arw_model;
+/* A model at one latitude over one Earth: opaque, immutable once made, and
+ * safe to share between threads. */
+typedef struct arw_model arw_model;
 
 /* Given: kind, earth (NULL for the default), latitude_rad (|L| <= 89 deg).
- * Returned: *model initialised.
- * Status: ARW_ERR_LATITUDE beyond 89 deg; ARW_ERR_NOT_FINITE for earth
- * parameters that are not finite, ARW_ERR_OUT_OF_RANGE for those outside the
- * ranges above.  On error *model is
- * left unusable. */
-ARW_API arw_status arw_model_init(arw_model *model, arw_model_kind kind,
-                                  const arw_earth *earth, double latitude_rad);
+ * Returned: *out, a new model (arw_model_destroy), or NULL on error.
+ * Status: ARW_ERR_LATITUDE beyond 89 deg; ARW_ERR_NOT_FINITE for a latitude
+ * or earth parameters that are not finite, ARW_ERR_OUT_OF_RANGE for those
+ * outside the ranges of arwalloc/earth.h; ARW_ERR_NO_MEMORY. */
+ARW_API arw_status arw_model_create(arw_model_kind kind, const arw_earth *earth,
+                                    double latitude_rad, arw_model **out);
+ARW_API void arw_model_destroy(arw_model *model);
+/* What the model was made with. */
+ARW_API arw_model_kind arw_model_kind_of(const arw_model *model);
+ARW_API double arw_model_latitude_rad(const arw_model *model);
+ARW_API arw_earth arw_model_earth(const arw_model *model);
 
 /* Moments at n times (seconds, finite, >= 0; any order, repeats allowed).
  * out[k] belongs to times_s[k].  The EXACT model chains Van Loan steps between

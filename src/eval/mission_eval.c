@@ -17,6 +17,7 @@
 
 #include "core/core_internal.h"
 #include "reqs/evaluate_internal.h"
+#include "model/model_internal.h"
 
 /* The held pieces of h when it has at most MAX_HELD of them and nothing
  * else (else *n = 0 and NULL). */
@@ -160,9 +161,9 @@ arw_status arw__mission_eval_init(arw__mission_eval *ms, size_t index, const arw
         arw__set_err(err, err_size, "no %s given", h ? "requirement set" : "attitude history");
         return ARW_ERR_INVALID_ARGUMENT;
     }
-    arw_status st = arw_model_init(&ms->closed, ARW_MODEL_CLOSED, earth, latitude_rad);
+    arw_status st = arw__model_init(&ms->closed, ARW_MODEL_CLOSED, earth, latitude_rad);
     if (st == ARW_OK)
-        st = arw_model_init(&ms->exact, ARW_MODEL_EXACT, earth, latitude_rad);
+        st = arw__model_init(&ms->exact, ARW_MODEL_EXACT, earth, latitude_rad);
     if (st != ARW_OK) {
         arw__set_err(err, err_size, "mission %zu: %s", index, arw_status_to_string(st));
         return st;

@@ -13,6 +13,7 @@
 #include "arwalloc/attitude.h"
 #include "mission/history_internal.h"
 #include "core/core_internal.h"
+#include "model/model_internal.h"
 
 struct arw_predictor {
     arw_earth earth;
@@ -169,7 +170,7 @@ arw_status arw_predictor_run(arw_predictor *p)
     if (p->n_times == 0)
         return fail(p, ARW_ERR_STATE, "no report times set");
     arw_model m;
-    arw_status st = arw_model_init(&m, p->kind, &p->earth, p->latitude_rad);
+    arw_status st = arw__model_init(&m, p->kind, &p->earth, p->latitude_rad);
     if (st != ARW_OK)
         return fail(p, st, "model: %s", arw_status_to_string(st));
     p->sens = malloc(p->n_times * sizeof *p->sens);

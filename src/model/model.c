@@ -38,8 +38,8 @@ const char *arw_output_key(arw_output output)
     return (unsigned)output < ARW_OUTPUT_COUNT ? keys[output] : "unknown";
 }
 
-arw_status arw_model_init(arw_model *m, arw_model_kind kind, const arw_earth *earth,
-                          double latitude_rad)
+arw_status arw__model_init(arw_model *m, arw_model_kind kind, const arw_earth *earth,
+                           double latitude_rad)
 {
     if (!m || (unsigned)kind > ARW_MODEL_PAPER)
         return ARW_ERR_INVALID_ARGUMENT;
@@ -72,6 +72,44 @@ arw_status arw_model_init(arw_model *m, arw_model_kind kind, const arw_earth *ea
             if (arw__paper_printed(o, a))
                 m->printed_mask_[o] |= 1u << a;
     return ARW_OK;
+}
+
+arw_status arw_model_create(arw_model_kind kind, const arw_earth *earth, double latitude_rad,
+                            arw_model **out)
+{
+    if (!out)
+        return ARW_ERR_INVALID_ARGUMENT;
+    *out = NULL;
+    arw_model *m = malloc(sizeof *m);
+    if (!m)
+        return ARW_ERR_NO_MEMORY;
+    arw_status st = arw__model_init(m, kind, earth, latitude_rad);
+    if (st != ARW_OK) {
+        free(m);
+        return st;
+    }
+    *out = m;
+    return ARW_OK;
+}
+
+void arw_model_destroy(arw_model *model)
+{
+    free(model);
+}
+
+arw_model_kind arw_model_kind_of(const arw_model *model)
+{
+    return model ? model->kind_ : ARW_MODEL_CLOSED;
+}
+
+double arw_model_latitude_rad(const arw_model *model)
+{
+    return model ? model->lat_rad_ : (double)NAN;
+}
+
+arw_earth arw_model_earth(const arw_model *model)
+{
+    return model ? model->earth_ : arw_earth_default();
 }
 
 static arw_status check_times(const arw_model *m, const double *times_s, size_t n)

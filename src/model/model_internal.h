@@ -12,6 +12,25 @@
 #include "arwalloc/mission.h"
 #include "arwalloc/model.h"
 
+/* The layout behind the opaque arw_model.  The library embeds models in
+ * its own structs and initialises them with arw__model_init. */
+#define ARW_TAYLOR_TERMS 26
+struct arw_model {
+    arw_model_kind kind_;
+    arw_earth earth_;
+    double lat_rad_, sin_l_, cos_l_, tan_l_;
+    double omega_, ws_, wf_, w_;             /* Earth, Schuler, Foucault rates; W = sqrt(ws^2+wf^2) */
+    double a_[7][7];                          /* Eq. 8 system matrix */
+    double coef_[ARW_OUTPUT_COUNT][3][7];     /* F in the 7-function modal basis */
+    double taylor_[ARW_OUTPUT_COUNT][3][ARW_TAYLOR_TERMS]; /* F = sum f_n s^n, small s */
+    double phi_[7][7][7];                     /* exp(A s) = sum_j phi_[j] basis_j(s) */
+    unsigned printed_mask_[ARW_OUTPUT_COUNT]; /* PAPER: bit a set where Eq. 14 prints F_{m,a} */
+};
+
+/* *m initialised as arw_model_create describes (on error unusable). */
+arw_status arw__model_init(arw_model *m, arw_model_kind kind, const arw_earth *earth,
+                           double latitude_rad);
+
 /* State indices of Eq. 8: X = [psiE psiN psiU dvE dvN dL dlambda]. */
 enum { ARW_X_PSI_E = 0, ARW_X_PSI_N, ARW_X_PSI_U, ARW_X_DV_E, ARW_X_DV_N, ARW_X_DL, ARW_X_DLAMBDA };
 

@@ -23,6 +23,7 @@
 
 #include "arwalloc/sweep.h"
 #include "core/core_internal.h"
+#include "model/model_internal.h"
 
 enum { P_LATITUDE, P_DURATION, P_HEADING, P_ROTATION, P_COUNT };
 static const unsigned param_bit[P_COUNT] = {ARW_SWEEP_LATITUDE, ARW_SWEEP_DURATION,
@@ -277,7 +278,7 @@ static void predict_case(const arw_sweep *sw, const base_mission *b, arw_sweep_c
                          arw_alloc_requirement *out)
 {
     arw_model m;
-    arw_status st = arw_model_init(&m, ARW_MODEL_CLOSED, &b->earth, c->latitude_rad);
+    arw_status st = arw__model_init(&m, ARW_MODEL_CLOSED, &b->earth, c->latitude_rad);
     if (st != ARW_OK) {
         c->outcome = ARW_SWEEP_ERROR;
         c->status = st;
