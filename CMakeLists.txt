@@ -64,7 +64,7 @@ set(ARW_SRC_model model/system.c model/gram.c model/closed.c model/expm.c model/
     model/paper.c model/model.c model/varying.c)
 set(ARW_SRC_reqs reqs/statistics.c reqs/requirements.c reqs/evaluate.c)
 set(ARW_SRC_eval eval/predict.c eval/mission_eval.c)
-set(ARW_SRC_alloc alloc/allocate.c)
+set(ARW_SRC_alloc alloc/allocate.c alloc/alloc_gp.c alloc/alloc_certify.c alloc/alloc_catalog.c)
 set(ARW_SRC_report report/report.c)
 set(ARW_SRC_sweep sweep/apply.c sweep/sweep.c)
 set(ARW_SRC_sim sim/rng.c sim/chi2.c sim/strapdown.c sim/montecarlo.c)

@@ -114,6 +114,45 @@ static arw_status values_at(const arw_requirement *r, arw_sensitivity_fn fn, voi
 #define REFINE_POINTS 9
 #define MAX_CANDIDATES 4096
 
+/* Refines nc window candidates together: REFINE_POINTS samples across each
+ * bracket [lo, hi], then the bracket shrinks around the best one (best_t,
+ * best_v), until every bracket is within ARW_WINDOW_TOL_S. */
+static arw_status refine_candidates(const arw_requirement *r, arw_sensitivity_fn fn, void *ctx,
+                                    const double arw_rad_per_sqrt_s[3], size_t nc, double *lo,
+                                    double *hi, double *best_t, double *best_v)
+{
+    double *t = malloc((nc ? nc : 1) * REFINE_POINTS * sizeof *t);
+    double *val = malloc((nc ? nc : 1) * REFINE_POINTS * sizeof *val);
+    arw_status st = (!t || !val) ? ARW_ERR_NO_MEMORY : ARW_OK;
+    for (int round = 0; st == ARW_OK && round < 60; round++) {
+        double widest = 0.0;
+        for (size_t c = 0; c < nc; c++)
+            widest = fmax(widest, hi[c] - lo[c]);
+        if (widest <= ARW_WINDOW_TOL_S)
+            break;
+        for (size_t c = 0; c < nc; c++)
+            for (int j = 0; j < REFINE_POINTS; j++)
+                t[c * REFINE_POINTS + (size_t)j] =
+                    lo[c] + (hi[c] - lo[c]) * (j + 1.0) / (REFINE_POINTS + 1.0);
+        st = values_at(r, fn, ctx, arw_rad_per_sqrt_s, t, nc * REFINE_POINTS, val);
+        for (size_t c = 0; st == ARW_OK && c < nc; c++) {
+            double step = (hi[c] - lo[c]) / (REFINE_POINTS + 1.0);
+            for (int j = 0; j < REFINE_POINTS; j++) {
+                size_t q = c * REFINE_POINTS + (size_t)j;
+                if (val[q] > best_v[c]) {
+                    best_v[c] = val[q];
+                    best_t[c] = t[q];
+                }
+            }
+            lo[c] = fmax(r->window_s[0], best_t[c] - step);
+            hi[c] = fmin(r->window_s[1], best_t[c] + step);
+        }
+    }
+    free(t);
+    free(val);
+    return st;
+}
+
 size_t arw__window_grid(const arw_requirement *r, double *t)
 {
     double t0 = r->window_s[0], t1 = r->window_s[1];
@@ -224,42 +263,10 @@ arw_status arw__requirement_peaks_grid(const arw_requirement *r, arw_sensitivity
             nc++;
         }
     }
-    /* 3. refine every candidate together: REFINE_POINTS samples across its
-     * bracket, then the bracket shrinks around the best one */
-    free(t);
-    free(val);
-    t = malloc(nc * REFINE_POINTS * sizeof *t);
-    val = malloc(nc * REFINE_POINTS * sizeof *val);
-    if (!t || !val) {
-        st = ARW_ERR_NO_MEMORY;
+    /* 3. refine every candidate together */
+    st = refine_candidates(r, fn, ctx, arw_rad_per_sqrt_s, nc, lo, hi, best_t, best_v);
+    if (st != ARW_OK)
         goto done;
-    }
-    for (int round = 0; round < 60; round++) {
-        double widest = 0.0;
-        for (size_t c = 0; c < nc; c++)
-            widest = fmax(widest, hi[c] - lo[c]);
-        if (widest <= ARW_WINDOW_TOL_S)
-            break;
-        for (size_t c = 0; c < nc; c++)
-            for (int j = 0; j < REFINE_POINTS; j++)
-                t[c * REFINE_POINTS + (size_t)j] =
-                    lo[c] + (hi[c] - lo[c]) * (j + 1.0) / (REFINE_POINTS + 1.0);
-        st = values_at(r, fn, ctx, arw_rad_per_sqrt_s, t, nc * REFINE_POINTS, val);
-        if (st != ARW_OK)
-            goto done;
-        for (size_t c = 0; c < nc; c++) {
-            double step = (hi[c] - lo[c]) / (REFINE_POINTS + 1.0);
-            for (int j = 0; j < REFINE_POINTS; j++) {
-                size_t q = c * REFINE_POINTS + (size_t)j;
-                if (val[q] > best_v[c]) {
-                    best_v[c] = val[q];
-                    best_t[c] = t[q];
-                }
-            }
-            lo[c] = fmax(r->window_s[0], best_t[c] - step);
-            hi[c] = fmin(r->window_s[1], best_t[c] + step);
-        }
-    }
     for (size_t c = 0; c < nc; c++) {
         if (best_v[c] > wv) {
             wv = best_v[c];
