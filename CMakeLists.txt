@@ -148,8 +148,12 @@ add_executable(arwalloc_cli
   src/cli/report_cmd.c
   src/cli/alloc_inputs.c
   src/cli/sweep_cmd.c
+  src/cli/sweep_write.c
   src/cli/mission_opts.c
   src/cli/files.c
+  src/cli/outdir.c
+  src/cli/validate_run.c
+  src/cli/validate_write.c
 )
 target_include_directories(arwalloc_cli PRIVATE ${CMAKE_BINARY_DIR}/generated)
 set_target_properties(arwalloc_cli PROPERTIES OUTPUT_NAME arwalloc)

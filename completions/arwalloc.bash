@@ -3,11 +3,11 @@
 
 _arwalloc_options() {
     case $1 in
-    allocate) echo "--requirements --cost --format --output -o --force --report --margin-percent --help -h" ;;
+    allocate) echo "--requirements --cost --format --output -o --output-dir --force --margin-percent --help -h" ;;
     predict) echo "--latitude-deg --times-h --duration-h --step-min --arw --arw-enu --heading-deg --pitch-deg --roll-deg --model --format --output -o --force --help -h" ;;
-    sweep) echo "--latitude-deg --duration-h --heading-deg --rotation --rotation-rate-deg-per-s --requirements --cost --arw --threads --format --output -o --out --force --help -h" ;;
-    validate) echo "--latitude-deg --times-h --duration-h --step-min --arw --arw-enu --heading-deg --pitch-deg --roll-deg --model --runs --seed --threads --imu-rate-hz --paper --plot-dir --format --output -o --force --help -h" ;;
-    report) echo "--output -o --force --help -h" ;;
+    sweep) echo "--latitude-deg --duration-h --heading-deg --rotation --rotation-rate-deg-per-s --requirements --cost --arw --threads --format --output -o --output-dir --force --help -h" ;;
+    validate) echo "--latitude-deg --times-h --duration-h --step-min --arw --arw-enu --heading-deg --pitch-deg --roll-deg --model --runs --seed --threads --imu-rate-hz --paper --output-dir --format --output -o --force --help -h" ;;
+    report) echo "--output-dir --force --help -h" ;;
     esac
 }
 
@@ -34,10 +34,17 @@ _arwalloc() {
     --rotation)
         mapfile -t COMPREPLY < <(compgen -W "on off on,off" -- "$cur")
         return 0 ;;
-    --report | --out | --plot-dir)
+    --output-dir | --report | --out | --plot-dir) # (the last three: old spellings)
         mapfile -t COMPREPLY < <(compgen -d -- "$cur")
         return 0 ;;
-    --requirements | --cost | --output | -o)
+    --output | -o)
+        if [ "$cmd" = report ]; then # the old spelling of --output-dir there
+            mapfile -t COMPREPLY < <(compgen -d -- "$cur")
+        else
+            mapfile -t COMPREPLY < <(compgen -f -- "$cur")
+        fi
+        return 0 ;;
+    --requirements | --cost)
         mapfile -t COMPREPLY < <(compgen -f -- "$cur")
         return 0 ;;
     --latitude-deg | --times-h | --duration-h | --step-min | --arw | --arw-enu | --heading-deg | \

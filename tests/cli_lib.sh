@@ -150,6 +150,29 @@ ok() {
     return 0
 }
 
+# listing DIR: every name under DIR, hidden ones too (a temporary file or
+# directory left behind shows), each file with its checksum; one a line.
+listing() {
+    (cd "$1" && find . -print | LC_ALL=C sort | while IFS= read -r f; do
+        if [ -f "$f" ] && [ ! -L "$f" ]; then
+            printf '%s %s\n' "$f" "$(cksum <"$f")"
+        else
+            printf '%s\n' "$f"
+        fi
+    done)
+}
+
+# unchanged NAME DIR BEFORE: the listing of DIR is still the one in the file
+# BEFORE (made with listing before the run); else the check fails.
+unchanged() {
+    listing "$2" >"$T/listing_now"
+    if cmp -s "$3" "$T/listing_now"; then
+        pass
+    else
+        fail "$1: $2 changed" "$(diff "$3" "$T/listing_now" | head -6)"
+    fi
+}
+
 # py_check NAME SCRIPT ARGS...: a python3 check; a non-zero exit is a
 # failure, with its output ($T/py).
 py_check() {

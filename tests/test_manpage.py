@@ -6,7 +6,11 @@ Usage: test_manpage.py ARWALLOC SOURCE_DIR
 Every option that a subcommand's --help lists must appear in that
 subcommand's section of docs/arwalloc.1 and in its completion list, and
 neither may name an option the command does not have; the completion
-script, run in bash, completes subcommands, options and values.
+script, run in bash, completes subcommands, options and values.  The
+options that agree across commands: one --output-dir in every command that
+writes a directory (its old spellings neither in --help nor offered, but
+named in the man page, and still completing a directory), one meaning of
+--force, and one --threads.
 """
 import os
 import re
@@ -38,8 +42,10 @@ completion = os.path.join(src, "completions", "arwalloc.bash")
 commands = ["allocate", "predict", "sweep", "validate", "report"]
 check(sorted(sections) == sorted(commands), "man page sections: %s" % sorted(sections))
 
+helps = {}
 for cmd in commands:
     h = subprocess.run([arw, cmd, "--help"], capture_output=True, text=True)
+    helps[cmd] = h.stdout
     check(h.returncode == 0, cmd + " --help")
     helped = options_of(h.stdout) - {"--option"}
     # the man page section (validate and sweep refer to predict's and
@@ -59,12 +65,52 @@ for cmd in commands:
                                                    sorted(helped)))
 
 
-def complete(words):
+# the options that agree across commands
+old_spellings = {"allocate": ["--report"], "report": ["-o", "--output"], "sweep": ["--out"],
+                 "validate": ["--plot-dir"]}
+
+
+def option_text(help_text, option):
+    """The description of `option` in a --help text, whitespace collapsed."""
+    lines = help_text.split("\n")
+    for i, line in enumerate(lines):
+        m = re.match(r"  (-\w, )?%s( [A-Z]+)? +(.*)" % re.escape(option), line)
+        if m:
+            text = [m.group(3)]
+            for more in lines[i + 1:]:
+                if not re.match(r" {10,}\S", more):
+                    break
+                text.append(more.strip())
+            return " ".join(text)
+    return None
+
+
+# the OPTIONS section as text: no font requests, no quotes, plain hyphens
+options_section = re.search(r"^\.SH OPTIONS\n(.*?)(?=^\.SH )", man, re.S | re.M).group(1)
+options_section = re.sub(r"^\.\w+ ?", "", options_section.replace("\\-", "-"), flags=re.M)
+options_section = " ".join(options_section.replace('"', "").split())
+for cmd, olds in sorted(old_spellings.items()):
+    helped = options_of(helps[cmd])
+    check("--output-dir" in helped, "%s --help: no --output-dir" % cmd)
+    check(not set(olds) & helped, "%s --help names an old spelling: %s" % (cmd, sorted(set(olds) & helped)))
+    for old in olds:
+        check("%s %s" % (cmd, old) in options_section,
+              "the man page's OPTIONS do not name the old spelling %s %s" % (cmd, old))
+for cmd in commands:
+    force = option_text(helps[cmd], "--force") or ""
+    check(force.startswith("allow replacing an existing "), "%s --force: %r" % (cmd, force))
+threads = {cmd: option_text(helps[cmd], "--threads") for cmd in ("sweep", "validate")}
+check(threads["sweep"] and threads["validate"] and threads["validate"].startswith(threads["sweep"]) and
+      "0 (the default) for automatic" in threads["sweep"] and "1 to 64" in threads["sweep"],
+      "--threads differs between sweep and validate: %r" % threads)
+
+
+def complete(words, cwd="mission_profiles"):
     """COMPREPLY for the command line `words`, completing its last word."""
     script = ('source "$1"; shift; COMP_WORDS=("$@"); COMP_CWORD=$(($# - 1)); _arwalloc; '
               'printf "%s\\n" "${COMPREPLY[@]}"')
     r = subprocess.run(["bash", "-c", script, "x", completion] + words, capture_output=True, text=True,
-                       cwd=os.path.join(src, "mission_profiles"))
+                       cwd=os.path.join(src, cwd))
     return [x for x in r.stdout.split("\n") if x]
 
 
@@ -75,6 +121,10 @@ check(complete(["arwalloc", "predict", "--model", ""]) == ["closed", "exact", "p
 check(complete(["arwalloc", "allocate", "--format", ""]) == ["table", "json"], "allocate has no csv")
 check("patrol_72h.json" in complete(["arwalloc", "allocate", "pat"]), "completes a profile")
 check(complete(["arwalloc", "predict", "--arw", ""]) == [], "offers nothing for a number")
+for words in (["sweep", "--output-dir"], ["allocate", "--report"], ["report", "-o"], ["validate", "--plot-dir"]):
+    got = complete(["arwalloc"] + words + [""], cwd=".")
+    check("docs" in got and "README.md" not in got, "%s completes a directory: %r" % (words, got))
+check("README.md" in complete(["arwalloc", "sweep", "-o", ""], cwd="."), "sweep -o completes a file")
 
 if shutil.which("groff"):
     r = subprocess.run(["groff", "-man", "-ww", "-z", os.path.join(src, "docs", "arwalloc.1")],

@@ -1,6 +1,6 @@
 #!/bin/sh
-# tests/test_report_cli.sh - requirement reports: 'arwalloc allocate --report
-# DIR' and 'arwalloc report RESULT.json -o DIR'.
+# tests/test_report_cli.sh - requirement reports: 'arwalloc allocate
+# --output-dir DIR' and 'arwalloc report RESULT.json --output-dir DIR'.
 #
 # Usage: sh tests/test_report_cli.sh /path/to/arwalloc /path/to/source
 #
@@ -8,8 +8,11 @@
 # result.json's, result.json's and sigma.csv's numbers against separate
 # 'arwalloc predict' runs and hashlib (tests/report/*.py), a rebuilt report
 # byte for byte the same, infeasible reports, --force and no-overwrite,
-# failures that leave no report and no temporary directory, and the exact
-# one-line errors of 'arwalloc report' on bad files.
+# failures that leave no report and no temporary directory (the directory
+# listing before and after), a report undone when the output it goes with
+# fails, the old spellings (--report, report -o and --output: the same
+# report, and a note), and the exact one-line errors of 'arwalloc report'
+# on bad files.
 # Needs python3 and xmllint (Debian: libxml2-utils).
 
 set -u
@@ -66,9 +69,10 @@ well_formed() {
 }
 
 # ---- the default mission ----
-run allocate --report rep --format json -o alloc.json
-expect "allocate --report" 0
-[ -s "$T/out" ] && fail "allocate --report -o: stdout not empty" || pass
+run allocate --output-dir rep --format json -o alloc.json
+expect "allocate --output-dir" 0
+[ -s "$T/out" ] && fail "allocate --output-dir -o: stdout not empty" || pass
+[ -s "$T/err" ] && fail "allocate --output-dir: stderr not empty" "$(cat "$T/err")" || pass
 well_formed "default mission" "$W/rep" "$P/default.json"
 no_temp "default mission"
 # result.json holds allocate's JSON keys unchanged
@@ -84,12 +88,37 @@ if python3 "$PREDICT" "$BIN" "$W/rep" 0 >"$T/pyout" 2>&1; then pass; else
     fail "default mission against predict" "$(tail -3 "$T/pyout")"; fi
 # rebuilt from result.json alone (in another directory): the same files
 mkdir "$W/elsewhere" && cp "$W/rep/result.json" "$W/elsewhere/r.json"
-(cd "$W/elsewhere" && "$BIN" report r.json -o again) >"$T/out" 2>"$T/err"
+(cd "$W/elsewhere" && "$BIN" report r.json --output-dir again) >"$T/out" 2>"$T/err"
 status=$?
 expect "report r.json" 0
 for f in report.html report.md result.json sigma.csv; do
     if cmp -s "$W/rep/$f" "$W/elsewhere/again/$f"; then pass; else fail "rebuilt $f differs"; fi
 done
+[ "$(ls -A "$W/elsewhere/again" | wc -l)" -eq 4 ] && pass || fail "report wrote $(ls -A "$W/elsewhere/again")"
+
+# ---- the old spellings: the same report, with a note on stderr ----
+note() { # NAME COMMAND OLD: stderr is exactly the note for OLD
+    if [ "$(cat "$T/err")" = "arwalloc $2: $3 is now --output-dir; the old spelling still works" ]; then pass; else
+        fail "$1: the note" "got: $(cat "$T/err")"; fi
+}
+run allocate --report old1 --format json
+expect "allocate --report (old spelling)" 0
+note "allocate --report" allocate --report
+cmp -s "$W/old1/report.md" "$W/rep/report.md" && cmp -s "$W/old1/result.json" "$W/rep/result.json" &&
+    pass || fail "allocate --report does not write the --output-dir report"
+for old in -o --output; do
+    (cd "$W/elsewhere" && "$BIN" report r.json "$old" "again$old") >"$T/out" 2>"$T/err"
+    status=$?
+    expect "report $old DIR (old spelling)" 0
+    note "report $old" report "$old"
+    diff -r "$W/elsewhere/again" "$W/elsewhere/again$old" >/dev/null && pass ||
+        fail "report $old DIR does not write the --output-dir report"
+done
+run report rep/result.json -o x --output-dir y
+expect_err "old and new spelling together" 2 "arwalloc report: -o is now --output-dir; the old spelling still works
+arwalloc report: --output-dir: given more than once"
+[ -e "$W/x" ] || [ -e "$W/y" ] && fail "old and new spelling together wrote a report" || pass
+rm -rf "$W/old1"
 
 # ---- two profiles, shared requirements and cost files ----
 cat >"$W/reqs.json" <<'J'
@@ -103,8 +132,8 @@ J
 cat >"$W/cost.json" <<'J'
 {"model": "power", "reference_arw_deg_per_sqrt_h": 0.01, "reference_cost": 1, "exponent": 1}
 J
-run allocate "$P/patrol_72h.json" "$P/equator.json" --requirements reqs.json --cost cost.json --report two
-expect "allocate two profiles --report" 0
+run allocate "$P/patrol_72h.json" "$P/equator.json" --requirements reqs.json --cost cost.json --output-dir two
+expect "allocate two profiles --output-dir" 0
 well_formed "two profiles" "$W/two" "$P/patrol_72h.json" "$P/equator.json" "$W/reqs.json" "$W/cost.json"
 if python3 "$PREDICT" "$BIN" "$W/two" 0 "$P/patrol_72h.json" >"$T/pyout" 2>&1; then pass; else
     fail "patrol against predict" "$(tail -3 "$T/pyout")"; fi
@@ -134,8 +163,8 @@ cat >"$W/odd.json" <<'J'
 [{"id": "<b>x|y*z</b>", "quantity": "heading", "limit_deg": 0.05, "at_h": [10]},
  {"id": "a_b", "quantity": "tilt_east", "limit_arcsec": 40, "at_h": [10]}]
 J
-run allocate --requirements odd.json --report odd
-expect "allocate with odd ids --report" 0
+run allocate --requirements odd.json --output-dir odd
+expect "allocate with odd ids --output-dir" 0
 if python3 - "$W/odd/report.md" >"$T/pyout" 2>&1 <<'PY'; then pass; else
 import re, sys
 md = open(sys.argv[1]).read()
@@ -157,63 +186,87 @@ cat >"$W/bounded.json" <<'J'
 {"model": "power", "reference_arw_deg_per_sqrt_h": 0.01, "reference_cost": 1, "exponent": 1,
  "arw_bounds_deg_per_sqrt_h": [0.001, 1]}
 J
-run allocate --requirements tight.json --cost bounded.json --report inf
-expect "infeasible --report" 3
+run allocate --requirements tight.json --cost bounded.json --output-dir inf
+expect "infeasible --output-dir" 3
 well_formed "infeasible" "$W/inf"
 if grep -q 'data-field="feasible" data-value="false">INFEASIBLE' "$W/inf/report.html" &&
    grep -q '^\*\*INFEASIBLE\*\*' "$W/inf/report.md" &&
    grep -q 'data-field="requirements.best_achievable"' "$W/inf/report.html"; then pass; else
     fail "the infeasible report does not say so"; fi
-run report inf/result.json -o inf2
+run report inf/result.json --output-dir inf2
 expect "report of an infeasible result" 0
 cmp -s "$W/inf/report.html" "$W/inf2/report.html" && pass || fail "rebuilt infeasible report differs"
 
 # ---- no overwrite without --force; --force replaces a report directory only ----
-sum_before=$(cat "$W"/two/* | cksum)
-run allocate --report two
-expect_err "existing DIR" 2 "arwalloc allocate: --report: 'two' already exists (use --force to overwrite it)"
-[ "$(cat "$W"/two/* | cksum)" = "$sum_before" ] && pass || fail "existing DIR was changed"
-run report rep/result.json -o two
-expect_err "report: existing DIR" 2 "arwalloc report: -o: 'two' already exists (use --force to overwrite it)"
-run report rep/result.json -o two --force
+listing "$W" >"$T/before"
+run allocate --output-dir two
+expect_err "existing DIR" 2 "arwalloc allocate: --output-dir: 'two' already exists (use --force to overwrite it)"
+unchanged "existing DIR" "$W" "$T/before"
+run report rep/result.json --output-dir two
+expect_err "report: existing DIR" 2 "arwalloc report: --output-dir: 'two' already exists (use --force to overwrite it)"
+unchanged "report: existing DIR" "$W" "$T/before"
+run report rep/result.json --output-dir two --force
 expect "report --force" 0
 cmp -s "$W/rep/report.md" "$W/two/report.md" && pass || fail "--force did not replace the report"
 [ "$(ls -A "$W/two" | wc -l)" -eq 4 ] && pass || fail "--force left $(ls -A "$W/two")"
 no_temp "--force"
+run allocate "$P/patrol_72h.json" "$P/equator.json" --requirements reqs.json --cost cost.json --output-dir two --force
+expect "allocate --force" 0
+grep -q equator "$W/two/report.md" && [ "$(ls -A "$W/two" | wc -l)" -eq 4 ] && pass ||
+    fail "allocate --force did not replace the report"
+no_temp "allocate --force"
 mkdir "$W/notes" && echo keep >"$W/notes/todo.txt"
-run allocate --report notes --force
+listing "$W" >"$T/before"
+run allocate --output-dir notes --force
 expect_err "--force on a foreign directory" 2 \
-    "arwalloc allocate: --report: 'notes' is not a report directory: it holds 'todo.txt' (--force replaces only report.html, report.md, result.json and sigma.csv)"
-[ "$(cat "$W/notes/todo.txt")" = keep ] && pass || fail "a foreign directory was touched"
+    "arwalloc allocate: --output-dir: 'notes' is not a report directory: it holds 'todo.txt' (--force replaces only report.html, report.md, result.json and sigma.csv)"
+unchanged "--force on a foreign directory" "$W" "$T/before"
 echo data >"$W/plain"
-run allocate --report plain --force
+run allocate --output-dir plain --force
 expect_err "--force on a file" 2 \
-    "arwalloc allocate: --report: 'plain' is not a directory (allowed: a new directory, or with --force a report directory)"
+    "arwalloc allocate: --output-dir: 'plain' is not a directory (allowed: a new directory, or with --force a report directory)"
 
 # ---- failures leave no report and nothing temporary ----
-run allocate --report plain/sub
-expect_err "parent is a file" 1 "arwalloc allocate: --report: cannot create 'plain/sub': Not a directory"
+listing "$W" >"$T/before"
+run allocate --output-dir plain/sub
+expect_err "parent is a file" 2 "arwalloc allocate: --output-dir: cannot create 'plain/sub': Not a directory (allowed: a new directory in an existing one)"
+run report rep/result.json --output-dir nodir/sub
+expect_err "report: no parent" 2 "arwalloc report: --output-dir: cannot create 'nodir/sub': No such file or directory (allowed: a new directory in an existing one)"
+run allocate --output-dir ""
+expect_err "an empty name" 2 "arwalloc allocate: --output-dir: '' is not a directory name (allowed: a new directory in an existing one)"
+run allocate --output-dir new --requirements nope.json
+expect_err "a bad input" 2 "arwalloc allocate: --requirements: cannot open 'nope.json': No such file or directory"
+unchanged "bad input" "$W" "$T/before"
 # writing fails part-way: the file size limit lets result.json through and stops sigma.csv
 sum_before=$(cat "$W"/rep/* | cksum)
-(cd "$W" && trap '' XFSZ && ulimit -f 32 && exec "$BIN" allocate --report part) >"$T/out" 2>"$T/err"
+(cd "$W" && trap '' XFSZ && ulimit -f 32 && exec "$BIN" allocate --output-dir part) >"$T/out" 2>"$T/err"
 status=$?
-expect_err "write fails part-way" 1 "arwalloc allocate: --report: cannot write 'part/sigma.csv': File too large"
+expect_err "write fails part-way" 1 "arwalloc allocate: --output-dir: cannot write 'part/sigma.csv': File too large"
 [ -e "$W/part" ] && fail "a half report was left" || pass
-(cd "$W" && trap '' XFSZ && ulimit -f 32 && exec "$BIN" report rep/result.json -o rep --force) >"$T/out" 2>"$T/err"
+(cd "$W" && trap '' XFSZ && ulimit -f 32 && exec "$BIN" report rep/result.json --output-dir rep --force) >"$T/out" 2>"$T/err"
 status=$?
-expect_err "write fails part-way with --force" 1 "arwalloc report: -o: cannot write 'rep/sigma.csv': File too large"
+expect_err "write fails part-way with --force" 1 "arwalloc report: --output-dir: cannot write 'rep/sigma.csv': File too large"
 [ "$(cat "$W"/rep/* | cksum)" = "$sum_before" ] && pass || fail "a failed --force changed the old report"
-no_temp "failures"
+unchanged "failures" "$W" "$T/before"
+# the output the report goes with fails (-o on a full device): the report is
+# undone, a new one removed and a replaced one put back
+if [ -c /dev/full ]; then
+    run allocate --output-dir full -o /dev/full --force
+    expect_err "-o fails after the report" 1 "arwalloc allocate: -o: cannot write '/dev/full': No space left on device"
+    run allocate "$P/equator.json" --output-dir rep -o /dev/full --force
+    expect_err "-o fails after the report with --force" 1 "arwalloc allocate: -o: cannot write '/dev/full': No space left on device"
+    unchanged "-o fails after the report" "$W" "$T/before"
+fi
 
 # ---- arwalloc report on bad input: one line, exit 2, nothing written ----
 run report
-expect_err "no file" 2 "arwalloc report: no RESULT.json given (allowed: the result.json of 'arwalloc allocate --report DIR')"
+expect_err "no file" 2 "arwalloc report: no RESULT.json given (allowed: the result.json of 'arwalloc allocate --output-dir DIR')"
 run report rep/result.json
-expect_err "no -o" 2 "arwalloc report: -o: missing (allowed: a directory to create)"
-run report nope.json -o out
+expect_err "no --output-dir" 2 "arwalloc report: --output-dir: missing (allowed: a new directory in an existing one)"
+run report nope.json --output-dir out
 expect_err "missing file" 2 "arwalloc report: 'nope.json': cannot open: No such file or directory"
 printf '{"feasible": true,\n  "model": }\n' >"$W/bad.json"
-run report bad.json -o out
+run report bad.json --output-dir out
 expect_err "malformed" 2 "arwalloc report: bad.json:2:12: malformed JSON (allowed: the result.json that 'arwalloc allocate --report' writes)"
 python3 - "$W/rep/result.json" "$W/tampered.json" "$W/noinputs.json" "$W/badarw.json" <<'PY'
 import json, sys
@@ -228,11 +281,11 @@ json.dump(b, open(sys.argv[4], "w"))
 PY
 good=$(python3 -c 'import json,sys; print(json.load(open(sys.argv[1]))["inputs"]["profiles"][0]["sha256"][:16])' "$W/rep/result.json")
 now=$(python3 -c 'import json,sys,hashlib; print(hashlib.sha256(json.load(open(sys.argv[1]))["inputs"]["profiles"][0]["text"].encode()).hexdigest()[:16])' "$W/tampered.json")
-run report tampered.json -o out
+run report tampered.json --output-dir out
 expect_err "tampered input" 2 "arwalloc report: tampered.json: \$.inputs.profiles[0]: sha256 '$good...' does not match the embedded text (sha256 $now...): the file was changed after it was written"
-run report noinputs.json -o out
+run report noinputs.json --output-dir out
 expect_err "no inputs" 2 "arwalloc report: noinputs.json: \$: missing member \"inputs\" (allowed: the result.json that 'arwalloc allocate --report' writes)"
-run report badarw.json -o out
+run report badarw.json --output-dir out
 expect_err "bad ARW" 2 "arwalloc report: badarw.json: \$.arw_deg_per_sqrt_h: y: -1 is out of range (allowed: > 0 deg/sqrt(h))"
 # ---- an attitude CSV: recorded by path and SHA-256, checked again on rebuild ----
 mkdir "$W/csvp"
@@ -251,18 +304,18 @@ json.dump({"name": "csv_case", "latitude_deg": 45, "duration_h": 2,
            "cost": {"model": "power", "reference_arw_deg_per_sqrt_h": 0.01, "reference_cost": 1,
                     "exponent": 1}}, open(d + "/p.json", "w"))
 PY
-run allocate csvp/p.json --report csvrep
-expect "allocate --report with an attitude CSV" 0
+run allocate csvp/p.json --output-dir csvrep
+expect "allocate --output-dir with an attitude CSV" 0
 well_formed "attitude CSV" "$W/csvrep" "$W/csvp/p.json"
 csvsum=$(python3 -c 'import hashlib,sys; print(hashlib.sha256(open(sys.argv[1],"rb").read()).hexdigest())' "$W/csvp/att.csv")
 grep -q "$csvsum" "$W/csvrep/report.html" && grep -q "$csvsum" "$W/csvrep/report.md" && pass ||
     fail "the attitude CSV's SHA-256 is not in the report"
-run report csvrep/result.json -o csvagain
+run report csvrep/result.json --output-dir csvagain
 expect "report with an unchanged attitude CSV" 0
 cmp -s "$W/csvrep/report.html" "$W/csvagain/report.html" && pass || fail "rebuilt CSV report differs"
 sed -i "s/^10,/10.5,/" "$W/csvp/att.csv"
 nowsum=$(python3 -c 'import hashlib,sys; print(hashlib.sha256(open(sys.argv[1],"rb").read()).hexdigest()[:16])' "$W/csvp/att.csv")
-run report csvrep/result.json -o csvbad
+run report csvrep/result.json --output-dir csvbad
 expect_err "changed attitude CSV" 2 "arwalloc report: csvp/p.json: attitude CSV '$W/csvp/att.csv': sha256 $nowsum... is not the recorded $(echo "$csvsum" | cut -c1-16)...: the file changed after the report was made"
 [ -e "$W/csvbad" ] && fail "a changed CSV left a report" || pass
 python3 - "$W/csvrep/result.json" "$W/nocsv.json" "$W/rep/result.json" "$W/extracsv.json" <<'PY'
@@ -274,13 +327,13 @@ d = json.load(open(sys.argv[3]))
 d["inputs"]["profiles"][0]["attitude_csv"] = {"path": "/x.csv", "sha256": "0" * 64}
 json.dump(d, open(sys.argv[4], "w"))
 PY
-run report nocsv.json -o csvbad
-expect_err "attitude CSV record removed" 2 "arwalloc report: csvp/p.json: \$.inputs.profiles[0].attitude_csv: missing, but the profile reads an attitude CSV (allowed: the record that 'arwalloc allocate --report' writes)"
-run report extracsv.json -o csvbad
-expect_err "attitude CSV record added" 2 "arwalloc report: default mission: \$.inputs.profiles[0].attitude_csv: given, but the profile reads no attitude CSV (allowed: the record that 'arwalloc allocate --report' writes)"
+run report nocsv.json --output-dir csvbad
+expect_err "attitude CSV record removed" 2 "arwalloc report: csvp/p.json: \$.inputs.profiles[0].attitude_csv: missing, but the profile reads an attitude CSV (allowed: the record that 'arwalloc allocate --output-dir' writes)"
+run report extracsv.json --output-dir csvbad
+expect_err "attitude CSV record added" 2 "arwalloc report: default mission: \$.inputs.profiles[0].attitude_csv: given, but the profile reads no attitude CSV (allowed: the record that 'arwalloc allocate --output-dir' writes)"
 [ -e "$W/csvbad" ] && fail "a bad CSV record left a report" || pass
 
-run report rep/result.json rep/result.json -o out
+run report rep/result.json rep/result.json --output-dir out
 expect_err "two files" 2 "arwalloc report: 'rep/result.json': more than one result file (allowed: one RESULT.json)"
 [ -e "$W/out" ] && fail "a bad input left a report" || pass
 no_temp "bad input"

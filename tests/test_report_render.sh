@@ -41,7 +41,7 @@ chrome() {
 
 (cd "$T" && "$BIN" allocate "$SRC/mission_profiles/patrol_72h.json" \
     --requirements "$SRC/tests/report/patrol_requirements.json" \
-    --cost "$SRC/tests/report/power_cost.json" --report rep >/dev/null) || fail "allocate --report"
+    --cost "$SRC/tests/report/power_cost.json" --output-dir rep >/dev/null) || fail "allocate --output-dir"
 
 chrome --screenshot="$T/shot.png" --window-size=1240,1754 "file://$T/rep/report.html"
 if [ -s "$T/shot.png" ]; then pass; else fail "no screenshot: $(tail -2 "$T/chrome.log")"; fi

@@ -5,11 +5,16 @@
 #
 # - a latitude sweep gives the numbers of separate 'arwalloc allocate' runs
 #   on profiles written with those latitudes;
-# - --threads 1 and --threads 2 give the same bytes (stdout and --out files);
+# - --threads 1, 2 and 0 (automatic) give the same bytes (stdout and
+#   --output-dir files); 0 to 64 allowed, and nothing else;
 # - a failing case and an infeasible case do not stop the sweep, are reported
 #   in their rows and set the exit status (1, 3);
 # - bad options: the exact one-line message, exit 2, nothing on stdout and no
 #   file written;
+# - --output-dir: a new directory, refused when it exists (without --force),
+#   replaced whole with --force (only a sweep's directory), nothing left
+#   behind on a bad input or when the output it goes with fails; the old
+#   spelling --out works, with a note;
 # - the SVG charts parse as XML and show the table's numbers.
 # Needs python3 (JSON, CSV and XML parsing).
 
@@ -127,15 +132,18 @@ fi
 
 # ---- threads: the same bytes ----
 fresh_dir
-for n in 1 2; do
+for n in 1 2 0 64; do
     run sweep --latitude-deg 0,30,60,80 --duration-h 5,10 --heading-deg 0,30 --threads $n \
-        --format json --out "o$n"
+        --format json --output-dir "o$n"
     check_status "sweep --threads $n" 0 && cp "$T/out" "$T/threads_$n.json"
+    if [ -s "$T/err" ]; then fail "sweep --threads $n: stderr" "$(cat "$T/err")"; else pass; fi
 done
-if cmp -s "$T/threads_1.json" "$T/threads_2.json" && [ -s "$T/threads_1.json" ]; then pass; else
-    fail "--threads 1 and 2 give the same JSON"; fi
-if diff -r "$W/o1" "$W/o2" >/dev/null && [ -s "$W/o1/sweep.csv" ]; then pass; else
-    fail "--threads 1 and 2 give the same --out files" "$(ls "$W/o1" "$W/o2" 2>&1)"; fi
+for n in 2 0 64; do
+    if cmp -s "$T/threads_1.json" "$T/threads_$n.json" && [ -s "$T/threads_1.json" ]; then pass; else
+        fail "--threads 1 and $n give the same JSON"; fi
+    if diff -r "$W/o1" "$W/o$n" >/dev/null && [ -s "$W/o1/sweep.csv" ]; then pass; else
+        fail "--threads 1 and $n give the same --output-dir files" "$(ls "$W/o1" "$W/o$n" 2>&1)"; fi
+done
 # automatic threads are capped by the machine and the work, whatever the
 # environment asks (OMP_NUM_THREADS=100000 crashed)
 export OMP_NUM_THREADS=100000
@@ -256,8 +264,8 @@ if [ "$status" -eq 0 ] && head -1 "$T/out" | grep -q '^Usage: arwalloc sweep' &&
 # ---- bad options ----
 HINT="(see 'arwalloc sweep --help')"
 mkdir -p "$T/existing"
-bad() { # NAME MESSAGE ARGS...: as given, and with -o and --out in front
-    bad_extras="-o out.txt --out dir"
+bad() { # NAME MESSAGE ARGS...: as given, and with -o and --output-dir in front
+    bad_extras="-o out.txt --output-dir dir"
     bad_run "$@"
 }
 bad_plain() { # NAME MESSAGE ARGS...: as given only
@@ -309,8 +317,11 @@ bad "unknown rotation" "--rotation: 'yes' is not on or off (allowed: on, off or 
 bad "zero duration" "--duration-h: 0 is out of range (allowed: distinct durations, 0 < duration <= 100000 h)" \
     --duration-h 0
 bad "unknown parameter" "unknown option '--altitude-m' $HINT" --altitude-m 100
-bad "threads" "--threads: 0 is out of range (allowed: 1 to 64)" --threads 0
-bad "fractional threads" "--threads: 1.5 is not a whole number (allowed: 1 to 64)" --threads 1.5
+THREADS_A="(allowed: a whole number from 0 (automatic) to 64)"
+bad "threads above 64" "--threads: 65 is out of range $THREADS_A" --threads 65
+bad "negative threads" "--threads: -1 is out of range $THREADS_A" --threads -1
+bad "fractional threads" "--threads: '1.5' is not a whole number $THREADS_A" --threads 1.5
+bad "threads not a number" "--threads: 'two' is not a number $THREADS_A" --threads two
 bad "arw with cost" "--arw conflicts with --cost (--arw predicts with the given gyros, --cost allocates)" \
     --arw 0.001,0.001,0.001 --cost "$T/in/bounded.json"
 bad "rate without rotation" "--rotation-rate-deg-per-s needs --rotation (it sets the rotation that 'on' gives a base with a constant attitude)" \
@@ -321,20 +332,87 @@ bad "given twice" "--latitude-deg: given more than once" --latitude-deg 1 --lati
 bad "format" "--format: unknown format 'xml' (allowed: table, csv, json)" --format xml
 bad "too many cases" "--rotation: the sweep would have more than 100000 cases (allowed: at most 100000)" \
     --latitude-deg "$(seq -s, 1 80)" --duration-h "$(seq -s, 1 1000)" --rotation on,off
-bad_plain "out dir exists" "--out: '$T/existing' already exists (use --force to replace the sweep files in it)" \
-    --out "$T/existing" --latitude-deg 10
+bad_plain "output dir exists" "--output-dir: '$T/existing' already exists (use --force to overwrite it)" \
+    --output-dir "$T/existing" --latitude-deg 10
+bad_plain "output dir in no directory" "--output-dir: cannot create 'nodir/res': No such file or directory (allowed: a new directory in an existing one)" \
+    --output-dir nodir/res --latitude-deg 10
+bad_plain "output dir name" "--output-dir: '..' is not a directory name (allowed: a new directory in an existing one)" \
+    --output-dir .. --latitude-deg 10
+bad_plain "output dir twice" "--output-dir: given more than once" --output-dir a --output-dir b
 bad "missing requirements file" "--requirements: cannot open 'nope.json': No such file or directory" \
     --requirements nope.json
 
-# --force into an existing directory: our files replaced, others kept
+# ---- --output-dir ----
+# a new directory, with the files of the -o output
 fresh_dir
-mkdir "$W/res" && echo keep >"$W/res/notes.txt" && echo old >"$W/res/sweep.csv"
-run sweep --latitude-deg 10,20 --out res --force
-if check_status "--out --force" 0 && [ "$(cat "$W/res/notes.txt")" = keep ] &&
-    head -1 "$W/res/sweep.csv" | grep -q '^latitude_deg,status' && [ -s "$W/res/sweep.json" ]; then
+run sweep --latitude-deg 10,20 --format csv -o out.csv --output-dir res
+if check_status "--output-dir" 0 && [ ! -s "$T/err" ] && cmp -s "$W/out.csv" "$W/res/sweep.csv" &&
+    [ "$(ls -A "$W/res")" = "$(printf 'arw_vs_latitude_deg.svg\nsweep.csv\nsweep.json')" ] &&
+    [ "$(ls -A "$W")" = "$(printf 'out.csv\nres')" ]; then
     pass
 else
-    fail "--out --force replaces the sweep files only" "$(ls -A "$W/res")"
+    fail "--output-dir writes a new directory" "$(cat "$T/err")" "$(ls -A "$W" "$W/res")"
+fi
+# an existing directory: refused without --force, nothing written
+listing "$W" >"$T/before"
+run sweep --latitude-deg 10,20,30 --output-dir res
+if [ "$status" -eq 2 ] && [ ! -s "$T/out" ] &&
+    [ "$(cat "$T/err")" = "arwalloc sweep: --output-dir: 'res' already exists (use --force to overwrite it)" ]; then
+    pass
+else
+    fail "--output-dir existing" "status $status" "$(cat "$T/err")"
+fi
+unchanged "--output-dir existing" "$W" "$T/before"
+# with --force the whole directory is replaced: a chart of the old shape goes
+run sweep --latitude-deg 10,20 --duration-h 5,10 --output-dir res --force
+if check_status "--output-dir --force" 0 && [ ! -e "$W/res/arw_vs_latitude_deg.svg" ] &&
+    [ -s "$W/res/cost_latitude_deg_duration_h.svg" ] && [ "$(ls -A "$W/res" | wc -l)" -eq 7 ] &&
+    head -1 "$W/res/sweep.csv" | grep -q '^latitude_deg,duration_h,status' &&
+    [ "$(ls -A "$W")" = "$(printf 'out.csv\nres')" ]; then
+    pass
+else
+    fail "--output-dir --force replaces the directory" "$(ls -A "$W" "$W/res")"
+fi
+# ... but only a sweep's directory: one with another file is refused, untouched
+echo keep >"$W/res/notes.txt"
+listing "$W" >"$T/before"
+run sweep --latitude-deg 10,20 --output-dir res --force
+if [ "$status" -eq 2 ] && [ ! -s "$T/out" ] &&
+    [ "$(cat "$T/err")" = "arwalloc sweep: --output-dir: 'res' is not a sweep directory: it holds 'notes.txt' (--force replaces only sweep.csv, sweep.json and the sweep's SVG charts)" ]; then
+    pass
+else
+    fail "--output-dir --force on a foreign directory" "status $status" "$(cat "$T/err")"
+fi
+unchanged "--output-dir --force on a foreign directory" "$W" "$T/before"
+# a bad input, a case count too high, or a failing -o output: nothing left behind
+rm "$W/res/notes.txt"
+listing "$W" >"$T/before"
+run sweep --latitude-deg 10,20 --output-dir new --requirements nope.json
+if [ "$status" -eq 2 ]; then pass; else fail "bad input with --output-dir: status $status"; fi
+run sweep "$T/in/none.json" --output-dir res --force
+if [ "$status" -eq 2 ]; then pass; else fail "bad profile with --output-dir --force: status $status"; fi
+if [ -c /dev/full ]; then
+    run sweep --latitude-deg 10 --output-dir new -o /dev/full --force
+    if [ "$status" -eq 1 ] && [ "$(cat "$T/err")" = "arwalloc sweep: -o: cannot write '/dev/full': No space left on device" ]; then
+        pass; else fail "-o /dev/full with --output-dir: status $status" "$(cat "$T/err")"; fi
+    run sweep --latitude-deg 30 --output-dir res -o /dev/full --force
+    if [ "$status" -eq 1 ]; then pass; else fail "-o /dev/full with --output-dir --force: status $status"; fi
+fi
+unchanged "failures with --output-dir" "$W" "$T/before"
+# the old spelling --out: the same files, and a note
+run sweep --latitude-deg 10,20 --duration-h 5,10 --out old
+if [ "$status" -eq 0 ] && diff -r "$W/res" "$W/old" >/dev/null &&
+    [ "$(cat "$T/err")" = "arwalloc sweep: --out is now --output-dir; the old spelling still works" ]; then
+    pass
+else
+    fail "--out (the old spelling)" "status $status" "$(cat "$T/err")"
+fi
+run sweep --latitude-deg 10 --out old
+if [ "$status" -eq 2 ] && [ "$(cat "$T/err")" = "arwalloc sweep: --out is now --output-dir; the old spelling still works
+arwalloc sweep: --output-dir: 'old' already exists (use --force to overwrite it)" ]; then
+    pass
+else
+    fail "--out existing (the old spelling)" "status $status" "$(cat "$T/err")"
 fi
 
 # ---- charts ----
@@ -378,14 +456,14 @@ for i, p in enumerate(paths):
         assert abs(fx(px) - lat) <= bx, (px, fx(px), lat)
         assert abs(fy(py_) - value(c, i)) <= by, (names[i], lat, fy(py_), value(c, i))
 '
-run sweep --latitude-deg 60,0,30,80 --out line
+run sweep --latitude-deg 60,0,30,80 --output-dir line
 check_status "line chart sweep" 0 &&
     py "line chart: XML, and its points are the table's numbers" "$LINE_CHECK" "$W/line" arw_vs_latitude_deg.svg allocate
-run sweep --arw 0.002,0.002,0.003 --latitude-deg 60,0,30,80 --out margins
+run sweep --arw 0.002,0.002,0.003 --latitude-deg 60,0,30,80 --output-dir margins
 check_status "margin chart sweep" 3 &&
     py "margin chart: XML, and its points are the table's margins" "$LINE_CHECK" "$W/margins" margin_vs_latitude_deg.svg predict
 
-run sweep --latitude-deg 50,10,30 --duration-h 10,5 --requirements "$T/in/at8.json" --out heat
+run sweep --latitude-deg 50,10,30 --duration-h 10,5 --requirements "$T/in/at8.json" --output-dir heat
 check_status "heatmap sweep (one case fails)" 1 && py "heatmaps: XML, cells are the table (failed case grey)" '
 import json, sys, xml.etree.ElementTree as ET
 d = sys.argv[1]
@@ -408,7 +486,7 @@ for ax in "xyz":
 # the cost and the requirement with the least margin as heatmaps too, titled
 # with the mission; a map spanning more than a factor of 10 has a log colour
 # scale (its colour-bar labels a geometric, not arithmetic, progression)
-run sweep --latitude-deg 0:20:80 --duration-h 5,10,24,72 --out heat2
+run sweep --latitude-deg 0:20:80 --duration-h 5,10,24,72 --output-dir heat2
 check_status "cost and binding heatmaps" 0 && py "cost and binding heatmaps: cells are the table" '
 import csv, json, math, sys, xml.etree.ElementTree as ET
 d = sys.argv[1]

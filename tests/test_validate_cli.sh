@@ -8,8 +8,12 @@
 # front, in an empty directory that must stay empty).  Good paths: the JSON
 # keys (the same under each "sigma" as predict's), numbers checked against
 # predict and against a chi-square quantile computed here, the CSV header,
-# well-formed SVG plots, thread-count independence, the paper's case, and
-# Ctrl-C.  Needs python3.
+# well-formed SVG plots in --output-dir (a new directory; an existing one
+# refused without --force and replaced whole with it, only a plot
+# directory; nothing left behind on a bad input or a failed output; the old
+# spelling --plot-dir, with a note), thread-count independence and the
+# --threads limits (the same as sweep's), the paper's case, and Ctrl-C.
+# Needs python3.
 
 set -u
 # shellcheck source=cli_lib.sh source-path=SCRIPTDIR
@@ -47,14 +51,19 @@ bad "--seed -1" "--seed: -1 is out of range (allowed: a whole number from 0 to 9
 bad "--seed 2^53" \
     "--seed: 9007199254740992 is out of range (allowed: a whole number from 0 to 9007199254740991)" \
     --seed 9007199254740992
-bad "--threads 2000" \
-    "--threads: 2000 is out of range (allowed: a whole number from 0 (automatic) to 1024)" \
-    --threads 2000
+THREADS_A='(allowed: a whole number from 0 (automatic) to 64)'
+bad "--threads 65" "--threads: 65 is out of range $THREADS_A" --threads 65
+bad "--threads 2000" "--threads: 2000 is out of range $THREADS_A" --threads 2000
+bad "--threads -1" "--threads: -1 is out of range $THREADS_A" --threads -1
+bad "--threads 1.5" "--threads: '1.5' is not a whole number $THREADS_A" --threads 1.5
 bad "--imu-rate-hz 0.5" "--imu-rate-hz: 0.5 is out of range (allowed: 1 to 10000 Hz)" \
     --imu-rate-hz 0.5
-bad "--plot-dir in a missing directory" \
-    "--plot-dir: 'nonexistent/plots' is not a directory (allowed: a directory, or a new one in an existing directory)" \
-    --plot-dir nonexistent/plots
+bad "--output-dir in a missing directory" \
+    "--output-dir: cannot create 'nonexistent/plots': No such file or directory (allowed: a new directory in an existing one)" \
+    --output-dir nonexistent/plots
+bad "--output-dir ''" \
+    "--output-dir: '' is not a directory name (allowed: a new directory in an existing one)" \
+    --output-dir ""
 bad "--paper with --arw" "--paper conflicts with --arw (the paper's case is fixed)" \
     --paper --arw 1,1,1
 bad "--paper with --model" "--paper conflicts with --model (the paper's case is fixed)" \
@@ -82,18 +91,41 @@ bad "--model paper with a varying profile" \
     "--model: paper assumes a constant attitude, and the profile's attitude varies (allowed with this profile: closed, exact; or give --heading-deg for a constant attitude)" \
     "$PROFILES/rotation_single_axis.json" --model paper
 
-# an existing plot is refused before the run, and nothing is written
+# the same --threads message as sweep's
+run "$T" sweep --threads 65
+cp "$T/err" "$T/sweep_threads"
+run "$T" validate --threads 65
+if [ "$(sed 's/^arwalloc validate: //' "$T/err")" = "$(sed 's/^arwalloc sweep: //' "$T/sweep_threads")" ]; then pass; else
+    fail "--threads: validate and sweep differ" "$(cat "$T/err" "$T/sweep_threads")"; fi
+
+# bad input with --output-dir: nothing made (in an empty directory)
+for args in "--runs 0" "--seed x" "nope.json" "--format xml"; do
+    fresh_dir
+    # shellcheck disable=SC2086
+    run "$W" validate --output-dir plots -o r.json $args
+    if [ "$status" -eq 2 ] && [ -z "$(ls -A "$W")" ]; then pass; else
+        fail "bad input with --output-dir ($args): status $status" "$(cat "$T/err")" "$(ls -A "$W")"; fi
+done
+
+# an existing directory is refused before the run, and nothing is written
 fresh_dir
 mkdir "$T/plots"
 : >"$T/plots/validate_heading_deg.svg"
-run "$W" validate --runs 2 --duration-h 0.1 --plot-dir "$T/plots"
-check_failure "existing plot" 2 \
-    "arwalloc validate: --plot-dir: '$T/plots/validate_heading_deg.svg' exists (allowed: a directory without it, or --force to replace it)"
+run "$W" validate --runs 2 --duration-h 0.1 --output-dir "$T/plots"
+check_failure "existing plot directory" 2 \
+    "arwalloc validate: --output-dir: '$T/plots' already exists (use --force to overwrite it)"
 if [ "$(ls -A "$T/plots")" = "validate_heading_deg.svg" ] && [ ! -s "$T/plots/validate_heading_deg.svg" ]; then
     pass
 else
-    fail "existing plot: the plot directory changed" "$(ls -A "$T/plots")"
+    fail "existing plot directory: it changed" "$(ls -A "$T/plots")"
 fi
+# with --force, a directory that holds anything but plots is refused
+echo keep >"$T/plots/notes.txt"
+run "$W" validate --runs 2 --duration-h 0.1 --output-dir "$T/plots" --force
+check_failure "--force on a foreign directory" 2 \
+    "arwalloc validate: --output-dir: '$T/plots' is not a plot directory: it holds 'notes.txt' (--force replaces only the SVG plots that validate writes)"
+if [ "$(ls -A "$T/plots" | wc -l)" -eq 2 ] && [ "$(cat "$T/plots/notes.txt")" = keep ]; then pass; else
+    fail "--force on a foreign directory: it changed" "$(ls -A "$T/plots")"; fi
 rm -rf "$T/plots"
 
 # an existing -o file is refused before the run
@@ -183,6 +215,11 @@ ok "threads 2" validate --runs 6 --seed 3 --duration-h 0.5 --threads 2 --format 
 ok "seed 4" validate --runs 6 --seed 4 --duration-h 0.5 --threads 2 --format json &&
     cp "$T/out" "$T/s4.json"
 if cmp -s "$T/t1.json" "$T/t2.json"; then pass; else fail "1 and 2 threads differ"; fi
+# 0 (automatic) and 64, the limits, give the same bytes
+for n in 0 64; do
+    ok "threads $n" validate --runs 6 --seed 3 --duration-h 0.5 --threads $n --format json &&
+        if cmp -s "$T/t1.json" "$T/out"; then pass; else fail "1 and $n threads differ"; fi
+done
 # without a terminal, progress and the time left come as lines (every 10 s;
 # here every 0.001 s), and the output is the same
 run_in "$T" validate --runs 40 --seed 3 --duration-h 3 --threads 1 --format json
@@ -244,9 +281,9 @@ assert v["noise"] == "navigation" and v["arw_deg_per_sqrt_h"] == {"east": 0.003,
 # ---- SVG plots ----
 
 fresh_dir
-mkdir "$W/plots"
-run "$W" validate --runs 4 --duration-h 0.5 --plot-dir plots
-if [ "$status" -eq 0 ]; then pass; else fail "plots: status $status" "$(cat "$T/err")"; fi
+run "$W" validate --runs 4 --duration-h 0.5 --output-dir plots
+if [ "$status" -eq 0 ] && [ ! -s "$T/err" ] && [ "$(ls -A "$W")" = plots ]; then pass; else
+    fail "plots: status $status" "$(cat "$T/err")" "$(ls -A "$W")"; fi
 py "plots are well-formed SVG, one per output" '
 import json, os, sys
 import xml.etree.ElementTree as ET
@@ -257,20 +294,39 @@ for n in names:
     root = ET.parse(os.path.join(sys.argv[1], n)).getroot()
     assert root.tag == "{http://www.w3.org/2000/svg}svg", (n, root.tag)
 ' "$W/plots" "$T/p.json"
-# --force replaces them
-run "$W" validate --runs 4 --duration-h 0.5 --plot-dir plots --force
-if [ "$status" -eq 0 ]; then pass; else fail "plots --force: status $status" "$(cat "$T/err")"; fi
-# a new directory is made, as --out and --report make theirs
-run "$W" validate --runs 4 --duration-h 0.5 --plot-dir new_plots
-if [ "$status" -eq 0 ] && [ "$(ls "$W/new_plots" | wc -l)" -eq 9 ] &&
-    cmp -s "$W/new_plots/validate_heading_deg.svg" "$W/plots/validate_heading_deg.svg"; then pass; else
-    fail "plots into a new directory: status $status" "$(cat "$T/err")"; fi
+# an existing directory: refused without --force, before the run
+listing "$W" >"$T/before"
+run "$W" validate --runs 4 --duration-h 0.5 --output-dir plots
+expect_err "plots exist" 2 "arwalloc validate: --output-dir: 'plots' already exists (use --force to overwrite it)"
+unchanged "plots exist" "$W" "$T/before"
+# the old spelling --plot-dir: the same plots, and a note
+run "$W" validate --runs 4 --duration-h 0.5 --plot-dir old_plots
+if [ "$status" -eq 0 ] && diff -r "$W/plots" "$W/old_plots" >/dev/null &&
+    [ "$(cat "$T/err")" = "arwalloc validate: --plot-dir is now --output-dir; the old spelling still works" ]; then
+    pass
+else
+    fail "--plot-dir (the old spelling): status $status" "$(cat "$T/err")"
+fi
+# --force replaces the whole directory: with --paper's figures only the
+# figures are left
+run "$W" validate --paper --runs 2 --imu-rate-hz 1 --output-dir old_plots --force
+if [ "$status" -eq 0 ] && [ "$(ls -A "$W/old_plots" | tr '\n' ' ')" = \
+    "fig1_east_position.svg fig2_north_velocity.svg fig3_heading.svg " ]; then pass; else
+    fail "plots --force: status $status" "$(cat "$T/err")" "$(ls -A "$W/old_plots")"; fi
+# the report the plots go with fails (-o on a full device): the plots are undone
+listing "$W" >"$T/before"
+if [ -c /dev/full ]; then
+    run "$W" validate --runs 4 --duration-h 0.5 --output-dir full -o /dev/full --force
+    expect_err "-o fails after the plots" 1 "arwalloc validate: -o: cannot write '/dev/full': No space left on device"
+    run "$W" validate --runs 4 --duration-h 0.5 --output-dir old_plots -o /dev/full --force
+    expect_err "-o fails after the plots, --force" 1 "arwalloc validate: -o: cannot write '/dev/full': No space left on device"
+fi
+unchanged "-o fails after the plots" "$W" "$T/before"
 
 # ---- the paper's case (few runs, a slow IMU: only the shape of the output) ----
 
 fresh_dir
-mkdir "$W/figs"
-run "$W" validate --paper --runs 3 --imu-rate-hz 2 --plot-dir figs --format json
+run "$W" validate --paper --runs 3 --imu-rate-hz 2 --output-dir figs --format json
 if [ "$status" -eq 0 ]; then pass; else fail "paper: status $status" "$(cat "$T/err")"; fi
 cp "$T/out" "$T/paper.json"
 py "paper JSON and figures" '

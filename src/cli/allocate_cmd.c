@@ -18,6 +18,7 @@
 #include "cli/alloc_inputs.h"
 #include "cli/args.h"
 #include "cli/cli.h"
+#include "cli/outdir.h"
 #include "cli/report_out.h"
 #include "default_mission.h"
 #include "out/json_out.h"
@@ -25,8 +26,9 @@
 #define PREFIX CLI_PROGRAM " allocate"
 #define MAX_PROFILES ALLOC_MAX_PROFILES
 
-enum { OPT_REQUIREMENTS, OPT_COST, OPT_FORMAT, OPT_OUTPUT, OPT_FORCE, OPT_HELP, OPT_REPORT,
-       OPT_MARGIN, OPT_COUNT };
+/* --report: the old spelling of --output-dir */
+enum { OPT_REQUIREMENTS, OPT_COST, OPT_FORMAT, OPT_OUTPUT, OPT_FORCE, OPT_HELP, OPT_OUTPUT_DIR,
+       OPT_MARGIN, OPT_OLD_REPORT, OPT_COUNT };
 
 /* the design margin of the stated specification, percent of the ARW */
 #define DEFAULT_MARGIN_PERCENT 10.0
@@ -39,8 +41,9 @@ static const cli_option_spec specs[OPT_COUNT] = {
     [OPT_OUTPUT] = {"-o", "--output", true, "a file name"},
     [OPT_FORCE] = {"--force", NULL, false, NULL},
     [OPT_HELP] = {"--help", "-h", false, NULL},
-    [OPT_REPORT] = {"--report", NULL, true, "a directory to create"},
+    [OPT_OUTPUT_DIR] = {CLI_OUTDIR_OPTION, NULL, true, CLI_OUTDIR_ALLOWED},
     [OPT_MARGIN] = {"--margin-percent", NULL, true, "0 to 90 % of the ARW"},
+    [OPT_OLD_REPORT] = {"--report", NULL, true, CLI_OUTDIR_ALLOWED},
 };
 
 typedef struct {
@@ -48,7 +51,8 @@ typedef struct {
     const char *profiles[MAX_PROFILES];
     size_t n_profiles;
     const char *requirements_path, *cost_path, *output_path;
-    const char *report_dir; /* --report DIR */
+    const char *output_dir; /* --output-dir DIR: the report */
+    const char *old;        /* the old spelling used for it, or NULL */
     double margin_percent;  /* --margin-percent P */
     /* loaded */
     arw_mission *missions[MAX_PROFILES];
@@ -56,6 +60,7 @@ typedef struct {
     arw_requirement_set *shared_reqs;
     arw_cost_model *cost;
     size_t n_missions;
+    cli_outdir od; /* the report being written */
 } alloc_options;
 
 static void print_usage(FILE *f)
@@ -73,14 +78,15 @@ static void print_usage(FILE *f)
           "  --cost FILE           the cost model (instead of the first profile's)\n"
           "  --format F            table (default) or json\n"
           "  -o, --output FILE     write to FILE (atomically) instead of stdout\n"
-          "  --force               allow -o to replace an existing FILE (and --report an\n"
-          "                        existing report directory)\n"
+          "  --output-dir DIR      also write a requirement report into DIR (new, in an\n"
+          "                        existing directory; it appears whole or not at all):\n"
+          "                        report.html, report.md, result.json (rebuild with\n"
+          "                        'arwalloc report'), sigma.csv\n"
+          "  --force               allow replacing an existing FILE, or an existing DIR\n"
+          "                        that holds only a report\n"
           "  --margin-percent P    the design margin of the stated specification: each\n"
           "                        ARW times (1 - P/100), rounded down to 2 significant\n"
           "                        digits, is the 'shall not exceed' value (default 10)\n"
-          "  --report DIR          also write a requirement report into DIR: report.html,\n"
-          "                        report.md, result.json (rebuild with 'arwalloc report'),\n"
-          "                        sigma.csv\n"
           "  -h, --help            show this help\n"
           "\n"
           "Exit status: 0 success, 1 runtime failure, 2 bad command line or input,\n"
@@ -91,6 +97,11 @@ static void print_usage(FILE *f)
 static cli_exit take_option(void *ctx, int opt, const char *value, cli_error *err)
 {
     alloc_options *o = ctx;
+    if (opt == OPT_OLD_REPORT) {
+        if (!o->old)
+            o->old = specs[opt].name;
+        opt = OPT_OUTPUT_DIR;
+    }
     cli_exit once = cli_set_once(o->given, specs, opt, err);
     if (once != CLI_EXIT_OK)
         return once;
@@ -98,7 +109,7 @@ static cli_exit take_option(void *ctx, int opt, const char *value, cli_error *er
     case OPT_REQUIREMENTS: o->requirements_path = value; break;
     case OPT_COST: o->cost_path = value; break;
     case OPT_OUTPUT: o->output_path = value; break;
-    case OPT_REPORT: o->report_dir = value; break;
+    case OPT_OUTPUT_DIR: o->output_dir = value; break;
     case OPT_FORCE: o->force = true; break;
     case OPT_MARGIN: {
         static const cli_range margin = {0.0, MAX_MARGIN_PERCENT, false};
@@ -130,7 +141,10 @@ static cli_exit parse_options(int argc, char **argv, alloc_options *o, cli_error
 {
     memset(o, 0, sizeof *o);
     o->margin_percent = DEFAULT_MARGIN_PERCENT;
-    return cli_args_parse(&parser, argc, argv, o, &o->help, err);
+    cli_exit st = cli_args_parse(&parser, argc, argv, o, &o->help, err);
+    if (o->old)
+        cli_outdir_note_old(PREFIX, o->old);
+    return st;
 }
 
 static cli_exit load_inputs(alloc_options *o, cli_error *err)
@@ -145,7 +159,7 @@ static const char *mission_label(const alloc_options *o, size_t i)
     return n[0] ? n : (o->n_profiles ? o->profiles[i] : "default");
 }
 
-static cli_exit write_result(FILE *f, const alloc_options *o, const arw_allocator *a, cli_error *err)
+static cli_exit write_result(FILE *f, alloc_options *o, const arw_allocator *a, cli_error *err)
 {
     size_t n = arw_allocator_requirement_count(a);
     arw_json_alloc_row *rows = calloc(n ? n : 1, sizeof *rows);
@@ -261,10 +275,10 @@ static cli_exit write_result(FILE *f, const alloc_options *o, const arw_allocato
         al.max_violation = opt.max_violation;
     }
     /* the report first: if it fails, nothing is written */
-    if (o->report_dir)
+    if (o->output_dir)
         status = cli_report_from_files(&al, o->profiles, o->n_profiles, arw_default_mission,
                                        sizeof arw_default_mission, o->requirements_path,
-                                       o->cost_path, o->report_dir, o->force, err);
+                                       o->cost_path, o->output_dir, o->force, &o->od, err);
     if (status != CLI_EXIT_OK) {
         /* nothing more */
     } else if (o->json) {
@@ -386,8 +400,8 @@ cli_exit cli_allocate(int argc, char **argv)
     }
     if (status == CLI_EXIT_OK)
         status = load_inputs(&opt, &err);
-    if (status == CLI_EXIT_OK && opt.report_dir)
-        status = cli_report_check_dir(opt.report_dir, opt.force, "--report", &err);
+    if (status == CLI_EXIT_OK && opt.output_dir)
+        status = cli_outdir_check(opt.output_dir, opt.force, &cli_report_dir_kind, &err);
     if (status == CLI_EXIT_OK)
         status = cli_output_open(&out, opt.output_path, opt.force, &err);
     if (status == CLI_EXIT_OK) {
@@ -426,9 +440,13 @@ cli_exit cli_allocate(int argc, char **argv)
                 err = saved;
         }
     }
+    /* the report stays with the output it goes with; on failure it is undone */
+    if (status == CLI_EXIT_OK || status == CLI_EXIT_INFEASIBLE)
+        cli_outdir_done(&opt.od);
     if (status != CLI_EXIT_OK)
         fprintf(stderr, PREFIX ": %s\n", err.msg);
 cleanup:
+    cli_outdir_discard(&opt.od);
     cli_output_discard(&out);
     arw_allocator_destroy(a);
     for (size_t i = 0; i < opt.n_missions; i++) {

@@ -224,6 +224,32 @@ cli_exit cli_parse_number(const cli_option_spec *spec, const char *text, cli_ran
     return check_number(spec, text, strlen(text), range, out, err);
 }
 
+cli_exit cli_parse_whole(const cli_option_spec *spec, const char *text, cli_range range,
+                         double *out, cli_error *err)
+{
+    cli_exit st = check_number(spec, text, strlen(text), range, out, err);
+    if (st == CLI_EXIT_OK && *out != floor(*out)) {
+        char q[CLI_QUOTE_SIZE];
+        cli_error_set(err, "%s: '%s' is not a whole number (allowed: %s)", spec->name,
+                      cli_quote(q, text, strlen(text)), spec->allowed);
+        return CLI_EXIT_USAGE;
+    }
+    return st;
+}
+
+_Static_assert(CLI_THREADS_MAX == 64, "update CLI_THREADS_SPEC");
+
+cli_exit cli_parse_threads(const cli_option_spec *spec, const char *text, int *threads,
+                           cli_error *err)
+{
+    static const cli_range range = {0.0, CLI_THREADS_MAX, false};
+    double x = 0.0;
+    cli_exit st = cli_parse_whole(spec, text, range, &x, err);
+    if (st == CLI_EXIT_OK)
+        *threads = (int)x;
+    return st;
+}
+
 cli_exit cli_parse_grid_list(const cli_option_spec *spec, const char *text, cli_range range,
                              const char *what, double **list, size_t *n, cli_error *err)
 {

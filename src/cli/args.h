@@ -114,6 +114,20 @@ const char *cli_text(char *buf, size_t size, const char *text);
 cli_exit cli_parse_number(const cli_option_spec *spec, const char *text, cli_range range,
                           double *out, cli_error *err);
 
+/* As cli_parse_number, for a whole number: "<opt>: '2.5' is not a whole
+ * number (allowed: <spec->allowed>)" for one that is not. */
+cli_exit cli_parse_whole(const cli_option_spec *spec, const char *text, cli_range range,
+                         double *out, cli_error *err);
+
+/* --threads N, the same in every command that takes it (sweep, validate):
+ * 0 for automatic (OMP_NUM_THREADS, or the number of cores, and never more
+ * than the cores) or 1 to CLI_THREADS_MAX worker threads; the results do not
+ * depend on it.  CLI_THREADS_SPEC is its entry in an option table. */
+#define CLI_THREADS_MAX 64
+#define CLI_THREADS_SPEC {"--threads", NULL, true, "a whole number from 0 (automatic) to 64"}
+cli_exit cli_parse_threads(const cli_option_spec *spec, const char *text, int *threads,
+                           cli_error *err);
+
 /* Parses a comma-separated list of numbers within range, each value checked
  * as by cli_parse_number (an empty one: "<opt>: empty value in '1,,2'
  * (allowed: ...)"), then the count.  expected > 0: exactly that many, into

@@ -25,7 +25,8 @@ typedef enum cli_exit {
 cli_exit cli_predict(int argc, char **argv);
 /* 'arwalloc allocate ...', the same way. */
 cli_exit cli_allocate(int argc, char **argv);
-/* 'arwalloc report RESULT.json -o DIR': a report rebuilt from a result.json. */
+/* 'arwalloc report RESULT.json --output-dir DIR': a report rebuilt from a
+ * result.json. */
 cli_exit cli_report(int argc, char **argv);
 /* 'arwalloc sweep ...': what-if studies over profiles and a grid. */
 cli_exit cli_sweep(int argc, char **argv);

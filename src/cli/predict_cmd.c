@@ -97,7 +97,7 @@ static void print_usage(FILE *f)
           "  --model M               closed (default), exact or paper\n"
           "  --format F              table (default), csv or json\n"
           "  -o, --output FILE       write to FILE (atomically) instead of stdout\n"
-          "  --force                 allow -o to replace an existing FILE\n"
+          "  --force                 allow replacing an existing FILE\n"
           "  -h, --help              show this help\n"
           "\n"
           "Body axes: x right, y forward, z up; C_b^n = Rz(-heading) Rx(pitch) Ry(roll).\n"

@@ -1,25 +1,20 @@
 /*
- * cli/report_cmd.c - 'arwalloc report RESULT.json -o DIR': a requirement
- * report rebuilt from a result.json alone; and the report directory writer
- * that 'arwalloc allocate --report DIR' uses too (cli/report_out.h).
+ * cli/report_cmd.c - 'arwalloc report RESULT.json --output-dir DIR': a
+ * requirement report rebuilt from a result.json alone; and the report that
+ * 'arwalloc allocate --output-dir DIR' writes too (cli/report_out.h).
  */
-#define _GNU_SOURCE /* renameat2 */
-#include <dirent.h>
-#include <errno.h>
-#include <fcntl.h>
-#include <limits.h>
+#define _XOPEN_SOURCE 700 /* realpath, strdup, strndup */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <sys/stat.h>
-#include <unistd.h>
 
 #include <arwalloc/arwalloc.h>
 
 #include "cli/args.h"
 #include "cli/cli.h"
 #include "cli/files.h"
+#include "cli/outdir.h"
 #include "cli/report_out.h"
 #include "out/report_json.h"
 #include "out/report_write.h"
@@ -48,211 +43,21 @@ static bool is_report_file(const char *name)
     return false;
 }
 
-/* dir without trailing slashes, split into parent and base name (malloc'd). */
-static bool split_dir(const char *dir, char **parent, char **base)
-{
-    size_t n = strlen(dir);
-    while (n > 1 && dir[n - 1] == '/')
-        n--;
-    size_t s = n;
-    while (s > 0 && dir[s - 1] != '/')
-        s--;
-    *parent = malloc(s ? s + 1 : 2);
-    *base = malloc(n - s + 1);
-    if (!*parent || !*base) {
-        free(*parent);
-        free(*base);
-        return false;
-    }
-    if (s == 0) {
-        strcpy(*parent, ".");
-    } else {
-        memcpy(*parent, dir, s);
-        (*parent)[s] = '\0';
-    }
-    memcpy(*base, dir + s, n - s);
-    (*base)[n - s] = '\0';
-    return true;
-}
+const cli_outdir_kind cli_report_dir_kind = {
+    "a report directory", "report.html, report.md, result.json and sigma.csv", is_report_file};
 
-cli_exit cli_report_check_dir(const char *dir, bool force, const char *opt, cli_error *err)
-{
-    char q[CLI_QUOTE_SIZE], q2[CLI_QUOTE_SIZE];
-    const char *shown = cli_quote(q, dir, strlen(dir));
-    char *parent = NULL, *base = NULL;
-    if (dir[0] == '\0' || !split_dir(dir, &parent, &base) || base[0] == '\0' ||
-        strcmp(base, ".") == 0 || strcmp(base, "..") == 0 || strcmp(base, "/") == 0) {
-        free(parent);
-        free(base);
-        cli_error_set(err, "%s: '%s' is not a directory name (allowed: a new directory)", opt, shown);
-        return CLI_EXIT_USAGE;
-    }
-    free(parent);
-    free(base);
-    struct stat st;
-    if (lstat(dir, &st) != 0)
-        return CLI_EXIT_OK;
-    if (!force) {
-        cli_error_set(err, "%s: '%s' already exists (use --force to overwrite it)", opt, shown);
-        return CLI_EXIT_USAGE;
-    }
-    if (!S_ISDIR(st.st_mode)) {
-        cli_error_set(err, "%s: '%s' is not a directory (allowed: a new directory, or with --force "
-                      "a report directory)", opt, shown);
-        return CLI_EXIT_USAGE;
-    }
-    DIR *d = opendir(dir);
-    if (!d) {
-        cli_error_set(err, "%s: cannot read '%s': %s", opt, shown, strerror(errno));
-        return CLI_EXIT_FAILURE;
-    }
-    struct dirent *e;
-    cli_exit status = CLI_EXIT_OK;
-    while ((e = readdir(d)) != NULL) {
-        if (strcmp(e->d_name, ".") == 0 || strcmp(e->d_name, "..") == 0 || is_report_file(e->d_name))
-            continue;
-        cli_error_set(err, "%s: '%s' is not a report directory: it holds '%s' (--force replaces "
-                      "only report.html, report.md, result.json and sigma.csv)",
-                      opt, shown, cli_quote(q2, e->d_name, strlen(e->d_name)));
-        status = CLI_EXIT_USAGE;
-        break;
-    }
-    closedir(d);
-    return status;
-}
-
-/* buf = a + b + c; false when it does not fit. */
-static bool join(char *buf, size_t size, const char *a, const char *b, const char *c)
-{
-    int n = snprintf(buf, size, "%s%s%s", a, b, c);
-    return n >= 0 && (size_t)n < size;
-}
-
-/* Removes the report files of dir and dir itself (best effort). */
-static void remove_report_dir(const char *dir)
-{
-    char path[PATH_MAX];
-    char name[32];
-    for (int i = 0; i < 4; i++) {
-        if (join(path, sizeof path, dir, "/", report_files[i]))
-            (void)unlink(path);
-        if (join(name, sizeof name, ".", report_files[i], ".tmp") && join(path, sizeof path, dir, "/", name))
-            (void)unlink(path);
-    }
-    (void)rmdir(dir);
-}
-
-/* dir/name = text: written as dir/.name.tmp, synced, renamed. */
-static int write_one(const char *dir, const char *name, const char *text)
-{
-    char tmp[PATH_MAX], final[PATH_MAX], dot[32];
-    if (!join(dot, sizeof dot, ".", name, ".tmp") || !join(tmp, sizeof tmp, dir, "/", dot) ||
-        !join(final, sizeof final, dir, "/", name))
-        return ENAMETOOLONG;
-    FILE *f = fopen(tmp, "wx");
-    if (!f)
-        return errno ? errno : EIO;
-    size_t n = strlen(text);
-    int e = 0;
-    if (fwrite(text, 1, n, f) != n || fflush(f) != 0 || fsync(fileno(f)) != 0)
-        e = errno ? errno : EIO;
-    if (fclose(f) != 0 && !e)
-        e = errno ? errno : EIO;
-    if (!e && rename(tmp, final) != 0)
-        e = errno;
-    if (e)
-        (void)unlink(tmp);
-    return e;
-}
-
-static cli_exit write_dir(const char *dir, bool force, const char *opt, char *const text[4],
+/* The four files into a new DIR, put in place. */
+static cli_exit write_dir(const char *dir, bool force, char *const text[4], cli_outdir *od,
                           cli_error *err)
 {
-    char q[CLI_QUOTE_SIZE];
-    const char *shown = cli_quote(q, dir, strlen(dir));
-    char *parent = NULL, *base = NULL;
-    if (!split_dir(dir, &parent, &base)) {
-        cli_error_set(err, "out of memory");
-        return CLI_EXIT_FAILURE;
-    }
-    char tmp[PATH_MAX], target[PATH_MAX], pdot[PATH_MAX];
-    bool fits = join(target, sizeof target, parent, "/", base) &&
-                join(pdot, sizeof pdot, parent, "/.", base) && join(tmp, sizeof tmp, pdot, ".XXXXXX", "");
-    free(parent);
-    free(base);
-    if (!fits) {
-        cli_error_set(err, "%s: '%s' is too long a name", opt, shown);
-        return CLI_EXIT_USAGE;
-    }
-    if (!mkdtemp(tmp)) {
-        cli_error_set(err, "%s: cannot create '%s': %s", opt, shown, strerror(errno));
-        return CLI_EXIT_FAILURE;
-    }
-    for (int i = 0; i < 4; i++) {
-        int e = write_one(tmp, report_files[i], text[i]);
-        if (e) {
-            remove_report_dir(tmp);
-            cli_error_set(err, "%s: cannot write '%s/%s': %s", opt, shown, report_files[i], strerror(e));
-            return CLI_EXIT_FAILURE;
-        }
-    }
-    mode_t um = umask(0);
-    (void)umask(um);
-    (void)chmod(tmp, (mode_t)(0777 & ~um));
-    int fd = open(tmp, O_RDONLY | O_DIRECTORY);
-    if (fd >= 0) {
-        (void)fsync(fd);
-        (void)close(fd);
-    }
-    struct stat st;
-    bool exists = lstat(target, &st) == 0;
-    int r;
-    if (!exists || !force) {
-        /* fails with EEXIST rather than take the place of a directory that appeared */
-        r = renameat2(AT_FDCWD, tmp, AT_FDCWD, target, RENAME_NOREPLACE);
-        if (r != 0 && (errno == EINVAL || errno == ENOSYS)) {
-            r = lstat(target, &st) == 0 ? (errno = EEXIST, -1) : rename(tmp, target);
-        }
-        if (r != 0) {
-            int e = errno;
-            remove_report_dir(tmp);
-            if (e == EEXIST || e == ENOTEMPTY) {
-                cli_error_set(err, "%s: '%s' already exists (use --force to overwrite it)", opt, shown);
-                return CLI_EXIT_USAGE;
-            }
-            cli_error_set(err, "%s: cannot create '%s': %s", opt, shown, strerror(e));
-            return CLI_EXIT_FAILURE;
-        }
-        return CLI_EXIT_OK;
-    }
-    /* --force over a report directory: exchange the two in one step, then
-     * remove the old files (now under the temporary name) */
-    r = renameat2(AT_FDCWD, tmp, AT_FDCWD, target, RENAME_EXCHANGE);
-    if (r != 0 && (errno == EINVAL || errno == ENOSYS)) {
-        char old[PATH_MAX + 8];
-        (void)join(old, sizeof old, tmp, ".old", "");
-        r = rename(target, old);
-        if (r == 0 && (r = rename(tmp, target)) != 0) {
-            int e = errno;
-            (void)rename(old, target);
-            errno = e;
-        }
-        if (r == 0)
-            remove_report_dir(old);
-        else
-            remove_report_dir(tmp);
-    } else if (r == 0) {
-        remove_report_dir(tmp);
-    } else {
-        int e = errno;
-        remove_report_dir(tmp);
-        errno = e;
-    }
-    if (r != 0) {
-        cli_error_set(err, "%s: cannot replace '%s': %s", opt, shown, strerror(errno));
-        return CLI_EXIT_FAILURE;
-    }
-    return CLI_EXIT_OK;
+    cli_exit status = cli_outdir_open(od, dir, force, &cli_report_dir_kind, err);
+    for (int i = 0; i < 4 && status == CLI_EXIT_OK; i++)
+        status = cli_outdir_put(od, report_files[i], text[i], err);
+    if (status == CLI_EXIT_OK)
+        status = cli_outdir_commit(od, err);
+    if (status != CLI_EXIT_OK)
+        cli_outdir_discard(od);
+    return status;
 }
 
 /* ---- building the report ---- */
@@ -322,7 +127,7 @@ static cli_exit load(built *b, const arw_json_inputs *in, cli_error *err)
             const char *path = arw_mission_attitude_csv_path(m);
             if (!now[0] || !was[0])
                 cli_error_set(err, "%s: $.inputs.profiles[%zu].attitude_csv: %s (allowed: the "
-                                   "record that 'arwalloc allocate --report' writes)",
+                                   "record that 'arwalloc allocate --output-dir' writes)",
                               p->label, i, now[0] ? "missing, but the profile reads an attitude CSV"
                                                   : "given, but the profile reads no attitude CSV");
             else
@@ -355,7 +160,7 @@ static cli_exit load(built *b, const arw_json_inputs *in, cli_error *err)
 }
 
 cli_exit cli_report_write(const arw_json_allocation *al, const arw_json_inputs *in, const char *source,
-                          const char *dir, bool force, const char *opt, cli_error *err)
+                          const char *dir, bool force, cli_outdir *od, cli_error *err)
 {
     built b;
     memset(&b, 0, sizeof b);
@@ -477,7 +282,7 @@ cli_exit cli_report_write(const arw_json_allocation *al, const arw_json_inputs *
         }
     }
     if (status == CLI_EXIT_OK)
-        status = write_dir(dir, force, opt, text, err);
+        status = write_dir(dir, force, text, od, err);
     for (int i = 0; i < 4; i++)
         free(text[i]);
     built_free(&b);
@@ -488,7 +293,8 @@ cli_exit cli_report_write(const arw_json_allocation *al, const arw_json_inputs *
 cli_exit cli_report_from_files(const arw_json_allocation *al, const char *const *profiles,
                                size_t n_profiles, const unsigned char *default_mission,
                                size_t default_len, const char *requirements_path,
-                               const char *cost_path, const char *dir, bool force, cli_error *err)
+                               const char *cost_path, const char *dir, bool force, cli_outdir *od,
+                               cli_error *err)
 {
     size_t n = n_profiles ? n_profiles : 1;
     arw_json_input *p = calloc(n, sizeof *p);
@@ -538,7 +344,7 @@ cli_exit cli_report_from_files(const arw_json_allocation *al, const char *const 
     }
     if (status == CLI_EXIT_OK) {
         arw_json_inputs in = {n, p, requirements_path ? &req : NULL, cost_path ? &cost : NULL, 0};
-        status = cli_report_write(al, &in, "result.json", dir, force, "--report", err);
+        status = cli_report_write(al, &in, "result.json", dir, force, od, err);
     }
     for (size_t i = 0; texts && i < n + 2; i++)
         free(texts[i]);
@@ -552,25 +358,30 @@ cli_exit cli_report_from_files(const arw_json_allocation *al, const char *const 
 
 /* ---- the subcommand ---- */
 
-enum { OPT_OUTPUT, OPT_FORCE, OPT_HELP, OPT_COUNT };
+/* -o and --output: the old spellings of --output-dir (a directory here,
+ * unlike -o elsewhere) */
+enum { OPT_OUTPUT_DIR, OPT_OLD_O, OPT_OLD_OUTPUT, OPT_FORCE, OPT_HELP, OPT_COUNT };
 
 static const cli_option_spec specs[OPT_COUNT] = {
-    [OPT_OUTPUT] = {"-o", "--output", true, "a directory to create"},
+    [OPT_OUTPUT_DIR] = {CLI_OUTDIR_OPTION, NULL, true, CLI_OUTDIR_ALLOWED},
+    [OPT_OLD_O] = {"-o", NULL, true, CLI_OUTDIR_ALLOWED},
+    [OPT_OLD_OUTPUT] = {"--output", NULL, true, CLI_OUTDIR_ALLOWED},
     [OPT_FORCE] = {"--force", NULL, false, NULL},
     [OPT_HELP] = {"--help", "-h", false, NULL},
 };
 
 static void print_usage(FILE *f)
 {
-    fputs("Usage: arwalloc report RESULT.json -o DIR [--force]\n"
+    fputs("Usage: arwalloc report RESULT.json --output-dir DIR [--force]\n"
           "\n"
           "Rebuild a requirement report from the result.json of an earlier\n"
-          "'arwalloc allocate --report DIR' (it embeds its inputs, whose SHA-256 is checked):\n"
+          "'arwalloc allocate --output-dir DIR' (it embeds its inputs, whose SHA-256 is checked):\n"
           "DIR/report.html (plots, prints on A4), report.md, result.json, sigma.csv.\n"
           "\n"
           "Options (each also as --option=value):\n"
-          "  -o, --output DIR   the report directory to create\n"
-          "  --force            allow replacing an existing report directory\n"
+          "  --output-dir DIR   the report directory to create (new, in an existing\n"
+          "                     directory; it appears whole or not at all)\n"
+          "  --force            allow replacing an existing DIR that holds only a report\n"
           "  -h, --help         show this help\n"
           "\n"
           "Exit status: 0 success, 1 runtime failure, 2 bad command line or input.\n",
@@ -581,7 +392,7 @@ cli_exit cli_report(int argc, char **argv)
 {
     cli_error err = {{0}};
     cli_args it;
-    const char *input = NULL, *dir = NULL;
+    const char *input = NULL, *dir = NULL, *old = NULL;
     bool force = false, help = false, given[OPT_COUNT] = {false};
     cli_exit status = CLI_EXIT_OK;
     char q[CLI_QUOTE_SIZE];
@@ -609,31 +420,37 @@ cli_exit cli_report(int argc, char **argv)
             help = true;
             break;
         }
-        if (given[opt]) {
-            cli_error_set(&err, "%s: given more than once", specs[opt].name);
+        if (opt == OPT_OLD_O || opt == OPT_OLD_OUTPUT) {
+            if (!old)
+                old = specs[opt].name;
+            opt = OPT_OUTPUT_DIR;
+        }
+        if (cli_set_once(given, specs, opt, &err) != CLI_EXIT_OK) {
             status = CLI_EXIT_USAGE;
             break;
         }
-        given[opt] = true;
-        if (opt == OPT_OUTPUT)
+        if (opt == OPT_OUTPUT_DIR)
             dir = value;
         else
             force = true;
     }
+    if (old)
+        cli_outdir_note_old(PREFIX, old);
     if (status == CLI_EXIT_OK && help) {
         print_usage(stdout);
         return CLI_EXIT_OK;
     }
     if (status == CLI_EXIT_OK && !input) {
-        cli_error_set(&err, "no RESULT.json given (allowed: the result.json of 'arwalloc allocate --report DIR')");
+        cli_error_set(&err, "no RESULT.json given (allowed: the result.json of 'arwalloc allocate "
+                      "--output-dir DIR')");
         status = CLI_EXIT_USAGE;
     }
     if (status == CLI_EXIT_OK && !dir) {
-        cli_error_set(&err, "-o: missing (allowed: a directory to create)");
+        cli_error_set(&err, "%s: missing (allowed: %s)", CLI_OUTDIR_OPTION, CLI_OUTDIR_ALLOWED);
         status = CLI_EXIT_USAGE;
     }
     if (status == CLI_EXIT_OK)
-        status = cli_report_check_dir(dir, force, "-o", &err);
+        status = cli_outdir_check(dir, force, &cli_report_dir_kind, &err);
     char *text = NULL;
     size_t len = 0;
     arw_json_result *res = NULL;
@@ -650,8 +467,10 @@ cli_exit cli_report(int argc, char **argv)
             status = st == ARW_ERR_NO_MEMORY ? CLI_EXIT_FAILURE : CLI_EXIT_USAGE;
         }
     }
+    cli_outdir od = {0};
     if (status == CLI_EXIT_OK)
-        status = cli_report_write(&res->alloc, &res->inputs, input, dir, force, "-o", &err);
+        status = cli_report_write(&res->alloc, &res->inputs, input, dir, force, &od, &err);
+    cli_outdir_done(&od);
     if (status != CLI_EXIT_OK)
         fprintf(stderr, PREFIX ": %s\n", err.msg);
     arw_json_result_free(res);

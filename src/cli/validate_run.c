@@ -1,0 +1,295 @@
+/*
+ * cli/validate_run.c - the runs of 'arwalloc validate' (cli/validate_cli.h):
+ * an arw_montecarlo with its progress bar on a terminal (lines in a batch
+ * job) and a clean stop on Ctrl-C, and the model's sigma at the same times
+ * from an arw_predictor, in output units.
+ */
+#define _POSIX_C_SOURCE 200809L /* isatty, fileno, clock_gettime */
+
+#include <math.h>
+#include <signal.h>
+#include <stdbool.h>
+#include <stdint.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+#include <unistd.h>
+
+#include <arwalloc/arwalloc.h>
+
+#include "cli/args.h"
+#include "cli/validate_cli.h"
+#include "out/json_out.h"
+#include "out/validate_out.h"
+
+/* ---- Ctrl-C ---- */
+
+static volatile sig_atomic_t interrupted = 0;
+static void (*old_handler)(int) = SIG_ERR;
+
+static void on_sigint(int sig)
+{
+    (void)sig;
+    interrupted = 1;
+}
+
+void validate_catch_sigint(void)
+{
+    interrupted = 0;
+    old_handler = signal(SIGINT, on_sigint);
+}
+
+void validate_release_sigint(void)
+{
+    if (old_handler != SIG_ERR)
+        (void)signal(SIGINT, old_handler);
+    old_handler = SIG_ERR;
+}
+
+bool validate_interrupted(void)
+{
+    return interrupted != 0;
+}
+
+/* ---- progress ---- */
+
+typedef struct progress {
+    bool tty;
+    const char *label;
+    int last_permille;
+    double start_s, last_line_s; /* CLOCK_MONOTONIC */
+    double interval_s;           /* without a terminal: a line this often */
+} progress;
+
+/* Without a terminal: a line every 10 s, or every ARWALLOC_PROGRESS_INTERVAL_S
+ * (a positive number of seconds) when that is set. */
+static double progress_interval_s(void)
+{
+    const char *e = getenv("ARWALLOC_PROGRESS_INTERVAL_S");
+    char *end = NULL;
+    double v = e && *e ? strtod(e, &end) : 0.0;
+    return e && *e && end && *end == '\0' && v > 0.0 && isfinite(v) ? v : 10.0;
+}
+
+static double now_s(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
+/* "1 h 02 min", "3 min 05 s", "12 s" */
+static void eta_text(double s, char *buf, size_t size)
+{
+    if (!(s >= 0.0) || !isfinite(s))
+        snprintf(buf, size, "?");
+    else if (s >= 3600.0)
+        snprintf(buf, size, "%d h %02d min", (int)(s / 3600.0), (int)fmod(s / 60.0, 60.0));
+    else if (s >= 60.0)
+        snprintf(buf, size, "%d min %02d s", (int)(s / 60.0), (int)fmod(s, 60.0));
+    else
+        snprintf(buf, size, "%d s", (int)s);
+}
+
+static int on_progress(void *user, double fraction)
+{
+    progress *p = user;
+    int permille = (int)(fraction * 1000.0);
+    double t = now_s(), elapsed = t - p->start_s;
+    char eta[32];
+    eta_text(fraction > 0.0 ? elapsed * (1.0 - fraction) / fraction : NAN, eta, sizeof eta);
+    if (p->tty && permille != p->last_permille) {
+        p->last_permille = permille;
+        int filled = permille * 30 / 1000;
+        char bar[31];
+        for (int i = 0; i < 30; i++)
+            bar[i] = i < filled ? '#' : '.';
+        bar[30] = '\0';
+        fprintf(stderr, "\r\033[K" VALIDATE_PREFIX ": %s [%s] %5.1f %%, %s left", p->label, bar,
+                permille / 10.0, eta);
+        fflush(stderr);
+    } else if (!p->tty && t - p->last_line_s >= p->interval_s && fraction < 1.0) {
+        /* a batch job's log: a line every interval, none for a short run */
+        p->last_line_s = t;
+        fprintf(stderr, VALIDATE_PREFIX ": %s %.1f %% done, %s left\n", p->label, 100.0 * fraction, eta);
+        fflush(stderr);
+    }
+    return interrupted != 0;
+}
+
+static void progress_end(progress *p)
+{
+    if (p->tty && p->last_permille >= 0) {
+        fputs("\r\033[K", stderr);
+        fflush(stderr);
+    }
+}
+
+/* ---- the runs and the model ---- */
+
+void validate_result_free(validate_result *r)
+{
+    free(r->times_h);
+    free(r->mc);
+    free(r->lo);
+    free(r->hi);
+    free(r->model);
+    free(r->paper);
+    memset(r, 0, sizeof *r);
+}
+
+/* library output index -> report quantity, and unit factor (rad -> deg) */
+static const arw_json_quantity quantity_of[ARW_MC_QUANTITY_COUNT] = {
+    [ARW_OUT_POSITION_EAST] = ARW_JSON_POSITION_EAST,
+    [ARW_OUT_POSITION_NORTH] = ARW_JSON_POSITION_NORTH,
+    [ARW_OUT_VELOCITY_EAST] = ARW_JSON_VELOCITY_EAST,
+    [ARW_OUT_VELOCITY_NORTH] = ARW_JSON_VELOCITY_NORTH,
+    [ARW_OUT_HEADING] = ARW_JSON_HEADING,
+    [ARW_OUT_TILT_EAST] = ARW_JSON_TILT_EAST,
+    [ARW_OUT_TILT_NORTH] = ARW_JSON_TILT_NORTH,
+    [ARW_MC_POSITION_HORIZONTAL] = ARW_JSON_POSITION_HORIZONTAL,
+    [ARW_MC_VELOCITY_HORIZONTAL] = ARW_JSON_VELOCITY_HORIZONTAL,
+};
+
+static double unit_of(int q)
+{
+    return (q == ARW_OUT_HEADING || q == ARW_OUT_TILT_EAST || q == ARW_OUT_TILT_NORTH)
+               ? 1.0 / ARW_DEG_TO_RAD
+               : 1.0;
+}
+
+/* The model's sigma at the runs' step times; library-order rows. */
+static cli_exit model_sigma(const validate_mission *ms, arw_model_kind kind, const double *t_s,
+                            size_t n, double (*out)[ARW_MC_QUANTITY_COUNT], cli_error *err)
+{
+    arw_predictor *p = arw_predictor_create();
+    arw_status st = p ? ARW_OK : ARW_ERR_NO_MEMORY;
+    if (st == ARW_OK)
+        st = arw_predictor_set_latitude(p, ms->latitude_rad);
+    if (st == ARW_OK)
+        st = arw_predictor_set_earth(p, &ms->earth);
+    if (st == ARW_OK)
+        st = arw_predictor_set_model(p, kind);
+    if (st == ARW_OK) {
+        if (ms->navigation_axes)
+            st = arw_predictor_set_navigation_axes(p);
+        else if (ms->history)
+            st = arw_predictor_set_attitude_history(p, ms->history);
+    }
+    if (st == ARW_OK)
+        st = arw_predictor_set_times(p, t_s, n);
+    if (st == ARW_OK)
+        st = arw_predictor_run(p);
+    for (size_t k = 0; k < n && st == ARW_OK; k++) {
+        arw_errors e;
+        st = arw_predictor_errors(p, k, ms->arw_rad_per_sqrt_s, &e);
+        for (int m = 0; m < ARW_OUTPUT_COUNT && st == ARW_OK; m++)
+            out[k][m] = arw_errors_sigma(&e, (arw_output)m);
+        out[k][ARW_MC_POSITION_HORIZONTAL] = e.position_horizontal_m;
+        out[k][ARW_MC_VELOCITY_HORIZONTAL] = e.velocity_horizontal_mps;
+    }
+    if (st != ARW_OK) {
+        const char *msg = p ? arw_predictor_errmsg(p) : "";
+        cli_error_set(err, "model: %s", msg[0] ? msg : arw_status_to_string(st));
+    }
+    arw_predictor_destroy(p);
+    return st == ARW_OK ? CLI_EXIT_OK : CLI_EXIT_FAILURE;
+}
+
+static void to_report_row(const double lib[ARW_MC_QUANTITY_COUNT], arw_json_sigma_row row)
+{
+    for (int q = 0; q < ARW_MC_QUANTITY_COUNT; q++)
+        row[quantity_of[q]] = lib[q] * unit_of(q);
+}
+
+cli_exit validate_run(const validate_options *o, const validate_mission *ms, arw_model_kind kind,
+                      bool with_paper, uint64_t seed, const char *label, validate_result *res,
+                      cli_error *err)
+{
+    cli_exit status = CLI_EXIT_OK;
+    size_t n = o->m.time_count;
+    double *t_s = malloc(n * sizeof *t_s);
+    arw_mc_point *pts = malloc(n * sizeof *pts);
+    double(*mod)[ARW_MC_QUANTITY_COUNT] = malloc(n * sizeof *mod);
+    double(*pap)[ARW_MC_QUANTITY_COUNT] = malloc(n * sizeof *pap);
+    res->times_h = malloc(n * sizeof *res->times_h);
+    res->mc = malloc(n * sizeof *res->mc);
+    res->lo = malloc(n * sizeof *res->lo);
+    res->hi = malloc(n * sizeof *res->hi);
+    res->model = malloc(n * sizeof *res->model);
+    res->paper = with_paper ? malloc(n * sizeof *res->paper) : NULL;
+    arw_montecarlo *mc = arw_montecarlo_create();
+    if (!t_s || !pts || !mod || !pap || !res->times_h || !res->mc || !res->lo || !res->hi ||
+        !res->model || (with_paper && !res->paper) || !mc) {
+        cli_error_set(err, "out of memory (%zu report times)", n);
+        status = CLI_EXIT_FAILURE;
+        goto done;
+    }
+    for (size_t k = 0; k < n; k++)
+        t_s[k] = o->m.times_h[k] * ARW_HOUR_S;
+    double t0 = now_s();
+    progress pr = {isatty(fileno(stderr)) != 0, label, -1, t0, t0, progress_interval_s()};
+    arw_status st = arw_montecarlo_set_latitude(mc, ms->latitude_rad);
+    if (st == ARW_OK)
+        st = arw_montecarlo_set_earth(mc, &ms->earth);
+    if (st == ARW_OK)
+        st = arw_montecarlo_set_attitude_history(mc, ms->history);
+    if (st == ARW_OK)
+        st = ms->navigation_axes ? arw_montecarlo_set_navigation_noise(mc, ms->arw_rad_per_sqrt_s)
+                                 : arw_montecarlo_set_gyros(mc, ms->arw_rad_per_sqrt_s);
+    if (st == ARW_OK)
+        st = arw_montecarlo_set_runs(mc, (size_t)o->runs, seed);
+    if (st == ARW_OK)
+        st = arw_montecarlo_set_threads(mc, o->threads);
+    if (st == ARW_OK)
+        st = arw_montecarlo_set_imu_rate(mc, o->imu_rate_hz);
+    if (st == ARW_OK)
+        st = arw_montecarlo_set_confidence(mc, VALIDATE_CONFIDENCE);
+    if (st == ARW_OK)
+        st = arw_montecarlo_set_times(mc, t_s, n);
+    if (st == ARW_OK)
+        st = arw_montecarlo_set_progress(mc, on_progress, &pr);
+    if (st == ARW_OK)
+        st = arw_montecarlo_run(mc);
+    progress_end(&pr);
+    if (st != ARW_OK) {
+        const char *msg = arw_montecarlo_errmsg(mc);
+        cli_error_set(err, "%s", msg[0] ? msg : arw_status_to_string(st));
+        status = CLI_EXIT_FAILURE;
+        goto done;
+    }
+    res->n = arw_montecarlo_time_count(mc);
+    res->completed = !arw_montecarlo_cancelled(mc);
+    for (size_t k = 0; k < res->n; k++) {
+        (void)arw_montecarlo_point(mc, k, &pts[k]);
+        t_s[k] = pts[k].time_s;
+    }
+    if (res->n > 0) {
+        status = model_sigma(ms, kind, t_s, res->n, mod, err);
+        if (status == CLI_EXIT_OK && with_paper)
+            status = model_sigma(ms, ARW_MODEL_PAPER, t_s, res->n, pap, err);
+        if (status != CLI_EXIT_OK)
+            goto done;
+    }
+    res->inside = arw_mc_inside_fraction(pts, (const double(*)[ARW_MC_QUANTITY_COUNT])mod, res->n);
+    res->paper_inside =
+        with_paper ? arw_mc_inside_fraction(pts, (const double(*)[ARW_MC_QUANTITY_COUNT])pap, res->n)
+                   : NAN;
+    for (size_t k = 0; k < res->n; k++) {
+        res->times_h[k] = pts[k].time_s / ARW_HOUR_S;
+        to_report_row(pts[k].sigma, res->mc[k]);
+        to_report_row(pts[k].lower, res->lo[k]);
+        to_report_row(pts[k].upper, res->hi[k]);
+        to_report_row(mod[k], res->model[k]);
+        if (with_paper)
+            to_report_row(pap[k], res->paper[k]);
+    }
+done:
+    arw_montecarlo_destroy(mc);
+    free(t_s);
+    free(pts);
+    free(mod);
+    free(pap);
+    return status;
+}
