@@ -58,7 +58,8 @@ endif()
 # library (public symbols only) and one static library (every symbol, for
 # the tests and the benchmarks).
 set(ARW_LAYERS core mission model reqs eval alloc report sweep sim io out)
-set(ARW_SRC_core core/status.c core/attitude.c core/earth.c core/sha256.c core/text.c)
+set(ARW_SRC_core core/status.c core/attitude.c core/earth.c core/sha256.c core/text.c
+    core/quantity.c)
 set(ARW_SRC_mission mission/history.c mission/mission.c)
 set(ARW_SRC_model model/system.c model/gram.c model/closed.c model/expm.c model/exact.c
     model/paper.c model/model.c model/varying.c)
@@ -247,6 +248,7 @@ if(ARW_BUILD_TESTS)
   endif()
   arw_add_test(test_mission)
   arw_add_test(test_copies)
+  arw_add_test(test_quantity)
   arw_add_test(test_builders)
   if(CMAKE_C_COMPILER_ID MATCHES "GNU|Clang" AND NOT APPLE)
     target_compile_definitions(test_builders PRIVATE ARW_TEST_WRAP_MALLOC)

@@ -26,6 +26,7 @@ RANK = {name: i for i, name in enumerate(LAYERS)}
 # the layer of each public header (arwalloc.h, the whole API, is above all)
 PUBLIC = {
     "common.h": "core", "attitude.h": "core", "earth.h": "core", "sha256.h": "core",
+    "quantity.h": "core",
     "mission.h": "mission", "model.h": "model",
     "statistics.h": "reqs", "requirements.h": "reqs",
     "predict.h": "eval", "allocate.h": "alloc", "report.h": "report", "sweep.h": "sweep",

@@ -4,6 +4,7 @@
 #include "arwalloc/common.h"
 #include "arwalloc/attitude.h"
 #include "arwalloc/earth.h"
+#include "arwalloc/quantity.h"
 #include "arwalloc/sha256.h"
 #include "arwalloc/model.h"
 #include "arwalloc/predict.h"

@@ -19,9 +19,8 @@
  * Units of gamma: (SI unit of the output)^2 per (rad^2/s); outputs are in
  * m (position), m/s (velocity), rad (heading psiU and tilts psiE, psiN).
  *
- * arw_model is a caller-owned struct (it holds no pointers and may be copied);
- * its members are private: set them with arw_model_init() only.  A model is
- * immutable after init and may be shared between threads.
+ * arw_model is opaque: made by arw_model_create, immutable, and safe to share
+ * between threads.
  */
 #ifndef ARWALLOC_MODEL_H
 #define ARWALLOC_MODEL_H
@@ -30,6 +29,7 @@
 
 #include "arwalloc/common.h"
 #include "arwalloc/earth.h"
+#include "arwalloc/quantity.h"
 #include "arwalloc/mission.h"
 
 #ifdef __cplusplus
@@ -55,17 +55,6 @@ ARW_API const char *arw_model_kind_name(arw_model_kind kind);
 /* Parses those names; ARW_ERR_INVALID_ARGUMENT for anything else. */
 ARW_API arw_status arw_model_kind_parse(const char *name, arw_model_kind *kind);
 
-/* Outputs, in this order everywhere (arrays, JSON, CSV). */
-typedef enum arw_output {
-    ARW_OUT_POSITION_EAST = 0, /* R cos(L) dlambda, m */
-    ARW_OUT_POSITION_NORTH,    /* R dL, m */
-    ARW_OUT_VELOCITY_EAST,     /* dvE, m/s */
-    ARW_OUT_VELOCITY_NORTH,    /* dvN, m/s */
-    ARW_OUT_HEADING,           /* psiU, rad */
-    ARW_OUT_TILT_EAST,         /* psiE, rad */
-    ARW_OUT_TILT_NORTH,        /* psiN, rad */
-    ARW_OUTPUT_COUNT
-} arw_output;
 
 /* Moment index: the seven outputs, then two east-north covariances. */
 enum {
@@ -74,8 +63,6 @@ enum {
     ARW_MOMENT_COUNT
 };
 
-/* Snake-case output names used in JSON and CSV, e.g. "position_east_m". */
-ARW_API const char *arw_output_key(arw_output output);
 
 typedef struct arw_moments {
     double time_s;

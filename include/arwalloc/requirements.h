@@ -23,29 +23,12 @@
 #include "arwalloc/common.h"
 #include "arwalloc/mission.h"
 #include "arwalloc/model.h"
+#include "arwalloc/quantity.h"
 
 #ifdef __cplusplus
 extern "C" {
 #endif
 
-/* Limited quantities ("position_east", ...). */
-typedef enum arw_quantity {
-    ARW_Q_POSITION_EAST = 0,
-    ARW_Q_POSITION_NORTH,
-    ARW_Q_POSITION_HORIZONTAL,
-    ARW_Q_VELOCITY_EAST,
-    ARW_Q_VELOCITY_NORTH,
-    ARW_Q_VELOCITY_HORIZONTAL,
-    ARW_Q_HEADING,
-    ARW_Q_TILT_EAST,
-    ARW_Q_TILT_NORTH,
-    ARW_QUANTITY_COUNT
-} arw_quantity;
-
-/* "position_east", ...; "unknown" otherwise (never NULL). */
-ARW_API const char *arw_quantity_name(arw_quantity q);
-/* 1 for the two horizontal quantities. */
-ARW_API int arw_quantity_is_horizontal(arw_quantity q);
 
 /* Statistics.
  *   scalar quantities: K_SIGMA ("1sigma" (default), "2sigma", "3sigma"; value

@@ -26,6 +26,13 @@ arw_status arw__fail(char *errmsg, size_t size, arw_status st, const char *fmt, 
     ARW__PRINTF(4, 5);
 #define ARW__FAIL(errmsg, st, ...) arw__fail((errmsg), sizeof(errmsg), (st), __VA_ARGS__)
 
+/* ---- quantities (quantity.c) ---- */
+
+#include "arwalloc/quantity.h"
+
+/* "position_east", ... indexed by arw_quantity (arw_quantity_name). */
+extern const char *const arw__quantity_names[ARW_QUANTITY_COUNT];
+
 /* ---- text (text.c) ---- */
 
 /* A number as the shortest of %.15g, %.16g, %.17g that reads back exactly,

@@ -30,14 +30,6 @@ arw_status arw_model_kind_parse(const char *name, arw_model_kind *kind)
     return ARW_ERR_INVALID_ARGUMENT;
 }
 
-const char *arw_output_key(arw_output output)
-{
-    static const char *const keys[ARW_OUTPUT_COUNT] = {
-        "position_east_m", "position_north_m", "velocity_east_mps", "velocity_north_mps",
-        "heading_deg",     "tilt_east_deg",    "tilt_north_deg"};
-    return (unsigned)output < ARW_OUTPUT_COUNT ? keys[output] : "unknown";
-}
-
 arw_status arw__model_init(arw_model *m, arw_model_kind kind, const arw_earth *earth,
                            double latitude_rad)
 {

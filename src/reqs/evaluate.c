@@ -10,24 +10,12 @@
 #include "arwalloc/requirements.h"
 #include "arwalloc/statistics.h"
 
-/* The library's outputs behind each quantity (east and north for the
- * horizontal ones). */
-static const int quantity_outputs[ARW_QUANTITY_COUNT][2] = {
-    [ARW_Q_POSITION_EAST] = {ARW_OUT_POSITION_EAST, ARW_OUT_POSITION_EAST},
-    [ARW_Q_POSITION_NORTH] = {ARW_OUT_POSITION_NORTH, ARW_OUT_POSITION_NORTH},
-    [ARW_Q_POSITION_HORIZONTAL] = {ARW_OUT_POSITION_EAST, ARW_OUT_POSITION_NORTH},
-    [ARW_Q_VELOCITY_EAST] = {ARW_OUT_VELOCITY_EAST, ARW_OUT_VELOCITY_EAST},
-    [ARW_Q_VELOCITY_NORTH] = {ARW_OUT_VELOCITY_NORTH, ARW_OUT_VELOCITY_NORTH},
-    [ARW_Q_VELOCITY_HORIZONTAL] = {ARW_OUT_VELOCITY_EAST, ARW_OUT_VELOCITY_NORTH},
-    [ARW_Q_HEADING] = {ARW_OUT_HEADING, ARW_OUT_HEADING},
-    [ARW_Q_TILT_EAST] = {ARW_OUT_TILT_EAST, ARW_OUT_TILT_EAST},
-    [ARW_Q_TILT_NORTH] = {ARW_OUT_TILT_NORTH, ARW_OUT_TILT_NORTH},
-};
-
 void arw__quantity_outputs(arw_quantity q, int *east, int *north)
 {
-    *east = quantity_outputs[q][0];
-    *north = quantity_outputs[q][1];
+    arw_output e = ARW_OUT_POSITION_EAST, n = ARW_OUT_POSITION_EAST;
+    (void)arw_quantity_outputs(q, &e, &n);
+    *east = (int)e;
+    *north = (int)n;
 }
 
 static double weighted(double s[ARW_MOMENT_COUNT][3], int m, const double u[3])
@@ -48,7 +36,8 @@ arw_status arw_requirement_value(const arw_requirement *r, double s[ARW_MOMENT_C
             return ARW_ERR_OUT_OF_RANGE;
         u[i] = arw_rad_per_sqrt_s[i] * arw_rad_per_sqrt_s[i];
     }
-    int e = quantity_outputs[r->quantity][0], n = quantity_outputs[r->quantity][1];
+    int e, n;
+    arw__quantity_outputs(r->quantity, &e, &n);
     /* variances are >= 0: clamp round-off at t ~ 0 */
     double ve = fmax(weighted(s, e, u), 0.0), vn = fmax(weighted(s, n, u), 0.0);
     double v;

@@ -16,11 +16,10 @@
 #include <stddef.h>
 
 #include "arwalloc/requirements.h"
+#include "core/core_internal.h"
 
 /* ---- tables ---- */
 
-/* "position_east", ... indexed by arw_quantity. */
-extern const char *const arw__quantity_names[ARW_QUANTITY_COUNT];
 /* 0 positions, 1 velocities, 2 angles (q valid). */
 int arw__quantity_kind(arw_quantity q);
 

@@ -26,11 +26,6 @@
 
 /* ---- tables ---- */
 
-const char *const arw__quantity_names[ARW_QUANTITY_COUNT] = {
-    "position_east", "position_north", "position_horizontal",
-    "velocity_east", "velocity_north", "velocity_horizontal",
-    "heading",       "tilt_east",      "tilt_north"};
-
 const arw__limit_unit arw__limit_units[ARW__LIMIT_UNIT_COUNT] = {
     {"limit_m", "m", 0, 1.0},
     {"limit_km", "km", 0, 1000.0},
@@ -46,16 +41,6 @@ static const char *const kind_units[3] = {"m, km or nmi", "mps",
 static const char *const kind_plural[3] = {"positions", "velocities",
                                            "angles (heading and tilts)"};
 static const char *const kind_si[3] = {"m", "m/s", "rad"};
-
-const char *arw_quantity_name(arw_quantity q)
-{
-    return (unsigned)q < ARW_QUANTITY_COUNT ? arw__quantity_names[q] : "unknown";
-}
-
-int arw_quantity_is_horizontal(arw_quantity q)
-{
-    return q == ARW_Q_POSITION_HORIZONTAL || q == ARW_Q_VELOCITY_HORIZONTAL;
-}
 
 int arw__quantity_kind(arw_quantity q)
 {
