@@ -69,9 +69,10 @@ set(ARW_SRC_alloc alloc/allocate.c alloc/alloc_gp.c alloc/alloc_certify.c alloc/
 set(ARW_SRC_report report/report.c)
 set(ARW_SRC_sweep sweep/apply.c sweep/sweep.c)
 set(ARW_SRC_sim sim/rng.c sim/chi2.c sim/strapdown.c sim/montecarlo.c)
-set(ARW_SRC_io io/json_util.c io/profile.c io/csv_attitude.c io/requirements_json.c)
-set(ARW_SRC_out out/json_out.c out/report_json.c out/sweep_out.c out/validate_out.c
-    out/report_write.c out/svg.c out/svg_text.c)
+set(ARW_SRC_io io/json_util.c io/profile.c io/profile_attitude.c io/csv_attitude.c
+    io/requirements_json.c io/cost_json.c)
+set(ARW_SRC_out out/json_write.c out/json_out.c out/report_json.c out/sweep_out.c
+    out/validate_out.c out/report_text.c out/report_write.c out/svg.c out/svg_text.c)
 # the library proper: every layer but out (the CLI's writers)
 set(ARW_LIB_LAYERS core mission model reqs eval alloc report sweep sim io)
 

@@ -18,8 +18,9 @@
  * Build and run (clang; from the repository root; the seed corpus is copied
  * so that the fuzzer's new inputs do not land in the repository):
  *   clang -g -O1 -fsanitize=fuzzer,address,undefined -I include -I src \
- *     tests/fuzz_profile.c src/io/json_util.c src/io/profile.c src/io/csv_attitude.c \
- *     src/mission/*.c src/core/*.c -lcjson -lm -o fuzz_profile
+ *     tests/fuzz_profile.c src/io/json_util.c src/io/profile.c src/io/profile_attitude.c \
+ *     src/io/csv_attitude.c $(ls src/mission/[a-z]*.c src/core/[a-z]*.c) \
+ *     -lcjson -lm -o fuzz_profile
  *   cp -r tests/fuzz_corpus "$TMP/corpus"
  *   ARW_FUZZ_BASE_DIR=tests/profile_cases ./fuzz_profile -max_total_time=30 "$TMP/corpus"
  */

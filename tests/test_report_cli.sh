@@ -267,7 +267,7 @@ run report nope.json --output-dir out
 expect_err "missing file" 2 "arwalloc report: 'nope.json': cannot open: No such file or directory"
 printf '{"feasible": true,\n  "model": }\n' >"$W/bad.json"
 run report bad.json --output-dir out
-expect_err "malformed" 2 "arwalloc report: bad.json:2:12: malformed JSON (allowed: the result.json that 'arwalloc allocate --report' writes)"
+expect_err "malformed" 2 "arwalloc report: bad.json:2:12: malformed JSON (allowed: the result.json that 'arwalloc allocate --output-dir' writes)"
 python3 - "$W/rep/result.json" "$W/tampered.json" "$W/noinputs.json" "$W/badarw.json" <<'PY'
 import json, sys
 r = json.load(open(sys.argv[1]))
@@ -284,7 +284,7 @@ now=$(python3 -c 'import json,sys,hashlib; print(hashlib.sha256(json.load(open(s
 run report tampered.json --output-dir out
 expect_err "tampered input" 2 "arwalloc report: tampered.json: \$.inputs.profiles[0]: sha256 '$good...' does not match the embedded text (sha256 $now...): the file was changed after it was written"
 run report noinputs.json --output-dir out
-expect_err "no inputs" 2 "arwalloc report: noinputs.json: \$: missing member \"inputs\" (allowed: the result.json that 'arwalloc allocate --report' writes)"
+expect_err "no inputs" 2 "arwalloc report: noinputs.json: \$: missing member \"inputs\" (allowed: the result.json that 'arwalloc allocate --output-dir' writes)"
 run report badarw.json --output-dir out
 expect_err "bad ARW" 2 "arwalloc report: badarw.json: \$.arw_deg_per_sqrt_h: y: -1 is out of range (allowed: > 0 deg/sqrt(h))"
 # ---- an attitude CSV: recorded by path and SHA-256, checked again on rebuild ----

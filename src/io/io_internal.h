@@ -1,7 +1,8 @@
 /*
- * io/io_internal.h - what profile.c, csv_attitude.c and the fuzz
- * harness share: message helpers, the rules every attitude sample obeys
- * (inline "samples" and "samples_csv" alike), and the streaming CSV reader.
+ * io/io_internal.h - what the profile readers (profile.c,
+ * profile_attitude.c), csv_attitude.c and the fuzz harness share: message
+ * helpers, the rules every attitude sample obeys (inline "samples" and
+ * "samples_csv" alike), and the streaming CSV reader.
  *
  * Nothing here keeps state between calls; every function works on the
  * struct it is given.  Messages are one line, written to err (when err is

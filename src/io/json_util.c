@@ -2,8 +2,9 @@
  * io/json_util.c - the JSON checks that every input of the library shares
  * (mission profiles, requirements, cost models): the strict RFC 8259 syntax
  * pass with line:column, JSON paths in messages, duplicate keys and
- * overflowing numbers, unknown keys with the nearest known one, typed member
- * access.  No state outside the structs passed in.
+ * overflowing numbers, the three together (arw__j_load), unknown keys with
+ * the nearest known one, typed member access.  No state outside the structs
+ * passed in.
  */
 #define _POSIX_C_SOURCE 200809L
 
@@ -34,6 +35,16 @@ arw_status arw__j_fail(arw__jctx *c, arw_status st, const char *fmt, ...)
         va_end(ap);
     }
     return st;
+}
+
+void arw__j_ctx_init(arw__jctx *c, const char *label, const char *dflt, char *err, size_t err_size)
+{
+    memset(c, 0, sizeof *c);
+    c->label = label && label[0] ? label : dflt;
+    c->err = err;
+    c->err_size = err_size;
+    if (err && err_size)
+        err[0] = '\0';
 }
 
 void arw__j_path_set_root(arw__jctx *c)
@@ -384,17 +395,42 @@ static int enter(arw__jsyntax *sx)
     return 1;
 }
 
+/* At close (a container's end): consumes it and leaves the level. */
+static int leave(arw__jsyntax *sx, char close)
+{
+    if (sx->pos < sx->len && sx->s[sx->pos] == close) {
+        sx->pos++;
+        sx->depth--;
+        return 1;
+    }
+    return 0;
+}
+
+/* After an object member or an array element (what): 1 at ',' (consumed:
+ * another follows), 2 at close (consumed: the container ends), 0 with the
+ * message otherwise. */
+static int after_item(arw__jsyntax *sx, char close, const char *what)
+{
+    char buf[24];
+    skip_ws(sx);
+    if (sx->pos < sx->len && sx->s[sx->pos] == ',') {
+        sx->pos++;
+        return 1;
+    }
+    if (leave(sx, close))
+        return 2;
+    return syntax_fail(sx, sx->pos, "expected ',' or '%c' after %s, got %s%s", close, what,
+                       got_text(sx, sx->pos, buf), hint_after_text(sx, sx->pos));
+}
+
 static int check_object(arw__jsyntax *sx)
 {
     char buf[24];
     if (!enter(sx))
         return 0;
     skip_ws(sx);
-    if (sx->pos < sx->len && sx->s[sx->pos] == '}') {
-        sx->pos++;
-        sx->depth--;
+    if (leave(sx, '}'))
         return 1;
-    }
     for (int after_comma = 0;; after_comma = 1) {
         skip_ws(sx);
         if (sx->pos >= sx->len || sx->s[sx->pos] != '"') {
@@ -413,32 +449,19 @@ static int check_object(arw__jsyntax *sx)
         sx->pos++;
         if (!check_value(sx))
             return 0;
-        skip_ws(sx);
-        if (sx->pos < sx->len && sx->s[sx->pos] == ',') {
-            sx->pos++;
-            continue;
-        }
-        if (sx->pos < sx->len && sx->s[sx->pos] == '}') {
-            sx->pos++;
-            sx->depth--;
-            return 1;
-        }
-        return syntax_fail(sx, sx->pos, "expected ',' or '}' after an object member, got %s%s",
-                           got_text(sx, sx->pos, buf), hint_after_text(sx, sx->pos));
+        int next = after_item(sx, '}', "an object member");
+        if (next != 1)
+            return next == 2;
     }
 }
 
 static int check_array(arw__jsyntax *sx)
 {
-    char buf[24];
     if (!enter(sx))
         return 0;
     skip_ws(sx);
-    if (sx->pos < sx->len && sx->s[sx->pos] == ']') {
-        sx->pos++;
-        sx->depth--;
+    if (leave(sx, ']'))
         return 1;
-    }
     for (;;) {
         skip_ws(sx); /* after '[' (not ']': handled above) or after ',' */
         if (sx->pos < sx->len && sx->s[sx->pos] == ']')
@@ -446,18 +469,9 @@ static int check_array(arw__jsyntax *sx)
                                "expected a value after ',', got ']' (no trailing commas)");
         if (!check_value(sx))
             return 0;
-        skip_ws(sx);
-        if (sx->pos < sx->len && sx->s[sx->pos] == ',') {
-            sx->pos++;
-            continue;
-        }
-        if (sx->pos < sx->len && sx->s[sx->pos] == ']') {
-            sx->pos++;
-            sx->depth--;
-            return 1;
-        }
-        return syntax_fail(sx, sx->pos, "expected ',' or ']' after an array element, got %s%s",
-                           got_text(sx, sx->pos, buf), hint_after_text(sx, sx->pos));
+        int next = after_item(sx, ']', "an array element");
+        if (next != 1)
+            return next == 2;
     }
 }
 
@@ -622,6 +636,57 @@ arw_status arw__j_walk(arw__jctx *c, const cJSON *item)
     return ARW_OK;
 }
 
+/* ---- passes 1 to 3 together ---- */
+
+arw_status arw__j_load(arw__jctx *c, const char *json, size_t len, int terminated,
+                       size_t max_bytes, const char *limit_name, const char *member, cJSON **root)
+{
+    arw__jsyntax sx;
+    *root = NULL;
+    if (len > max_bytes)
+        return arw__j_fail(c, ARW_ERR_INVALID_ARGUMENT, "larger than %zu MiB (%s)",
+                           max_bytes / (1024u * 1024u), limit_name);
+    if (!arw__j_check_syntax(&sx, json, len)) {
+        size_t line, col;
+        arw__j_line_col(json, sx.err_pos, &line, &col);
+        arw__set_err(c->err, c->err_size, "%s:%zu:%zu: malformed JSON: %s", c->label, line, col,
+                     sx.msg);
+        return ARW_ERR_INVALID_ARGUMENT;
+    }
+    /* cJSON needs the NUL inside the length with require_null_terminated */
+    char *copy = NULL;
+    if (!terminated) {
+        copy = malloc(len + 1);
+        if (!copy)
+            return arw__j_fail(c, ARW_ERR_NO_MEMORY, "out of memory (copying %zu bytes)", len);
+        memcpy(copy, json, len);
+        copy[len] = '\0';
+    }
+    const char *text = copy ? copy : json;
+    const char *end = NULL;
+    cJSON *r = cJSON_ParseWithLengthOpts(text, len + 1, &end, 1);
+    if (!r) {
+        size_t line = 1, col = 1;
+        if (end && end >= text && end <= text + len)
+            arw__j_line_col(text, (size_t)(end - text), &line, &col);
+        free(copy);
+        arw__set_err(c->err, c->err_size, "%s:%zu:%zu: out of memory while parsing the JSON",
+                     c->label, line, col);
+        return ARW_ERR_NO_MEMORY;
+    }
+    free(copy);
+    arw__j_path_set_root(c);
+    if (member)
+        arw__j_path_key(c, member);
+    arw_status st = arw__j_walk(c, r);
+    if (st != ARW_OK) {
+        cJSON_Delete(r);
+        return st;
+    }
+    *root = r;
+    return ARW_OK;
+}
+
 /* ---- pass 4 helpers: keys, members, numbers ---- */
 
 /* Levenshtein distance, or a large number when either string is long. */
@@ -689,6 +754,25 @@ arw_status arw__j_check_keys(arw__jctx *c, const cJSON *obj, const char *const *
     return ARW_OK;
 }
 
+arw_status arw__j_object_keys(arw__jctx *c, const cJSON *item, const char *what,
+                              const char *const *allowed, size_t n)
+{
+    arw_status st = arw__j_expect_type(c, item, cJSON_IsObject(item), what);
+    return st == ARW_OK ? arw__j_check_keys(c, item, allowed, n) : st;
+}
+
+arw_status arw__j_optional_object(arw__jctx *c, const cJSON *obj, const char *key,
+                                  const char *const *allowed, size_t n, const cJSON **item,
+                                  size_t *mark)
+{
+    *item = arw__j_member(obj, key);
+    *mark = c->path_len;
+    if (!*item)
+        return ARW_OK;
+    *mark = arw__j_path_key(c, key);
+    return arw__j_object_keys(c, *item, "an object", allowed, n);
+}
+
 const cJSON *arw__j_member(const cJSON *obj, const char *key)
 {
     return cJSON_GetObjectItemCaseSensitive(obj, key);
@@ -723,3 +807,57 @@ arw_status arw__j_number_member(arw__jctx *c, const cJSON *obj, const char *key,
     return ARW_OK;
 }
 
+
+arw_status arw__j_name_lookup(arw__jctx *c, const char *s, const char *const *names, size_t n,
+                              const char *what, const char *allowed_text, size_t *index)
+{
+    size_t best = SIZE_MAX, best_i = 0;
+    for (size_t i = 0; i < n; i++) {
+        if (strcmp(s, names[i]) == 0) {
+            *index = i;
+            return ARW_OK;
+        }
+        size_t d = arw__j_edit_distance(s, names[i]);
+        if (d < best) {
+            best = d;
+            best_i = i;
+        }
+    }
+    char shown[QUOTE_SIZE];
+    arw__quote(shown, sizeof shown, s, strlen(s), QUOTE_MAX, 1);
+    size_t near = strlen(names[best_i]) / 3;
+    if (best <= (near > 2 ? near : 2))
+        return arw__j_fail(c, ARW_ERR_INVALID_ARGUMENT, "'%s' is not %s (did you mean '%s'?)", shown,
+                    what, names[best_i]);
+    return arw__j_fail(c, ARW_ERR_INVALID_ARGUMENT, "'%s' is not %s (allowed: %s)", shown, what,
+                allowed_text);
+}
+
+arw_status arw__j_name_member(arw__jctx *c, const cJSON *obj, const char *key, const char *required,
+                              char *out, size_t size)
+{
+    out[0] = '\0';
+    const cJSON *item = arw__j_member(obj, key);
+    size_t mark = arw__j_path_key(c, key);
+    if (!item) {
+        if (required)
+            return arw__j_fail(c, ARW_ERR_INVALID_ARGUMENT, "missing (required: %s)", required);
+        arw__j_path_pop(c, mark);
+        return ARW_OK;
+    }
+    arw_status st = arw__j_expect_type(c, item, cJSON_IsString(item) && item->valuestring, "a string");
+    if (st != ARW_OK)
+        return st;
+    size_t n = strlen(item->valuestring);
+    if (n == 0)
+        return arw__j_fail(c, ARW_ERR_INVALID_ARGUMENT, "empty (allowed: 1 to %zu bytes)", size - 1);
+    if (n >= size) {
+        char shown[QUOTE_SIZE];
+        arw__quote(shown, sizeof shown, item->valuestring, n, QUOTE_MAX, 1);
+        return arw__j_fail(c, ARW_ERR_INVALID_ARGUMENT, "'%s' is %zu bytes long (allowed: 1 to %zu bytes)",
+                    shown, n, size - 1);
+    }
+    memcpy(out, item->valuestring, n + 1);
+    arw__j_path_pop(c, mark);
+    return ARW_OK;
+}

@@ -1,10 +1,11 @@
 /*
- * out/json_out.c - JSON text of a prediction report (cJSON).
+ * out/json_out.c - JSON text of a prediction report and of an allocation
+ * (cJSON).
  *
- * cJSON builds the document; numbers go in as raw text formatted here, so
- * that they read back exactly (see format_number), and each per-time array
- * goes in as one raw item, so a long grid costs about its text size in
- * memory rather than one cJSON node per number.
+ * Numbers go in as raw text that reads back exactly, and each per-time
+ * array as one raw item (out/json_write.h); a NaN or an infinity is refused
+ * (ARW_ERR_NOT_FINITE), but for the certificate numbers an allocation does
+ * not have, which are null.
  *
  * Every cJSON constructor may return NULL when out of memory.  Items are
  * attached to the tree as they are created (the cJSON_Add*ToObject helpers
@@ -13,13 +14,11 @@
  */
 #include "out/json_out.h"
 
-#include <math.h>
-#include <stdint.h>
-#include <stdio.h>
-#include <stdlib.h>
-#include <string.h>
+#include <stddef.h>
 
 #include <cjson/cJSON.h>
+
+#include "out/json_write.h"
 
 static const char *const quantity_keys[ARW_JSON_QUANTITY_COUNT] = {
     "position_east_m",   "position_north_m",   "position_horizontal_m",
@@ -41,257 +40,112 @@ void arw_json_free(char *text)
     cJSON_free(text);
 }
 
-/* Longest output of format_number: "-1.2345678901234567e-308". */
-#define NUMBER_MAX_LEN 24
-
-/* Writes finite v into buf with the fewest of 15, 16, 17 significant digits
- * that strtod reads back as v (17 always do), then turns the locale's decimal
- * comma, if any, into the '.' JSON requires.  Returns the length. */
-static size_t format_number(char buf[NUMBER_MAX_LEN + 8], double v)
-{
-    int len = 0;
-    for (int digits = 15; digits <= 17; digits++) {
-        len = snprintf(buf, NUMBER_MAX_LEN + 8, "%.*g", digits, v);
-        if (strtod(buf, NULL) == v) {
-            break;
-        }
-    }
-    for (int i = 0; i < len; i++) {
-        if (buf[i] == ',') {
-            buf[i] = '.';
-        }
-    }
-    return (size_t)len;
-}
-
 static arw_status add_number(cJSON *parent, const char *key, double v)
 {
-    char buf[NUMBER_MAX_LEN + 8];
-    if (!isfinite(v)) {
-        return ARW_ERR_NOT_FINITE;
-    }
-    (void)format_number(buf, v);
-    return cJSON_AddRawToObject(parent, key, buf) != NULL ? ARW_OK : ARW_ERR_NO_MEMORY;
+    return arw__json_add_number(parent, key, v, ARW__JSON_REFUSE);
 }
 
-/* Which per-row number a column holds. */
-typedef enum column_kind {
-    COLUMN_TIME,
-    COLUMN_SIGMA,
-    COLUMN_POSITION_EN,
-    COLUMN_VELOCITY_EN,
-    COLUMN_SHARE,
-    COLUMN_SENSITIVITY
-} column_kind;
-
-typedef struct column {
-    column_kind kind;
-    size_t q;    /* quantity, for SIGMA and SHARE */
-    size_t axis; /* gyro axis, for SHARE */
-} column;
-
-static double column_value(const arw_json_row *row, column c)
+static arw_status add_triple(cJSON *parent, const char *key, const char *const keys[3],
+                             const double v[3])
 {
-    switch (c.kind) {
-    case COLUMN_TIME:
-        return row->time_h;
-    case COLUMN_SIGMA:
-        return row->sigma[c.q];
-    case COLUMN_POSITION_EN:
-        return row->position_en_m2;
-    case COLUMN_VELOCITY_EN:
-        return row->velocity_en_m2ps2;
-    case COLUMN_SHARE:
-        return row->share[c.q][c.axis];
-    case COLUMN_SENSITIVITY:
-        return row->sensitivity[c.q][c.axis];
-    }
-    return (double)NAN;
+    return arw__json_add_triple(parent, key, keys, v, ARW__JSON_REFUSE);
 }
 
-/* parent[key] = [column c of every row], as one raw item. */
+/* parent[key] = [the double `offset` bytes into every row], as one raw item. */
 static arw_status add_column(cJSON *parent, const char *key, const arw_json_prediction *pred,
-                             column c)
+                             size_t offset)
 {
-    const size_t per_number = NUMBER_MAX_LEN + 2; /* the number and ", " */
-    size_t n = pred->row_count;
-    if (n > (SIZE_MAX - 3) / per_number) {
-        return ARW_ERR_NO_MEMORY;
-    }
-    char *text = malloc(n * per_number + 3); /* "[", "]", NUL */
-    if (text == NULL) {
-        return ARW_ERR_NO_MEMORY;
-    }
-    arw_status st = ARW_OK;
-    size_t len = 0;
-    text[len++] = '[';
-    for (size_t k = 0; k < n; k++) {
-        double v = column_value(&pred->rows[k], c);
-        if (!isfinite(v)) {
-            st = ARW_ERR_NOT_FINITE;
-            goto cleanup;
-        }
-        if (k > 0) {
-            text[len++] = ',';
-            text[len++] = ' ';
-        }
-        char buf[NUMBER_MAX_LEN + 8];
-        size_t m = format_number(buf, v);
-        memcpy(text + len, buf, m);
-        len += m;
-    }
-    text[len++] = ']';
-    text[len] = '\0';
-    if (cJSON_AddRawToObject(parent, key, text) == NULL) {
-        st = ARW_ERR_NO_MEMORY;
-    }
-cleanup:
-    free(text);
-    return st;
+    const void *first = pred->row_count ? (const char *)pred->rows + offset : NULL;
+    return arw__json_add_numbers(parent, key, first, sizeof *pred->rows, pred->row_count, ", ",
+                                 ARW__JSON_REFUSE);
 }
 
-/* parent[name] = {keys[i]: values[i]} for i < 3. */
-static arw_status add_triple(cJSON *parent, const char *name, const char *const keys[3],
-                             const double values[3])
+/* The keys before the per-time arrays. */
+static arw_status build_head(cJSON *root, const arw_json_prediction *pred,
+                             const char *const *axis_keys)
 {
-    cJSON *object = cJSON_AddObjectToObject(parent, name);
-    if (object == NULL) {
+    if (!cJSON_AddStringToObject(root, "arwalloc_version", arw_version()) ||
+        !cJSON_AddStringToObject(root, "model", pred->model))
         return ARW_ERR_NO_MEMORY;
+    arw_status st = add_number(root, "latitude_deg", pred->latitude_deg);
+    if (st == ARW_OK)
+        st = add_triple(root, "arw_deg_per_sqrt_h", axis_keys, pred->arw_deg_per_sqrt_h);
+    if (st == ARW_OK && pred->profile_name) {
+        cJSON *profile = cJSON_AddObjectToObject(root, "profile");
+        if (!profile || !cJSON_AddStringToObject(profile, "name", pred->profile_name))
+            return ARW_ERR_NO_MEMORY;
+        st = add_number(profile, "duration_h", pred->duration_h);
     }
-    for (size_t i = 0; i < 3; i++) {
-        arw_status st = add_number(object, keys[i], values[i]);
-        if (st != ARW_OK) {
-            return st;
-        }
+    if (st != ARW_OK || pred->navigation_axes)
+        return st;
+    if (pred->attitude_from_profile)
+        return cJSON_AddStringToObject(root, "attitude", "profile") ? ARW_OK : ARW_ERR_NO_MEMORY;
+    return add_triple(root, "attitude_deg", attitude_keys, pred->attitude_deg);
+}
+
+/* object[quantity][axis] = [...] for the row member [quantity][axis] at
+ * offset (share or sensitivity). */
+static arw_status add_per_axis(cJSON *object, const arw_json_prediction *pred,
+                               const char *const *axis_keys, size_t offset)
+{
+    arw_status st = ARW_OK;
+    for (size_t q = 0; st == ARW_OK && q < ARW_JSON_QUANTITY_COUNT; q++) {
+        cJSON *per_axis = cJSON_AddObjectToObject(object, quantity_keys[q]);
+        if (!per_axis)
+            return ARW_ERR_NO_MEMORY;
+        for (size_t a = 0; st == ARW_OK && a < 3; a++)
+            st = add_column(per_axis, axis_keys[a], pred, offset + (3 * q + a) * sizeof(double));
     }
-    return ARW_OK;
+    return st;
 }
 
 static arw_status build(cJSON *root, const arw_json_prediction *pred)
 {
     const char *const *axis_keys = pred->navigation_axes ? navigation_axis_keys : body_axis_keys;
-    arw_status st = ARW_OK;
-
-    if (cJSON_AddStringToObject(root, "arwalloc_version", arw_version()) == NULL ||
-        cJSON_AddStringToObject(root, "model", pred->model) == NULL) {
-        return ARW_ERR_NO_MEMORY;
-    }
-    st = add_number(root, "latitude_deg", pred->latitude_deg);
-    if (st != ARW_OK) {
+    arw_status st = build_head(root, pred, axis_keys);
+    if (st == ARW_OK)
+        st = add_column(root, "times_h", pred, offsetof(arw_json_row, time_h));
+    if (st != ARW_OK)
         return st;
-    }
-    st = add_triple(root, "arw_deg_per_sqrt_h", axis_keys, pred->arw_deg_per_sqrt_h);
-    if (st != ARW_OK) {
-        return st;
-    }
-    if (pred->profile_name != NULL) {
-        cJSON *profile = cJSON_AddObjectToObject(root, "profile");
-        if (profile == NULL || cJSON_AddStringToObject(profile, "name", pred->profile_name) == NULL) {
-            return ARW_ERR_NO_MEMORY;
-        }
-        st = add_number(profile, "duration_h", pred->duration_h);
-        if (st != ARW_OK) {
-            return st;
-        }
-    }
-    if (pred->attitude_from_profile && !pred->navigation_axes) {
-        if (cJSON_AddStringToObject(root, "attitude", "profile") == NULL) {
-            return ARW_ERR_NO_MEMORY;
-        }
-    } else if (!pred->navigation_axes) {
-        st = add_triple(root, "attitude_deg", attitude_keys, pred->attitude_deg);
-        if (st != ARW_OK) {
-            return st;
-        }
-    }
-    st = add_column(root, "times_h", pred, (column){COLUMN_TIME, 0, 0});
-    if (st != ARW_OK) {
-        return st;
-    }
-
     cJSON *sigma = cJSON_AddObjectToObject(root, "sigma");
-    if (sigma == NULL) {
+    if (!sigma)
         return ARW_ERR_NO_MEMORY;
-    }
-    for (size_t q = 0; q < ARW_JSON_QUANTITY_COUNT; q++) {
-        st = add_column(sigma, quantity_keys[q], pred, (column){COLUMN_SIGMA, q, 0});
-        if (st != ARW_OK) {
-            return st;
-        }
-    }
-
+    for (size_t q = 0; st == ARW_OK && q < ARW_JSON_QUANTITY_COUNT; q++)
+        st = add_column(sigma, quantity_keys[q], pred,
+                        offsetof(arw_json_row, sigma) + q * sizeof(double));
+    if (st != ARW_OK)
+        return st;
     cJSON *cov = cJSON_AddObjectToObject(root, "covariance");
-    if (cov == NULL) {
+    if (!cov)
         return ARW_ERR_NO_MEMORY;
-    }
-    st = add_column(cov, "position_en_m2", pred, (column){COLUMN_POSITION_EN, 0, 0});
-    if (st != ARW_OK) {
+    st = add_column(cov, "position_en_m2", pred, offsetof(arw_json_row, position_en_m2));
+    if (st == ARW_OK)
+        st = add_column(cov, "velocity_en_m2ps2", pred, offsetof(arw_json_row, velocity_en_m2ps2));
+    if (st != ARW_OK)
         return st;
-    }
-    st = add_column(cov, "velocity_en_m2ps2", pred, (column){COLUMN_VELOCITY_EN, 0, 0});
-    if (st != ARW_OK) {
-        return st;
-    }
-
     cJSON *share = cJSON_AddObjectToObject(root, "share");
-    if (share == NULL) {
+    if (!share)
         return ARW_ERR_NO_MEMORY;
-    }
-    for (size_t q = 0; q < ARW_JSON_QUANTITY_COUNT; q++) {
-        cJSON *per_axis = cJSON_AddObjectToObject(share, quantity_keys[q]);
-        if (per_axis == NULL) {
-            return ARW_ERR_NO_MEMORY;
-        }
-        for (size_t a = 0; a < 3; a++) {
-            st = add_column(per_axis, axis_keys[a], pred, (column){COLUMN_SHARE, q, a});
-            if (st != ARW_OK) {
-                return st;
-            }
-        }
-    }
-
+    st = add_per_axis(share, pred, axis_keys, offsetof(arw_json_row, share));
+    if (st != ARW_OK)
+        return st;
     cJSON *sens = cJSON_AddObjectToObject(root, "sensitivity");
-    if (sens == NULL ||
-        cJSON_AddStringToObject(sens, "unit", "(unit of the key)^2 per (deg/sqrt(h))^2") == NULL) {
+    if (!sens || !cJSON_AddStringToObject(sens, "unit", "(unit of the key)^2 per (deg/sqrt(h))^2"))
         return ARW_ERR_NO_MEMORY;
-    }
-    for (size_t q = 0; q < ARW_JSON_QUANTITY_COUNT; q++) {
-        cJSON *per_axis = cJSON_AddObjectToObject(sens, quantity_keys[q]);
-        if (per_axis == NULL) {
-            return ARW_ERR_NO_MEMORY;
-        }
-        for (size_t a = 0; a < 3; a++) {
-            st = add_column(per_axis, axis_keys[a], pred, (column){COLUMN_SENSITIVITY, q, a});
-            if (st != ARW_OK) {
-                return st;
-            }
-        }
-    }
-    return ARW_OK;
+    return add_per_axis(sens, pred, axis_keys, offsetof(arw_json_row, sensitivity));
 }
 
 arw_status arw_json_prediction_render(const arw_json_prediction *pred, char **text)
 {
-    if (text == NULL) {
+    if (text == NULL)
         return ARW_ERR_INVALID_ARGUMENT;
-    }
     *text = NULL;
-    if (pred == NULL || pred->model == NULL || (pred->rows == NULL && pred->row_count > 0)) {
+    if (pred == NULL || pred->model == NULL || (pred->rows == NULL && pred->row_count > 0))
         return ARW_ERR_INVALID_ARGUMENT;
-    }
     cJSON *root = cJSON_CreateObject();
-    if (root == NULL) {
+    if (root == NULL)
         return ARW_ERR_NO_MEMORY;
-    }
-    arw_status st = build(root, pred);
-    if (st == ARW_OK) {
-        *text = cJSON_Print(root);
-        if (*text == NULL) {
-            st = ARW_ERR_NO_MEMORY;
-        }
-    }
-    cJSON_Delete(root);
-    return st;
+    return arw__json_finish(root, build(root, pred), 1, text);
 }
 
 /* ---- allocation results ---- */
@@ -301,79 +155,76 @@ static arw_status add_string(cJSON *parent, const char *key, const char *v)
     return cJSON_AddStringToObject(parent, key, v ? v : "") ? ARW_OK : ARW_ERR_NO_MEMORY;
 }
 
-static arw_status build_allocation(cJSON *root, const arw_json_allocation *al)
+/* o["arw_deg_per_sqrt_h"] and the same in deg/h/sqrt(Hz). */
+static arw_status add_arw(cJSON *o, const double arw[3])
 {
-    arw_status st = ARW_OK;
-    if (!cJSON_AddBoolToObject(root, "feasible", al->feasible ? 1 : 0) ||
-        add_string(root, "model", al->model) != ARW_OK ||
-        cJSON_AddStringToObject(root, "arwalloc_version", arw_version()) == NULL)
+    double psd[3];
+    for (int i = 0; i < 3; i++)
+        psd[i] = arw[i] * ARW_DEG_PER_SQRT_H_TO_DEG_PER_H_PER_SQRT_HZ;
+    arw_status st = add_triple(o, "arw_deg_per_sqrt_h", body_axis_keys, arw);
+    return st == ARW_OK ? add_triple(o, "arw_deg_per_h_per_sqrt_hz", body_axis_keys, psd) : st;
+}
+
+/* o["grades"] = {"x": grade[0], "y": grade[1], "z": grade[2]}. */
+static arw_status add_grades(cJSON *o, const char *const grade[3])
+{
+    cJSON *g = cJSON_AddObjectToObject(o, "grades");
+    if (!g)
         return ARW_ERR_NO_MEMORY;
-    st = add_triple(root, "arw_deg_per_sqrt_h", body_axis_keys, al->arw_deg_per_sqrt_h);
-    if (st == ARW_OK) {
-        double psd[3];
-        for (int i = 0; i < 3; i++)
-            psd[i] = al->arw_deg_per_sqrt_h[i] * ARW_DEG_PER_SQRT_H_TO_DEG_PER_H_PER_SQRT_HZ;
-        st = add_triple(root, "arw_deg_per_h_per_sqrt_hz", body_axis_keys, psd);
-    }
-    if (st == ARW_OK)
-        st = add_number(root, "cost", al->cost);
-    if (st != ARW_OK)
-        return st;
-    if (al->grade[0]) {
-        cJSON *g = cJSON_AddObjectToObject(root, "grades");
-        cJSON *alts = cJSON_AddArrayToObject(root, "alternatives");
-        if (!g || !alts)
+    for (int i = 0; i < 3; i++)
+        if (add_string(g, body_axis_keys[i], grade[i]) != ARW_OK)
             return ARW_ERR_NO_MEMORY;
-        for (int i = 0; i < 3; i++)
-            if (add_string(g, body_axis_keys[i], al->grade[i]) != ARW_OK)
-                return ARW_ERR_NO_MEMORY;
-        for (size_t k = 0; k < al->alternative_count; k++) {
-            cJSON *o = cJSON_CreateObject();
-            if (!o)
-                return ARW_ERR_NO_MEMORY;
-            cJSON_AddItemToArray(alts, o);
-            cJSON *og = cJSON_AddObjectToObject(o, "grades");
-            if (!og)
-                return ARW_ERR_NO_MEMORY;
-            for (int i = 0; i < 3; i++)
-                if (add_string(og, body_axis_keys[i], al->alternative_grade[k][i]) != ARW_OK)
-                    return ARW_ERR_NO_MEMORY;
-            st = add_number(o, "cost", al->alternative_cost[k]);
-            if (st != ARW_OK)
-                return st;
-        }
-    }
-    if (al->design_margin_percent >= 0.0 && al->stated_predicted && al->stated_margin_percent) {
-        cJSON *sp = cJSON_AddObjectToObject(root, "specification");
-        if (!sp)
+    return ARW_OK;
+}
+
+/* Catalog costs: the grade of each axis and the next-best combinations. */
+static arw_status add_catalog(cJSON *root, const arw_json_allocation *al)
+{
+    if (add_grades(root, al->grade) != ARW_OK)
+        return ARW_ERR_NO_MEMORY;
+    cJSON *alts = cJSON_AddArrayToObject(root, "alternatives");
+    if (!alts)
+        return ARW_ERR_NO_MEMORY;
+    for (size_t k = 0; k < al->alternative_count; k++) {
+        cJSON *o = arw__json_add_object(alts);
+        if (!o || add_grades(o, al->alternative_grade[k]) != ARW_OK)
             return ARW_ERR_NO_MEMORY;
-        st = add_number(sp, "design_margin_percent", al->design_margin_percent);
-        if (st == ARW_OK)
-            st = add_number(sp, "significant_digits", 2);
-        if (st == ARW_OK)
-            st = add_triple(sp, "arw_deg_per_sqrt_h", body_axis_keys, al->stated_arw_deg_per_sqrt_h);
-        if (st == ARW_OK) {
-            double psd[3];
-            for (int i = 0; i < 3; i++)
-                psd[i] = al->stated_arw_deg_per_sqrt_h[i] * ARW_DEG_PER_SQRT_H_TO_DEG_PER_H_PER_SQRT_HZ;
-            st = add_triple(sp, "arw_deg_per_h_per_sqrt_hz", body_axis_keys, psd);
-        }
-        cJSON *sr = st == ARW_OK ? cJSON_AddArrayToObject(sp, "requirements") : NULL;
-        if (st == ARW_OK && !sr)
-            st = ARW_ERR_NO_MEMORY;
-        for (size_t i = 0; st == ARW_OK && i < al->row_count; i++) {
-            cJSON *o = cJSON_CreateObject();
-            if (!o)
-                return ARW_ERR_NO_MEMORY;
-            cJSON_AddItemToArray(sr, o);
-            st = add_string(o, "profile", al->rows[i].profile);
-            if (st == ARW_OK) st = add_string(o, "id", al->rows[i].id);
-            if (st == ARW_OK) st = add_number(o, "predicted", al->stated_predicted[i]);
-            if (st == ARW_OK) st = add_number(o, "margin_percent", al->stated_margin_percent[i]);
-        }
+        arw_status st = add_number(o, "cost", al->alternative_cost[k]);
         if (st != ARW_OK)
             return st;
     }
+    return ARW_OK;
+}
+
+/* The stated specification and every requirement's margin at it. */
+static arw_status add_specification(cJSON *root, const arw_json_allocation *al)
+{
+    cJSON *sp = cJSON_AddObjectToObject(root, "specification");
+    if (!sp)
+        return ARW_ERR_NO_MEMORY;
+    arw_status st = add_number(sp, "design_margin_percent", al->design_margin_percent);
+    if (st == ARW_OK)
+        st = add_number(sp, "significant_digits", 2);
+    if (st == ARW_OK)
+        st = add_arw(sp, al->stated_arw_deg_per_sqrt_h);
+    cJSON *sr = st == ARW_OK ? cJSON_AddArrayToObject(sp, "requirements") : NULL;
+    if (st == ARW_OK && !sr)
+        st = ARW_ERR_NO_MEMORY;
+    for (size_t i = 0; st == ARW_OK && i < al->row_count; i++) {
+        cJSON *o = arw__json_add_object(sr);
+        if (!o)
+            return ARW_ERR_NO_MEMORY;
+        st = add_string(o, "profile", al->rows[i].profile);
+        if (st == ARW_OK) st = add_string(o, "id", al->rows[i].id);
+        if (st == ARW_OK) st = add_number(o, "predicted", al->stated_predicted[i]);
+        if (st == ARW_OK) st = add_number(o, "margin_percent", al->stated_margin_percent[i]);
+    }
+    return st;
+}
+
+/* The certificate; the numbers a method does not give are null. */
+static arw_status add_optimality(cJSON *root, const arw_json_allocation *al)
+{
     cJSON *op = cJSON_AddObjectToObject(root, "optimality");
     if (!op || !cJSON_AddBoolToObject(op, "certified", al->certified ? 1 : 0) ||
         add_string(op, "guarantee", al->guarantee) != ARW_OK ||
@@ -381,23 +232,26 @@ static arw_status build_allocation(cJSON *root, const arw_json_allocation *al)
         return ARW_ERR_NO_MEMORY;
     const char *opt_keys[3] = {"kkt_residual", "duality_gap", "max_violation"};
     double opt_v[3] = {al->kkt_residual, al->duality_gap, al->max_violation};
-    for (int i = 0; i < 3; i++) {
-        st = isfinite(opt_v[i]) ? add_number(op, opt_keys[i], opt_v[i])
-             : cJSON_AddNullToObject(op, opt_keys[i]) ? ARW_OK : ARW_ERR_NO_MEMORY;
-        if (st != ARW_OK)
-            return st;
-    }
+    arw_status st = ARW_OK;
+    for (int i = 0; st == ARW_OK && i < 3; i++)
+        st = arw__json_add_number(op, opt_keys[i], opt_v[i], ARW__JSON_NULL);
+    return st;
+}
+
+/* "requirements" (every row) and "sensitivity" (the binding rows of a
+ * feasible result). */
+static arw_status add_rows(cJSON *root, const arw_json_allocation *al)
+{
     cJSON *reqs = cJSON_AddArrayToObject(root, "requirements");
     cJSON *sens = cJSON_AddArrayToObject(root, "sensitivity");
     if (!reqs || !sens)
         return ARW_ERR_NO_MEMORY;
     for (size_t i = 0; i < al->row_count; i++) {
         const arw_json_alloc_row *r = &al->rows[i];
-        cJSON *o = cJSON_CreateObject();
+        cJSON *o = arw__json_add_object(reqs);
         if (!o)
             return ARW_ERR_NO_MEMORY;
-        cJSON_AddItemToArray(reqs, o);
-        st = add_string(o, "profile", r->profile);
+        arw_status st = add_string(o, "profile", r->profile);
         if (st == ARW_OK) st = add_string(o, "id", r->id);
         if (st == ARW_OK) st = add_string(o, "quantity", r->quantity);
         if (st == ARW_OK) st = add_string(o, "statistic", r->statistic);
@@ -412,10 +266,9 @@ static arw_status build_allocation(cJSON *root, const arw_json_allocation *al)
         if (st != ARW_OK)
             return st;
         if (al->feasible && r->binding) {
-            cJSON *so = cJSON_CreateObject();
+            cJSON *so = arw__json_add_object(sens);
             if (!so)
                 return ARW_ERR_NO_MEMORY;
-            cJSON_AddItemToArray(sens, so);
             st = add_string(so, "profile", r->profile);
             if (st == ARW_OK) st = add_string(so, "id", r->id);
             if (st == ARW_OK) st = add_number(so, "cost_per_percent_tighter_limit", r->cost_per_percent);
@@ -424,6 +277,25 @@ static arw_status build_allocation(cJSON *root, const arw_json_allocation *al)
         }
     }
     return ARW_OK;
+}
+
+static arw_status build_allocation(cJSON *root, const arw_json_allocation *al)
+{
+    if (!cJSON_AddBoolToObject(root, "feasible", al->feasible ? 1 : 0) ||
+        add_string(root, "model", al->model) != ARW_OK ||
+        cJSON_AddStringToObject(root, "arwalloc_version", arw_version()) == NULL)
+        return ARW_ERR_NO_MEMORY;
+    arw_status st = add_arw(root, al->arw_deg_per_sqrt_h);
+    if (st == ARW_OK)
+        st = add_number(root, "cost", al->cost);
+    if (st == ARW_OK && al->grade[0])
+        st = add_catalog(root, al);
+    if (st == ARW_OK && al->design_margin_percent >= 0.0 && al->stated_predicted &&
+        al->stated_margin_percent)
+        st = add_specification(root, al);
+    if (st == ARW_OK)
+        st = add_optimality(root, al);
+    return st == ARW_OK ? add_rows(root, al) : st;
 }
 
 arw_status arw_json_allocation_render(const arw_json_allocation *al, char **text)
@@ -436,12 +308,5 @@ arw_status arw_json_allocation_render(const arw_json_allocation *al, char **text
     cJSON *root = cJSON_CreateObject();
     if (root == NULL)
         return ARW_ERR_NO_MEMORY;
-    arw_status st = build_allocation(root, al);
-    if (st == ARW_OK) {
-        *text = cJSON_Print(root);
-        if (*text == NULL)
-            st = ARW_ERR_NO_MEMORY;
-    }
-    cJSON_Delete(root);
-    return st;
+    return arw__json_finish(root, build_allocation(root, al), 1, text);
 }

@@ -4,8 +4,8 @@
  * The allocation part is arw_json_allocation_render()'s text unchanged; the
  * "inputs" and "report" members are rendered here and spliced in before its
  * closing brace, so the allocate keys are byte for byte what
- * 'arwalloc allocate --format json' writes.  Numbers go in as raw text with
- * the fewest of 15, 16, 17 digits that read back exactly (as json_out.c).
+ * 'arwalloc allocate --format json' writes.  Numbers go in as raw text that
+ * reads back exactly; a NaN or an infinity is refused (out/json_write.h).
  */
 #include "out/report_json.h"
 
@@ -19,42 +19,20 @@
 
 #include "arwalloc/allocate.h"
 #include "arwalloc/report.h"
+#include "out/json_write.h"
 
 static const char *const axis_keys[3] = {"x", "y", "z"};
 
 /* ---- rendering ---- */
 
-static void format_number(char buf[40], double v)
-{
-    int len = 0;
-    for (int digits = 15; digits <= 17; digits++) {
-        len = snprintf(buf, 40, "%.*g", digits, v);
-        if (strtod(buf, NULL) == v)
-            break;
-    }
-    for (int i = 0; i < len; i++)
-        if (buf[i] == ',')
-            buf[i] = '.';
-}
-
 static arw_status add_number(cJSON *o, const char *key, double v)
 {
-    char buf[40];
-    if (!isfinite(v))
-        return ARW_ERR_NOT_FINITE;
-    format_number(buf, v);
-    return cJSON_AddRawToObject(o, key, buf) ? ARW_OK : ARW_ERR_NO_MEMORY;
+    return arw__json_add_number(o, key, v, ARW__JSON_REFUSE);
 }
 
 static arw_status add_triple(cJSON *o, const char *key, const double v[3])
 {
-    cJSON *t = cJSON_AddObjectToObject(o, key);
-    if (!t)
-        return ARW_ERR_NO_MEMORY;
-    arw_status st = ARW_OK;
-    for (int i = 0; st == ARW_OK && i < 3; i++)
-        st = add_number(t, axis_keys[i], v[i]);
-    return st;
+    return arw__json_add_triple(o, key, axis_keys, v, ARW__JSON_REFUSE);
 }
 
 static arw_status add_input(cJSON *parent, const char *key, const arw_json_input *in, cJSON *array)
@@ -116,10 +94,9 @@ static arw_status build_extra(cJSON *root, const arw_json_inputs *in, const arw_
         st = ARW_ERR_NO_MEMORY;
     for (size_t k = 0; st == ARW_OK && k < rep->row_count; k++) {
         const arw_json_report_row *w = &rep->rows[k];
-        cJSON *o = cJSON_CreateObject();
+        cJSON *o = arw__json_add_object(rows);
         if (!o)
             return ARW_ERR_NO_MEMORY;
-        cJSON_AddItemToArray(rows, o);
         if (!cJSON_AddStringToObject(o, "profile", w->profile) || !cJSON_AddStringToObject(o, "id", w->id) ||
             !cJSON_AddStringToObject(o, "unit", w->unit))
             return ARW_ERR_NO_MEMORY;
@@ -149,10 +126,7 @@ arw_status arw_json_result_render(const arw_json_allocation *al, const arw_json_
     if (st != ARW_OK)
         return st;
     cJSON *root = cJSON_CreateObject();
-    st = root ? build_extra(root, in, rep) : ARW_ERR_NO_MEMORY;
-    if (st == ARW_OK && !(tail = cJSON_Print(root)))
-        st = ARW_ERR_NO_MEMORY;
-    cJSON_Delete(root);
+    st = arw__json_finish(root, root ? build_extra(root, in, rep) : ARW_ERR_NO_MEMORY, 1, &tail);
     if (st == ARW_OK) {
         /* head = "{\n...\n}", tail = "{\n\t\"inputs\"...}": splice them */
         char *close = strrchr(head, '}');
@@ -242,13 +216,34 @@ static arw_status oom(pctx *c)
     return c->status;
 }
 
+/* n zeroed elements (at least one) kept in c's store; NULL, with the
+ * message, when out of memory. */
+static void *kept_array(pctx *c, size_t n, size_t size)
+{
+    void *p = keep(c->st, calloc(n ? n : 1, size));
+    if (!p)
+        oom(c);
+    return p;
+}
+
+/* path = "ARRAY[i]" for element o, which must be an object (else the
+ * message, and 0). */
+static int object_element(pctx *c, const cJSON *o, const char *array, size_t i, char path[96])
+{
+    snprintf(path, 96, "%s[%zu]", array, i);
+    if (cJSON_IsObject(o))
+        return 1;
+    bad(c, path, "not an object");
+    return 0;
+}
+
 static const cJSON *member(pctx *c, const cJSON *o, const char *path, const char *key,
                            int (*is)(const cJSON *), const char *type)
 {
     const cJSON *m = cJSON_GetObjectItemCaseSensitive(o, key);
     if (!m) {
         bad(c, path, "missing member \"%s\" (allowed: the result.json that 'arwalloc allocate "
-                     "--report' writes)", key);
+                     "--output-dir' writes)", key);
         return NULL;
     }
     if (!is(m)) {
@@ -321,6 +316,155 @@ static void parse_input(pctx *c, const cJSON *o, const char *path, int profile, 
     }
 }
 
+/* "requirements" and "sensitivity": al->rows. */
+static void parse_rows(pctx *c, const cJSON *root, arw_json_allocation *al)
+{
+    const cJSON *reqs = member(c, root, "$", "requirements", cJSON_IsArray, "an array");
+    const cJSON *sens = member(c, root, "$", "sensitivity", cJSON_IsArray, "an array");
+    if (c->status != ARW_OK)
+        return;
+    size_t n = (size_t)cJSON_GetArraySize(reqs);
+    arw_json_alloc_row *rows = kept_array(c, n, sizeof *rows);
+    if (!rows)
+        return;
+    al->rows = rows;
+    al->row_count = n;
+    size_t i = 0;
+    const cJSON *o;
+    cJSON_ArrayForEach(o, reqs) {
+        char path[96];
+        if (!object_element(c, o, "$.requirements", i, path))
+            return;
+        arw_json_alloc_row *r = &rows[i++];
+        r->profile = string_of(c, o, path, "profile");
+        r->id = string_of(c, o, path, "id");
+        r->quantity = string_of(c, o, path, "quantity");
+        r->statistic = string_of(c, o, path, "statistic");
+        r->limit = number_of(c, o, path, "limit");
+        r->unit = string_of(c, o, path, "unit");
+        r->predicted = number_of(c, o, path, "predicted");
+        r->margin_percent = number_of(c, o, path, "margin_percent");
+        r->binding = bool_of(c, o, path, "binding") != 0;
+        r->worst_time_h = number_of(c, o, path, "worst_time_h");
+        if (!al->feasible)
+            r->best = number_of(c, o, path, "best_achievable");
+        if (c->status != ARW_OK)
+            return;
+    }
+    i = 0;
+    cJSON_ArrayForEach(o, sens) {
+        char path[96];
+        if (!object_element(c, o, "$.sensitivity", i++, path))
+            return;
+        const char *p = string_of(c, o, path, "profile"), *id = string_of(c, o, path, "id");
+        double v = number_of(c, o, path, "cost_per_percent_tighter_limit");
+        if (c->status != ARW_OK)
+            return;
+        size_t k = 0;
+        while (k < n && !(rows[k].binding && strcmp(rows[k].profile, p) == 0 && strcmp(rows[k].id, id) == 0))
+            k++;
+        if (k == n) {
+            bad(c, path, "no binding requirement \"%s\" of profile \"%s\"", id, p);
+            return;
+        }
+        rows[k].cost_per_percent = v;
+    }
+}
+
+/* "specification" (a feasible result), one entry per row. */
+static void parse_specification(pctx *c, const cJSON *root, arw_json_allocation *al)
+{
+    al->design_margin_percent = -1.0;
+    const cJSON *sp = cJSON_GetObjectItemCaseSensitive(root, "specification");
+    if (!sp)
+        return;
+    if (!cJSON_IsObject(sp)) {
+        bad(c, "$.specification", "not an object");
+        return;
+    }
+    const size_t n = al->row_count;
+    const arw_json_alloc_row *rows = al->rows;
+    al->design_margin_percent = number_of(c, sp, "$.specification", "design_margin_percent");
+    const cJSON *sa = member(c, sp, "$.specification", "arw_deg_per_sqrt_h", cJSON_IsObject, "an object");
+    for (int ax = 0; sa && ax < 3; ax++)
+        al->stated_arw_deg_per_sqrt_h[ax] = number_of(c, sa, "$.specification.arw_deg_per_sqrt_h", axis_keys[ax]);
+    const cJSON *srq = member(c, sp, "$.specification", "requirements", cJSON_IsArray, "an array");
+    if (c->status != ARW_OK)
+        return;
+    if ((size_t)cJSON_GetArraySize(srq) != n) {
+        bad(c, "$.specification.requirements", "%d entries for %zu requirements",
+            cJSON_GetArraySize(srq), n);
+        return;
+    }
+    double *sp_pred = kept_array(c, n, sizeof *sp_pred);
+    double *sp_margin = kept_array(c, n, sizeof *sp_margin);
+    if (!sp_pred || !sp_margin)
+        return;
+    size_t i = 0;
+    const cJSON *o;
+    cJSON_ArrayForEach(o, srq) {
+        char path[96];
+        if (!object_element(c, o, "$.specification.requirements", i, path))
+            return;
+        const char *p = string_of(c, o, path, "profile"), *id = string_of(c, o, path, "id");
+        sp_pred[i] = number_of(c, o, path, "predicted");
+        sp_margin[i] = number_of(c, o, path, "margin_percent");
+        if (c->status != ARW_OK)
+            return;
+        if (strcmp(p, rows[i].profile) != 0 || strcmp(id, rows[i].id) != 0) {
+            bad(c, path, "is \"%s\" of \"%s\", not requirement %zu (\"%s\" of \"%s\")", id, p, i,
+                rows[i].id, rows[i].profile);
+            return;
+        }
+        i++;
+    }
+    al->stated_predicted = sp_pred;
+    al->stated_margin_percent = sp_margin;
+}
+
+/* "grades" and "alternatives" (catalog costs). */
+static void parse_grades(pctx *c, const cJSON *root, arw_json_allocation *al)
+{
+    const cJSON *g = cJSON_GetObjectItemCaseSensitive(root, "grades");
+    if (!g)
+        return;
+    if (!cJSON_IsObject(g)) {
+        bad(c, "$", "\"grades\" is not an object");
+        return;
+    }
+    for (int a = 0; a < 3; a++)
+        al->grade[a] = string_of(c, g, "$.grades", axis_keys[a]);
+    const cJSON *alts = member(c, root, "$", "alternatives", cJSON_IsArray, "an array");
+    if (c->status != ARW_OK)
+        return;
+    size_t na = (size_t)cJSON_GetArraySize(alts);
+    if (na > ARW_ALLOC_MAX_ALTERNATIVES) {
+        bad(c, "$.alternatives", "%zu alternatives (allowed: at most %d)", na,
+            ARW_ALLOC_MAX_ALTERNATIVES);
+        return;
+    }
+    const char *(*ag)[3] = kept_array(c, na, sizeof *ag);
+    double *ac = kept_array(c, na, sizeof *ac);
+    if (!ag || !ac)
+        return;
+    size_t i = 0;
+    const cJSON *o;
+    cJSON_ArrayForEach(o, alts) {
+        char path[64];
+        snprintf(path, sizeof path, "$.alternatives[%zu]", i);
+        const cJSON *og = member(c, o, path, "grades", cJSON_IsObject, "an object");
+        for (int a = 0; og && a < 3; a++)
+            ag[i][a] = string_of(c, og, path, axis_keys[a]);
+        ac[i] = number_of(c, o, path, "cost");
+        if (c->status != ARW_OK)
+            return;
+        i++;
+    }
+    al->alternative_count = na;
+    al->alternative_grade = ag;
+    al->alternative_cost = ac;
+}
+
 static void parse_allocation(pctx *c, const cJSON *root, arw_json_allocation *al)
 {
     al->feasible = bool_of(c, root, "$", "feasible") != 0;
@@ -347,156 +491,61 @@ static void parse_allocation(pctx *c, const cJSON *root, arw_json_allocation *al
         if (c->status == ARW_OK && !al->certified)
             bad(c, "$.optimality.certified", "false: an uncertified allocation is not a result");
     }
-    const cJSON *reqs = member(c, root, "$", "requirements", cJSON_IsArray, "an array");
-    const cJSON *sens = member(c, root, "$", "sensitivity", cJSON_IsArray, "an array");
+    parse_rows(c, root, al);
+    if (c->status == ARW_OK)
+        parse_specification(c, root, al);
+    if (c->status == ARW_OK)
+        parse_grades(c, root, al);
+}
+
+/* "inputs": the embedded profiles, requirements and cost. */
+static void parse_inputs(pctx *c, const cJSON *root, arw_json_inputs *inputs)
+{
+    const cJSON *in = member(c, root, "$", "inputs", cJSON_IsObject, "an object");
+    const cJSON *pr = in ? member(c, in, "$.inputs", "profiles", cJSON_IsArray, "an array") : NULL;
     if (c->status != ARW_OK)
         return;
-    size_t n = (size_t)cJSON_GetArraySize(reqs);
-    arw_json_alloc_row *rows = keep(c->st, calloc(n ? n : 1, sizeof *rows));
-    if (!rows) {
-        oom(c);
+    size_t np = (size_t)cJSON_GetArraySize(pr);
+    if (np == 0) {
+        bad(c, "$.inputs.profiles", "empty (allowed: one or more profiles)");
         return;
     }
-    al->rows = rows;
-    al->row_count = n;
+    arw_json_input *profiles = kept_array(c, np, sizeof *profiles);
+    if (!profiles)
+        return;
+    inputs->profiles = profiles;
+    inputs->profile_count = np;
+    inputs->from_result = 1;
     size_t i = 0;
     const cJSON *o;
-    cJSON_ArrayForEach(o, reqs) {
+    cJSON_ArrayForEach(o, pr) {
         char path[64];
-        snprintf(path, sizeof path, "$.requirements[%zu]", i);
-        if (!cJSON_IsObject(o)) {
-            bad(c, path, "not an object");
-            return;
-        }
-        arw_json_alloc_row *r = &rows[i++];
-        r->profile = string_of(c, o, path, "profile");
-        r->id = string_of(c, o, path, "id");
-        r->quantity = string_of(c, o, path, "quantity");
-        r->statistic = string_of(c, o, path, "statistic");
-        r->limit = number_of(c, o, path, "limit");
-        r->unit = string_of(c, o, path, "unit");
-        r->predicted = number_of(c, o, path, "predicted");
-        r->margin_percent = number_of(c, o, path, "margin_percent");
-        r->binding = bool_of(c, o, path, "binding") != 0;
-        r->worst_time_h = number_of(c, o, path, "worst_time_h");
-        if (!al->feasible)
-            r->best = number_of(c, o, path, "best_achievable");
+        snprintf(path, sizeof path, "$.inputs.profiles[%zu]", i);
+        parse_input(c, o, path, 1, &profiles[i++]);
         if (c->status != ARW_OK)
             return;
     }
-    i = 0;
-    cJSON_ArrayForEach(o, sens) {
+    static const char *const opt_keys[2] = {"requirements", "cost"};
+    for (int k = 0; k < 2; k++) {
+        const cJSON *m = cJSON_GetObjectItemCaseSensitive(in, opt_keys[k]);
         char path[64];
-        snprintf(path, sizeof path, "$.sensitivity[%zu]", i++);
-        if (!cJSON_IsObject(o))
-            {
-            bad(c, path, "not an object");
+        snprintf(path, sizeof path, "$.inputs.%s", opt_keys[k]);
+        if (!m) {
+            bad(c, "$.inputs", "missing member \"%s\" (allowed: an input object or null)", opt_keys[k]);
             return;
         }
-        const char *p = string_of(c, o, path, "profile"), *id = string_of(c, o, path, "id");
-        double v = number_of(c, o, path, "cost_per_percent_tighter_limit");
+        if (cJSON_IsNull(m))
+            continue;
+        arw_json_input *x = kept_array(c, 1, sizeof *x);
+        if (!x)
+            return;
+        parse_input(c, m, path, 0, x);
+        if (k == 0)
+            inputs->requirements = x;
+        else
+            inputs->cost = x;
         if (c->status != ARW_OK)
             return;
-        size_t k = 0;
-        while (k < n && !(rows[k].binding && strcmp(rows[k].profile, p) == 0 && strcmp(rows[k].id, id) == 0))
-            k++;
-        if (k == n)
-            {
-            bad(c, path, "no binding requirement \"%s\" of profile \"%s\"", id, p);
-            return;
-        }
-        rows[k].cost_per_percent = v;
-    }
-    /* the stated specification (a feasible result) */
-    al->design_margin_percent = -1.0;
-    const cJSON *sp = cJSON_GetObjectItemCaseSensitive(root, "specification");
-    if (sp) {
-        if (!cJSON_IsObject(sp)) {
-            bad(c, "$.specification", "not an object");
-            return;
-        }
-        al->design_margin_percent = number_of(c, sp, "$.specification", "design_margin_percent");
-        const cJSON *sa = member(c, sp, "$.specification", "arw_deg_per_sqrt_h", cJSON_IsObject, "an object");
-        for (int ax = 0; sa && ax < 3; ax++)
-            al->stated_arw_deg_per_sqrt_h[ax] = number_of(c, sa, "$.specification.arw_deg_per_sqrt_h", axis_keys[ax]);
-        const cJSON *srq = member(c, sp, "$.specification", "requirements", cJSON_IsArray, "an array");
-        if (c->status != ARW_OK)
-            return;
-        if ((size_t)cJSON_GetArraySize(srq) != n) {
-            bad(c, "$.specification.requirements", "%d entries for %zu requirements",
-                cJSON_GetArraySize(srq), n);
-            return;
-        }
-        double *sp_pred = keep(c->st, calloc(n ? n : 1, sizeof *sp_pred));
-        double *sp_margin = keep(c->st, calloc(n ? n : 1, sizeof *sp_margin));
-        if (!sp_pred || !sp_margin) {
-            oom(c);
-            return;
-        }
-        i = 0;
-        cJSON_ArrayForEach(o, srq) {
-            char path[80];
-            snprintf(path, sizeof path, "$.specification.requirements[%zu]", i);
-            if (!cJSON_IsObject(o)) {
-                bad(c, path, "not an object");
-                return;
-            }
-            const char *p = string_of(c, o, path, "profile"), *id = string_of(c, o, path, "id");
-            sp_pred[i] = number_of(c, o, path, "predicted");
-            sp_margin[i] = number_of(c, o, path, "margin_percent");
-            if (c->status != ARW_OK)
-                return;
-            if (strcmp(p, rows[i].profile) != 0 || strcmp(id, rows[i].id) != 0) {
-                bad(c, path, "is \"%s\" of \"%s\", not requirement %zu (\"%s\" of \"%s\")", id, p, i,
-                    rows[i].id, rows[i].profile);
-                return;
-            }
-            i++;
-        }
-        al->stated_predicted = sp_pred;
-        al->stated_margin_percent = sp_margin;
-    }
-    const cJSON *g = cJSON_GetObjectItemCaseSensitive(root, "grades");
-    if (g) {
-        if (!cJSON_IsObject(g))
-            {
-            bad(c, "$", "\"grades\" is not an object");
-            return;
-        }
-        for (int a = 0; a < 3; a++)
-            al->grade[a] = string_of(c, g, "$.grades", axis_keys[a]);
-        const cJSON *alts = member(c, root, "$", "alternatives", cJSON_IsArray, "an array");
-        if (c->status != ARW_OK)
-            return;
-        size_t na = (size_t)cJSON_GetArraySize(alts);
-        if (na > ARW_ALLOC_MAX_ALTERNATIVES)
-            {
-            bad(c, "$.alternatives", "%zu alternatives (allowed: at most %d)", na,
-                             ARW_ALLOC_MAX_ALTERNATIVES);
-            return;
-        }
-        const char *(*ag)[3] = keep(c->st, calloc(na ? na : 1, sizeof *ag));
-        double *ac = keep(c->st, calloc(na ? na : 1, sizeof *ac));
-        if (!ag || !ac)
-            {
-            oom(c);
-            return;
-        }
-        i = 0;
-        cJSON_ArrayForEach(o, alts) {
-            char path[64];
-            snprintf(path, sizeof path, "$.alternatives[%zu]", i);
-            const cJSON *og = member(c, o, path, "grades", cJSON_IsObject, "an object");
-            for (int a = 0; og && a < 3; a++)
-                ag[i][a] = string_of(c, og, path, axis_keys[a]);
-            ac[i] = number_of(c, o, path, "cost");
-            if (c->status != ARW_OK)
-                return;
-            i++;
-        }
-        al->alternative_count = na;
-        al->alternative_grade = ag;
-        al->alternative_cost = ac;
     }
 }
 
@@ -532,68 +581,20 @@ arw_status arw_json_result_parse(const char *text, size_t len, const char *label
             }
         }
         snprintf(err, err_size, "%s:%zu:%zu: malformed JSON (allowed: the result.json that "
-                                "'arwalloc allocate --report' writes)", label, line, col);
+                                "'arwalloc allocate --output-dir' writes)", label, line, col);
         c.status = ARW_ERR_INVALID_ARGUMENT;
         goto done;
     }
     if (!cJSON_IsObject(root)) {
-        bad(&c, "$", "not an object (allowed: the result.json that 'arwalloc allocate --report' writes)");
+        bad(&c, "$", "not an object (allowed: the result.json that 'arwalloc allocate --output-dir' writes)");
         goto done;
     }
     const char *v = string_of(&c, root, "$", "arwalloc_version");
     if (v)
         snprintf(r->version, sizeof r->version, "%s", v);
     parse_allocation(&c, root, &r->alloc);
-    const cJSON *in = c.status == ARW_OK ? member(&c, root, "$", "inputs", cJSON_IsObject, "an object") : NULL;
-    const cJSON *pr = in ? member(&c, in, "$.inputs", "profiles", cJSON_IsArray, "an array") : NULL;
-    if (c.status != ARW_OK)
-        goto done;
-    size_t np = (size_t)cJSON_GetArraySize(pr);
-    if (np == 0) {
-        bad(&c, "$.inputs.profiles", "empty (allowed: one or more profiles)");
-        goto done;
-    }
-    arw_json_input *profiles = keep(c.st, calloc(np, sizeof *profiles));
-    if (!profiles) {
-        oom(&c);
-        goto done;
-    }
-    r->inputs.profiles = profiles;
-    r->inputs.profile_count = np;
-    r->inputs.from_result = 1;
-    size_t i = 0;
-    const cJSON *o;
-    cJSON_ArrayForEach(o, pr) {
-        char path[64];
-        snprintf(path, sizeof path, "$.inputs.profiles[%zu]", i);
-        parse_input(&c, o, path, 1, &profiles[i++]);
-        if (c.status != ARW_OK)
-            goto done;
-    }
-    static const char *const opt_keys[2] = {"requirements", "cost"};
-    for (int k = 0; k < 2; k++) {
-        const cJSON *m = cJSON_GetObjectItemCaseSensitive(in, opt_keys[k]);
-        char path[64];
-        snprintf(path, sizeof path, "$.inputs.%s", opt_keys[k]);
-        if (!m) {
-            bad(&c, "$.inputs", "missing member \"%s\" (allowed: an input object or null)", opt_keys[k]);
-            goto done;
-        }
-        if (cJSON_IsNull(m))
-            continue;
-        arw_json_input *x = keep(c.st, calloc(1, sizeof *x));
-        if (!x) {
-            oom(&c);
-            goto done;
-        }
-        parse_input(&c, m, path, 0, x);
-        if (k == 0)
-            r->inputs.requirements = x;
-        else
-            r->inputs.cost = x;
-        if (c.status != ARW_OK)
-            goto done;
-    }
+    if (c.status == ARW_OK)
+        parse_inputs(&c, root, &r->inputs);
 done:
     cJSON_Delete(root);
     if (c.status != ARW_OK) {

@@ -1,92 +1,26 @@
 /*
  * out/report_write.c - report.html, report.md and sigma.csv (see
- * report_write.h).
+ * report_write.h).  The tables are written once for both documents
+ * (out/report_text.h); the text around them is each document's own.
  */
 #include "out/report_write.h"
 
 #include <math.h>
-#include <stdarg.h>
 #include <stdbool.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
+#include "out/report_text.h"
 #include "out/svg.h"
 #include "out/svg_text.h"
 
 static const char *const axes[3] = {"x", "y", "z"};
 
-/* ---- text (out/svg_text.h) ---- */
+#define PCT ARW__PCT
 
-#if defined(__GNUC__)
-__attribute__((format(printf, 2, 3)))
-#endif
-static void sb_fmt(arw__text *b, const char *fmt, ...)
-{
-    char buf[1024];
-    va_list ap;
-    va_start(ap, fmt);
-    int n = vsnprintf(buf, sizeof buf, fmt, ap);
-    va_end(ap);
-    if (n < 0) {
-        b->failed = 1;
-        return;
-    }
-    if ((size_t)n < sizeof buf) {
-        arw__text_add(b, buf, (size_t)n);
-        return;
-    }
-    char *big = malloc((size_t)n + 1);
-    if (!big) {
-        b->failed = 1;
-        return;
-    }
-    va_start(ap, fmt);
-    vsnprintf(big, (size_t)n + 1, fmt, ap);
-    va_end(ap);
-    arw__text_add(b, big, (size_t)n);
-    free(big);
-}
+/* ---- shared pieces ---- */
 
-/* Markdown table cell: escape the pipe. */
-/* User text (ids, labels, grade names, descriptions) as literal Markdown
- * text: HTML markup as entities, Markdown punctuation backslash-escaped,
- * control characters as spaces, so a name like "<script>" or "a|b" shows as
- * written and cannot break a table. */
-static int md_alnum(char c)
-{
-    return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9');
-}
-
-static void sb_md(arw__text *b, const char *t)
-{
-    const char *s0 = t;
-    for (; *t; t++) {
-        unsigned char ch = (unsigned char)*t;
-        /* an underscore inside a word is literal (position_cep stays so) */
-        int word_ = ch == '_' && t > s0 && md_alnum(t[-1]) && md_alnum(t[1]);
-        if (ch == '<')
-            arw__text_str(b, "&lt;");
-        else if (ch == '>')
-            arw__text_str(b, "&gt;");
-        else if (ch == '&')
-            arw__text_str(b, "&amp;");
-        else if (strchr("|\\`*_[]", ch) && ch != '\0' && !word_) {
-            arw__text_str(b, "\\");
-            arw__text_add(b, t, 1);
-        } else if (ch < 0x20 || ch == 0x7f)
-            arw__text_str(b, " ");
-        else
-            arw__text_add(b, t, 1);
-    }
-}
-
-/* Margins in percent: three decimals, a binding limit's round-off as 0.000
- * (as the allocate table prints them). */
-#define PCT (-3)
-
-/* %.*g with a '.' whatever the locale; digits < 0: %.*f with -digits
- * decimals, values that round to 0 printed as 0. */
 /* One sentence on how the answer is known to be the least cost. */
 static void optimality_text(char *buf, size_t size, const arw_json_allocation *al)
 {
@@ -105,41 +39,6 @@ static void optimality_text(char *buf, size_t size, const arw_json_allocation *a
         snprintf(buf, size, "Infeasibility proved: %s.", m);
 }
 
-static const char *num(char buf[40], double v, int digits)
-{
-    if (!isfinite(v)) {
-        snprintf(buf, 40, "nan");
-        return buf;
-    }
-    if (digits < 0) {
-        if (fabs(v) < 0.5 * pow(10.0, digits))
-            v = 0.0;
-        snprintf(buf, 40, "%.*f", -digits, v);
-    } else {
-        snprintf(buf, 40, "%.*g", digits, v);
-    }
-    for (char *p = buf; *p; p++)
-        if (*p == ',')
-            *p = '.';
-    return buf;
-}
-
-/* <tag data-field=.. [data-req=..] [data-axis=..] data-value=..>shown</tag> */
-static void sb_data(arw__text *b, const char *tag, const char *field, long req, int axis, double v,
-                    int digits, const char *suffix)
-{
-    char full[40], shown[40];
-    sb_fmt(b, "<%s data-field=\"%s\"", tag, field);
-    if (req >= 0)
-        sb_fmt(b, " data-req=\"%ld\"", req);
-    if (axis >= 0)
-        sb_fmt(b, " data-axis=\"%s\"", axes[axis]);
-    sb_fmt(b, " data-value=\"%s\">%s%s</%s>", num(full, v, 17), num(shown, v, digits),
-           suffix ? suffix : "", tag);
-}
-
-/* ---- shared pieces ---- */
-
 /* The certificate, each value tied to its result.json field. */
 static void html_optimality(arw__text *b, const arw_json_allocation *al)
 {
@@ -149,10 +48,10 @@ static void html_optimality(arw__text *b, const arw_json_allocation *al)
         arw__text_str(b, "Optimality: certified <span data-field=\"optimality.guarantee\">");
         arw__text_xml(b, g);
         arw__text_str(b, "</span> least cost: KKT residual ");
-        sb_data(b, "span", "optimality.kkt_residual", -1, -1, al->kkt_residual, 2, NULL);
+        arw__report_data(b, "span", "optimality.kkt_residual", -1, -1, al->kkt_residual, 2);
         if (strcmp(g, "global") == 0) {
             arw__text_str(b, "; the cost is proved within ");
-            sb_data(b, "span", "optimality.duality_gap", -1, -1, al->duality_gap, 2, NULL);
+            arw__report_data(b, "span", "optimality.duality_gap", -1, -1, al->duality_gap, 2);
             arw__text_str(b, " of the least by the dual bound");
         } else {
             arw__text_str(b, "; with CEP limits the problem need not be convex");
@@ -184,15 +83,16 @@ static void sb_times(arw__text *b, const arw_requirement *q)
 {
     char x[40], y[40];
     if (q->window) {
-        sb_fmt(b, "over %s to %s h", num(x, q->window_s[0] / ARW_HOUR_S, 10),
-               num(y, q->window_s[1] / ARW_HOUR_S, 10));
+        arw__text_printf(b, "over %s to %s h", arw__report_num(x, q->window_s[0] / ARW_HOUR_S, 10),
+                         arw__report_num(y, q->window_s[1] / ARW_HOUR_S, 10));
         return;
     }
     arw__text_str(b, "at ");
     for (size_t i = 0; i < q->time_count && i < 12; i++)
-        sb_fmt(b, "%s%s", i ? ", " : "", num(x, q->times_s[i] / ARW_HOUR_S, 10));
+        arw__text_printf(b, "%s%s", i ? ", " : "",
+                         arw__report_num(x, q->times_s[i] / ARW_HOUR_S, 10));
     if (q->time_count > 12)
-        sb_fmt(b, ", ... (%zu times)", q->time_count);
+        arw__text_printf(b, ", ... (%zu times)", q->time_count);
     arw__text_str(b, " h");
 }
 
@@ -289,7 +189,7 @@ static char *requirement_plot(const arw__report_doc *d, size_t k)
     s[ns++] = (arw__svg_series){"worst (predicted)", w, w + 1, 1, NULL, NULL, ARW__SVG_POINTS, 3};
     char limit[80], title[240], ylab[120];
     char b1[40];
-    snprintf(limit, sizeof limit, "limit %s %s", num(b1, q->limit_value, 6), q->limit_unit);
+    snprintf(limit, sizeof limit, "limit %s %s", arw__report_num(b1, q->limit_value, 6), q->limit_unit);
     arw__svg_hline h = {q->limit_value, limit};
     snprintf(title, sizeof title, "%s / %s: %s %s", ar->profile, ar->id, ar->quantity, ar->statistic);
     snprintf(ylab, sizeof ylab, "%s (%s)", ar->statistic, q->limit_unit);
@@ -337,6 +237,256 @@ static bool put_svg(arw__text *b, char *svg)
     return true;
 }
 
+/* ---- tables (both documents) ---- */
+
+/* The stated specification per gyro. */
+static void table_stated_arw(const arw__rtab *t, const arw_json_allocation *al)
+{
+    static const char *const titles[] = {"gyro", "shall not exceed (deg/sqrt(h))", "(deg/h/sqrt(Hz))",
+                                         "least-cost value (deg/sqrt(h))"};
+    arw__rtab_head(t, titles, 4);
+    for (int i = 0; i < 3; i++) {
+        arw__rtab_row(t, false);
+        arw__rtab_plain(t, axes[i]);
+        arw__rtab_num(t, "specification.arw_deg_per_sqrt_h", -1, i, al->stated_arw_deg_per_sqrt_h[i], 6);
+        arw__rtab_num(t, "specification.arw_deg_per_h_per_sqrt_hz", -1, i,
+                      al->stated_arw_deg_per_sqrt_h[i] * ARW_DEG_PER_SQRT_H_TO_DEG_PER_H_PER_SQRT_HZ, 6);
+        arw__rtab_num(t, "arw_deg_per_sqrt_h", -1, i, al->arw_deg_per_sqrt_h[i], 6);
+        arw__rtab_row_end(t);
+    }
+    arw__rtab_end(t);
+}
+
+/* Each requirement at the stated specification. */
+static void table_stated_margins(const arw__rtab *t, const arw__report_doc *d)
+{
+    const arw_json_allocation *al = d->alloc;
+    static const char *const titles[] = {"profile", "id", "limit", "unit", "at the stated ARW",
+                                         "margin (%)", "margin at the optimum (%)"};
+    arw__rtab_head(t, titles, 7);
+    for (size_t k = 0; k < d->rows->row_count; k++) {
+        const arw_json_alloc_row *r = &al->rows[k];
+        arw__rtab_row(t, false);
+        arw__rtab_text(t, r->profile);
+        arw__rtab_text(t, r->id);
+        arw__rtab_num(t, "requirements.limit", (long)k, -1, r->limit, 10);
+        arw__rtab_text(t, r->unit);
+        arw__rtab_num(t, "specification.requirements.predicted", (long)k, -1, al->stated_predicted[k], 6);
+        arw__rtab_num(t, "specification.requirements.margin_percent", (long)k, -1,
+                      al->stated_margin_percent[k], PCT);
+        arw__rtab_num(t, "requirements.margin_percent", (long)k, -1, r->margin_percent, PCT);
+        arw__rtab_row_end(t);
+    }
+    arw__rtab_end(t);
+}
+
+static void table_missions(const arw__rtab *t, const arw__report_doc *d)
+{
+    static const char *const titles[] = {"profile", "latitude (deg)", "duration (h)", "description"};
+    arw__rtab_head(t, titles, 4);
+    for (size_t m = 0; m < d->n_missions; m++) {
+        arw__rtab_row(t, false);
+        arw__rtab_text(t, d->missions[m].label);
+        arw__rtab_num(t, "inputs.profiles.latitude_deg", (long)m, -1, d->missions[m].latitude_deg, 10);
+        arw__rtab_num(t, "inputs.profiles.duration_h", (long)m, -1, d->missions[m].duration_h, 10);
+        arw__rtab_text(t, d->missions[m].description);
+        arw__rtab_row_end(t);
+    }
+    arw__rtab_end(t);
+}
+
+static void table_requirements(const arw__rtab *t, const arw__report_doc *d)
+{
+    static const char *const titles[] = {"profile", "id", "quantity", "statistic", "limit", "unit", "when"};
+    arw__rtab_head(t, titles, 7);
+    for (size_t k = 0; k < d->rows->row_count; k++) {
+        const arw_json_alloc_row *r = &d->alloc->rows[k];
+        const arw_requirement *q = req_of(d, k, NULL);
+        arw__rtab_row(t, false);
+        arw__rtab_text(t, r->profile);
+        arw__rtab_text(t, r->id);
+        arw__rtab_plain(t, r->quantity);
+        arw__rtab_text(t, r->statistic);
+        arw__rtab_num(t, "requirements.limit", (long)k, -1, r->limit, 10);
+        arw__rtab_plain(t, r->unit);
+        arw__rtab_open(t);
+        if (q)
+            sb_times(t->b, q);
+        arw__rtab_close(t);
+        arw__rtab_row_end(t);
+    }
+    arw__rtab_end(t);
+}
+
+/* The allocated ARW per gyro (and its grade, for catalog costs). */
+static void table_arw(const arw__rtab *t, const arw_json_allocation *al)
+{
+    static const char *const titles[] = {"gyro", "ARW N (deg/sqrt(h), 1 sigma)", "ARW N (deg/h/sqrt(Hz))",
+                                         "grade"};
+    arw__rtab_head(t, titles, al->grade[0] ? 4 : 3);
+    for (int i = 0; i < 3; i++) {
+        arw__rtab_row(t, false);
+        arw__rtab_plain(t, axes[i]);
+        arw__rtab_num(t, "arw_deg_per_sqrt_h", -1, i, al->arw_deg_per_sqrt_h[i], 6);
+        arw__rtab_num(t, "arw_deg_per_h_per_sqrt_hz", -1, i,
+                      al->arw_deg_per_sqrt_h[i] * ARW_DEG_PER_SQRT_H_TO_DEG_PER_H_PER_SQRT_HZ, 6);
+        if (al->grade[0])
+            arw__rtab_text(t, al->grade[i]);
+        arw__rtab_row_end(t);
+    }
+    arw__rtab_end(t);
+}
+
+/* Each requirement against the prediction; binding rows bold. */
+static void table_compliance(const arw__rtab *t, const arw__report_doc *d)
+{
+    const arw_json_allocation *al = d->alloc;
+    static const char *const titles[] = {"profile", "id", "predicted", "limit", "unit", "margin (%)",
+                                         "binding", "worst time (h)"};
+    arw__rtab_head(t, titles, 8);
+    for (size_t k = 0; k < d->rows->row_count; k++) {
+        const arw_json_alloc_row *r = &al->rows[k];
+        arw__rtab_row(t, r->binding);
+        arw__rtab_text(t, r->profile);
+        arw__rtab_text(t, r->id);
+        arw__rtab_num(t, "requirements.predicted", (long)k, -1, r->predicted, 6);
+        arw__rtab_num(t, "requirements.limit", (long)k, -1, r->limit, 10);
+        arw__rtab_plain(t, r->unit);
+        arw__rtab_num(t, "requirements.margin_percent", (long)k, -1, r->margin_percent, PCT);
+        if (t->markdown)
+            arw__rtab_plain(t, r->binding ? "**yes**" : "no");
+        else
+            arw__text_printf(t->b, "<td data-field=\"requirements.binding\" data-req=\"%zu\" "
+                                   "data-value=\"%s\">%s</td>",
+                             k, r->binding ? "true" : "false", r->binding ? "yes" : "no");
+        arw__rtab_num(t, "requirements.worst_time_h", (long)k, -1, r->worst_time_h, 6);
+        arw__rtab_row_end(t);
+    }
+    arw__rtab_end(t);
+}
+
+/* An infeasible result: what the best gyros allowed achieve. */
+static void table_best(const arw__rtab *t, const arw__report_doc *d)
+{
+    static const char *const titles[] = {"id", "best achievable", "limit", "unit"};
+    const arw_json_allocation *al = d->alloc;
+    arw__rtab_head(t, titles, 4);
+    for (size_t k = 0; k < d->rows->row_count; k++) {
+        arw__rtab_row(t, false);
+        arw__rtab_text(t, al->rows[k].id);
+        arw__rtab_num(t, "requirements.best_achievable", (long)k, -1, al->rows[k].best, 6);
+        arw__rtab_num(t, "requirements.limit", (long)k, -1, al->rows[k].limit, 10);
+        arw__rtab_plain(t, al->rows[k].unit);
+        arw__rtab_row_end(t);
+    }
+    arw__rtab_end(t);
+}
+
+static void table_shares(const arw__rtab *t, const arw__report_doc *d)
+{
+    static const char *const titles[] = {"profile", "id", "at (h)", "gyro x (%)", "gyro y (%)",
+                                         "gyro z (%)"};
+    arw__rtab_head(t, titles, 6);
+    for (size_t k = 0; k < d->rows->row_count; k++) {
+        const arw_json_report_row *w = &d->rows->rows[k];
+        arw__rtab_row(t, false);
+        arw__rtab_text(t, w->profile);
+        arw__rtab_text(t, w->id);
+        arw__rtab_num(t, "report.requirements.worst_time_h", (long)k, -1, w->worst_time_h, 6);
+        for (int i = 0; i < 3; i++)
+            arw__rtab_percent(t, "report.requirements.share", (long)k, i, w->share[i], 4);
+        arw__rtab_row_end(t);
+    }
+    arw__rtab_end(t);
+}
+
+/* Each gyro in turn 10 % worse: the margins recomputed and estimated. */
+static void table_worse(const arw__rtab *t, const arw__report_doc *d)
+{
+    static const char *const html_titles[] = {"profile", "id", "margin (%)", "x worse: margin (%)",
+                                              "y worse: margin (%)", "z worse: margin (%)",
+                                              "linear estimate x / y / z (%)"};
+    static const char *const md_titles[] = {"profile", "id", "margin (%)", "x worse (%)", "y worse (%)",
+                                            "z worse (%)", "linear estimate x / y / z (%)"};
+    arw__rtab_head(t, t->markdown ? md_titles : html_titles, 7);
+    for (size_t k = 0; k < d->rows->row_count; k++) {
+        const arw_json_report_row *w = &d->rows->rows[k];
+        arw__rtab_row(t, false);
+        arw__rtab_text(t, w->profile);
+        arw__rtab_text(t, w->id);
+        arw__rtab_num(t, "requirements.margin_percent", (long)k, -1, d->alloc->rows[k].margin_percent, PCT);
+        for (int i = 0; i < 3; i++)
+            arw__rtab_num(t, "report.requirements.worse_margin_percent", (long)k, i,
+                          w->worse_margin_percent[i], PCT);
+        arw__rtab_open(t);
+        for (int i = 0; i < 3; i++) {
+            arw__text_str(t->b, i ? " / " : "");
+            arw__rtab_inline_num(t, "report.requirements.worse_linear_margin_percent", (long)k, i,
+                                 w->worse_linear_margin_percent[i], PCT);
+        }
+        arw__rtab_close(t);
+        arw__rtab_row_end(t);
+    }
+    arw__rtab_end(t);
+}
+
+/* The closed model against the exact one at each worst time. */
+static void table_models(const arw__rtab *t, const arw__report_doc *d)
+{
+    static const char *const titles[] = {"profile", "id", "binding", "at (h)", "closed", "exact",
+                                         "unit", "relative difference"};
+    arw__rtab_head(t, titles, 8);
+    for (size_t k = 0; k < d->rows->row_count; k++) {
+        const arw_json_report_row *w = &d->rows->rows[k];
+        bool binding = d->alloc->rows[k].binding;
+        arw__rtab_row(t, binding);
+        arw__rtab_text(t, w->profile);
+        arw__rtab_text(t, w->id);
+        arw__rtab_plain(t, binding ? "yes" : "no");
+        arw__rtab_num(t, "report.requirements.worst_time_h", (long)k, -1, w->worst_time_h, 6);
+        arw__rtab_num(t, "report.requirements.predicted", (long)k, -1, w->predicted, 12);
+        arw__rtab_num(t, "report.requirements.exact", (long)k, -1, w->exact, 12);
+        arw__rtab_plain(t, w->unit);
+        arw__rtab_num(t, "report.requirements.relative_difference", (long)k, -1, w->relative_difference, 3);
+        arw__rtab_row_end(t);
+    }
+    arw__rtab_end(t);
+}
+
+/* The digest of every input, in the order profiles, requirements, cost. */
+static void table_inputs(const arw__rtab *t, const arw_json_inputs *in)
+{
+    static const char *const titles[] = {"input", "name", "bytes", "SHA-256"};
+    arw__rtab_head(t, titles, 4);
+    for (size_t i = 0; i < in->profile_count + 2; i++) {
+        const arw_json_input *x = i < in->profile_count ? &in->profiles[i]
+                                  : i == in->profile_count ? in->requirements
+                                                           : in->cost;
+        if (!x)
+            continue;
+        char hex[ARW_SHA256_HEX_SIZE], bytes[32];
+        arw_sha256_hex(x->text, x->len, hex);
+        snprintf(bytes, sizeof bytes, "%zu", x->len);
+        arw__rtab_row(t, false);
+        arw__rtab_plain(t, i < in->profile_count    ? "profile"
+                           : i == in->profile_count ? "requirements"
+                                                    : "cost");
+        arw__rtab_text(t, x->label);
+        arw__rtab_right(t, bytes);
+        arw__rtab_code(t, "inputs.sha256", (long)i, hex);
+        arw__rtab_row_end(t);
+        if (i < in->profile_count && x->csv_path && x->csv_sha256) {
+            arw__rtab_row(t, false);
+            arw__rtab_plain(t, "attitude CSV (read, not embedded)");
+            arw__rtab_text(t, x->csv_path);
+            arw__rtab_right(t, "");
+            arw__rtab_code(t, "inputs.attitude_csv.sha256", (long)i, x->csv_sha256);
+            arw__rtab_row_end(t);
+        }
+    }
+    arw__rtab_end(t);
+}
+
 /* ---- HTML ---- */
 
 static const char css[] =
@@ -354,463 +504,193 @@ static const char css[] =
     "@media print{body{max-width:none;margin:0;padding:0}h2{page-break-after:avoid;"
     "break-after:avoid}}\n";
 
+static void html_head(arw__text *b, const arw_json_allocation *al)
+{
+    arw__text_str(b, "<!DOCTYPE html>\n<html xmlns=\"http://www.w3.org/1999/xhtml\" lang=\"en\">\n<head>\n"
+                     "<meta charset=\"utf-8\"/>\n<title>arwalloc: gyro ARW requirement report</title>\n"
+                     "<style>\n");
+    arw__text_str(b, css);
+    arw__text_str(b, "</style>\n</head>\n<body>\n<h1>Gyro ARW requirement report</h1>\n");
+    arw__text_printf(b, "<p class=\"status%s\" data-field=\"feasible\" data-value=\"%s\">%s</p>\n",
+                     al->feasible ? "" : " infeasible", al->feasible ? "true" : "false",
+                     al->feasible ? "Feasible: the gyros below meet every requirement."
+                                  : "INFEASIBLE: no allowed gyros meet every requirement. The gyros "
+                                    "below are the best allowed; the values are what they achieve.");
+    html_optimality(b, al);
+}
+
+/* The summary a buyer signs: the stated specification and the margins it
+ * keeps; the evidence follows. */
+static void html_summary(const arw__rtab *t, const arw__report_doc *d)
+{
+    const arw_json_allocation *al = d->alloc;
+    arw__text_str(t->b, "<h2>Summary: the gyro specification</h2>\n<p>Each gyro's ARW shall not "
+                        "exceed the stated value: ");
+    if (al->grade[0]) {
+        arw__text_str(t->b, "the ARW of the grade chosen, as quoted.");
+    } else {
+        arw__text_str(t->b, "the least-cost ARW less a design margin of ");
+        arw__report_data(t->b, "span", "specification.design_margin_percent", -1, -1,
+                         al->design_margin_percent, 4);
+        arw__text_str(t->b, " %, rounded down to 2 significant digits.");
+    }
+    arw__text_str(t->b, "</p>\n");
+    table_stated_arw(t, al);
+    table_stated_margins(t, d);
+}
+
+/* Sections 4 and 5: the prediction against every requirement, the binding
+ * ones, the best achievable when infeasible, and the curves. */
+static void html_compliance(const arw__rtab *t, const arw__report_doc *d)
+{
+    const arw_json_allocation *al = d->alloc;
+    arw__text_str(t->b, "<h2>4. Requirements against the prediction</h2>\n");
+    table_compliance(t, d);
+    arw__text_str(t->b, "<p>Binding: ");
+    size_t nb = 0;
+    for (size_t k = 0; k < d->rows->row_count; k++) {
+        if (!al->rows[k].binding)
+            continue;
+        arw__text_str(t->b, nb++ ? ", " : "");
+        arw__text_xml(t->b, al->rows[k].profile);
+        arw__text_str(t->b, " / ");
+        arw__text_xml(t->b, al->rows[k].id);
+    }
+    arw__text_str(t->b, nb ? ".</p>\n" : "none.</p>\n");
+    if (!al->feasible) {
+        arw__text_str(t->b, "<p>Best achievable with the best gyros allowed:</p>\n");
+        table_best(t, d);
+    }
+    arw__text_str(t->b, "<h2>5. Errors over the mission</h2>\n<p>Each required statistic over the "
+                        "mission (closed model), with its limit, the required times or window, and "
+                        "the worst point.</p>\n");
+    for (size_t k = 0; k < d->rows->row_count; k++)
+        put_svg(t->b, requirement_plot(d, k));
+}
+
+static void html_traceability(const arw__rtab *t, const arw_json_inputs *in)
+{
+    arw__text_printf(t->b, "<h2>9. Traceability</h2>\n<p>arwalloc <span data-field=\"arwalloc_version\">%s"
+                           "</span>. SHA-256 (FIPS 180-4) of every input, as embedded in "
+                           "result.json:</p>\n", arw_version());
+    table_inputs(t, in);
+    if (!in->requirements)
+        arw__text_str(t->b, "<p>Requirements: each profile's own.</p>\n");
+    if (!in->cost)
+        arw__text_str(t->b, "<p>Cost model: the first profile's that has one.</p>\n");
+}
+
 char *arw__report_html(const arw__report_doc *d)
 {
     arw__text b = {0};
+    const arw__rtab t = {&b, false};
     const arw_json_allocation *al = d->alloc;
-    size_t nr = d->rows->row_count;
-    arw__text_str(&b, "<!DOCTYPE html>\n<html xmlns=\"http://www.w3.org/1999/xhtml\" lang=\"en\">\n<head>\n"
-               "<meta charset=\"utf-8\"/>\n<title>arwalloc: gyro ARW requirement report</title>\n<style>\n");
-    arw__text_str(&b, css);
-    arw__text_str(&b, "</style>\n</head>\n<body>\n<h1>Gyro ARW requirement report</h1>\n");
-    sb_fmt(&b, "<p class=\"status%s\" data-field=\"feasible\" data-value=\"%s\">%s</p>\n",
-           al->feasible ? "" : " infeasible", al->feasible ? "true" : "false",
-           al->feasible ? "Feasible: the gyros below meet every requirement."
-                        : "INFEASIBLE: no allowed gyros meet every requirement. The gyros below are "
-                          "the best allowed; the values are what they achieve.");
-    html_optimality(&b, al);
+    html_head(&b, al);
+    if (al->design_margin_percent >= 0.0 && al->stated_predicted)
+        html_summary(&t, d);
 
-    /* the summary a buyer signs: the stated specification and the margins
-     * it keeps; the evidence follows */
-    if (al->design_margin_percent >= 0.0 && al->stated_predicted) {
-        arw__text_str(&b, "<h2>Summary: the gyro specification</h2>\n<p>Each gyro's ARW shall not "
-                          "exceed the stated value: ");
-        if (al->grade[0])
-            arw__text_str(&b, "the ARW of the grade chosen, as quoted.");
-        else {
-            arw__text_str(&b, "the least-cost ARW less a design margin of ");
-            sb_data(&b, "span", "specification.design_margin_percent", -1, -1, al->design_margin_percent, 4, NULL);
-            arw__text_str(&b, " %, rounded down to 2 significant digits.");
-        }
-        arw__text_str(&b, "</p>\n<table>\n<tr><th>gyro</th><th>shall not exceed (deg/sqrt(h))</th>"
-                          "<th>(deg/h/sqrt(Hz))</th><th>least-cost value (deg/sqrt(h))</th></tr>\n");
-        for (int i = 0; i < 3; i++) {
-            sb_fmt(&b, "<tr><td>%s</td>", axes[i]);
-            sb_data(&b, "td", "specification.arw_deg_per_sqrt_h", -1, i, al->stated_arw_deg_per_sqrt_h[i], 6, NULL);
-            sb_data(&b, "td", "specification.arw_deg_per_h_per_sqrt_hz", -1, i,
-                    al->stated_arw_deg_per_sqrt_h[i] * ARW_DEG_PER_SQRT_H_TO_DEG_PER_H_PER_SQRT_HZ, 6, NULL);
-            sb_data(&b, "td", "arw_deg_per_sqrt_h", -1, i, al->arw_deg_per_sqrt_h[i], 6, NULL);
-            arw__text_str(&b, "</tr>\n");
-        }
-        arw__text_str(&b, "</table>\n<table>\n<tr><th>profile</th><th>id</th><th>limit</th><th>unit</th>"
-                          "<th>at the stated ARW</th><th>margin (%)</th><th>margin at the optimum (%)</th></tr>\n");
-        for (size_t k = 0; k < nr; k++) {
-            arw__text_str(&b, "<tr><td>");
-            arw__text_xml(&b, al->rows[k].profile);
-            arw__text_str(&b, "</td><td>");
-            arw__text_xml(&b, al->rows[k].id);
-            arw__text_str(&b, "</td>");
-            sb_data(&b, "td", "requirements.limit", (long)k, -1, al->rows[k].limit, 10, NULL);
-            arw__text_str(&b, "<td>");
-            arw__text_xml(&b, al->rows[k].unit);
-            arw__text_str(&b, "</td>");
-            sb_data(&b, "td", "specification.requirements.predicted", (long)k, -1, al->stated_predicted[k], 6, NULL);
-            sb_data(&b, "td", "specification.requirements.margin_percent", (long)k, -1,
-                    al->stated_margin_percent[k], PCT, NULL);
-            sb_data(&b, "td", "requirements.margin_percent", (long)k, -1, al->rows[k].margin_percent, PCT, NULL);
-            arw__text_str(&b, "</tr>\n");
-        }
-        arw__text_str(&b, "</table>\n");
-    }
-
-    /* mission summary */
-    arw__text_str(&b, "<h2>1. Mission</h2>\n<table>\n<tr><th>profile</th><th>latitude (deg)</th>"
-               "<th>duration (h)</th><th>description</th></tr>\n");
-    for (size_t m = 0; m < d->n_missions; m++) {
-        arw__text_str(&b, "<tr><td>");
-        arw__text_xml(&b, d->missions[m].label);
-        arw__text_str(&b, "</td>");
-        sb_data(&b, "td", "inputs.profiles.latitude_deg", (long)m, -1, d->missions[m].latitude_deg, 10, NULL);
-        sb_data(&b, "td", "inputs.profiles.duration_h", (long)m, -1, d->missions[m].duration_h, 10, NULL);
-        arw__text_str(&b, "<td>");
-        arw__text_xml(&b, d->missions[m].description);
-        arw__text_str(&b, "</td></tr>\n");
-    }
-    arw__text_str(&b, "</table>\n");
+    arw__text_str(&b, "<h2>1. Mission</h2>\n");
+    table_missions(&t, d);
     for (size_t m = 0; m < d->n_missions; m++)
         put_svg(&b, attitude_plot(d, m));
 
-    /* requirements */
-    arw__text_str(&b, "<h2>2. Requirements</h2>\n<table>\n<tr><th>profile</th><th>id</th><th>quantity</th>"
-               "<th>statistic</th><th>limit</th><th>unit</th><th>when</th></tr>\n");
-    for (size_t k = 0; k < nr; k++) {
-        const arw_json_alloc_row *r = &al->rows[k];
-        const arw_requirement *q = req_of(d, k, NULL);
-        arw__text_str(&b, "<tr><td>");
-        arw__text_xml(&b, r->profile);
-        arw__text_str(&b, "</td><td>");
-        arw__text_xml(&b, r->id);
-        arw__text_str(&b, "</td><td>");
-        arw__text_xml(&b, r->quantity);
-        arw__text_str(&b, "</td><td>");
-        arw__text_xml(&b, r->statistic);
-        arw__text_str(&b, "</td>");
-        sb_data(&b, "td", "requirements.limit", (long)k, -1, r->limit, 10, NULL);
-        arw__text_str(&b, "<td>");
-        arw__text_xml(&b, r->unit);
-        arw__text_str(&b, "</td><td>");
-        if (q)
-            sb_times(&b, q);
-        arw__text_str(&b, "</td></tr>\n");
-    }
-    arw__text_str(&b, "</table>\n");
+    arw__text_str(&b, "<h2>2. Requirements</h2>\n");
+    table_requirements(&t, d);
 
-    /* specification */
     arw__text_str(&b, "<h2>3. Gyro specification</h2>\n<p>");
     arw__text_xml(&b, intro_spec);
-    arw__text_str(&b, "</p>\n<table>\n<tr><th>gyro</th><th>ARW N (deg/sqrt(h), 1 sigma)</th>"
-               "<th>ARW N (deg/h/sqrt(Hz))</th>");
-    if (al->grade[0])
-        arw__text_str(&b, "<th>grade</th>");
-    arw__text_str(&b, "</tr>\n");
-    for (int i = 0; i < 3; i++) {
-        sb_fmt(&b, "<tr><td>%s</td>", axes[i]);
-        sb_data(&b, "td", "arw_deg_per_sqrt_h", -1, i, al->arw_deg_per_sqrt_h[i], 6, NULL);
-        sb_data(&b, "td", "arw_deg_per_h_per_sqrt_hz", -1, i,
-                al->arw_deg_per_sqrt_h[i] * ARW_DEG_PER_SQRT_H_TO_DEG_PER_H_PER_SQRT_HZ, 6, NULL);
-        if (al->grade[0]) {
-            arw__text_str(&b, "<td>");
-            arw__text_xml(&b, al->grade[i]);
-            arw__text_str(&b, "</td>");
-        }
-        arw__text_str(&b, "</tr>\n");
-    }
-    arw__text_str(&b, "</table>\n<p>Total cost: ");
-    sb_data(&b, "span", "cost", -1, -1, al->cost, 8, NULL);
+    arw__text_str(&b, "</p>\n");
+    table_arw(&t, al);
+    arw__text_str(&b, "<p>Total cost: ");
+    arw__report_data(&b, "span", "cost", -1, -1, al->cost, 8);
     arw__text_str(&b, al->feasible ? "</p>\n" : " (the best gyros allowed)</p>\n");
 
-    /* compliance */
-    arw__text_str(&b, "<h2>4. Requirements against the prediction</h2>\n<table>\n<tr><th>profile</th>"
-               "<th>id</th><th>predicted</th><th>limit</th><th>unit</th><th>margin (%)</th>"
-               "<th>binding</th><th>worst time (h)</th></tr>\n");
-    for (size_t k = 0; k < nr; k++) {
-        const arw_json_alloc_row *r = &al->rows[k];
-        sb_fmt(&b, "<tr%s><td>", r->binding ? " class=\"bind\"" : "");
-        arw__text_xml(&b, r->profile);
-        arw__text_str(&b, "</td><td>");
-        arw__text_xml(&b, r->id);
-        arw__text_str(&b, "</td>");
-        sb_data(&b, "td", "requirements.predicted", (long)k, -1, r->predicted, 6, NULL);
-        sb_data(&b, "td", "requirements.limit", (long)k, -1, r->limit, 10, NULL);
-        arw__text_str(&b, "<td>");
-        arw__text_xml(&b, r->unit);
-        arw__text_str(&b, "</td>");
-        sb_data(&b, "td", "requirements.margin_percent", (long)k, -1, r->margin_percent, PCT, NULL);
-        sb_fmt(&b, "<td data-field=\"requirements.binding\" data-req=\"%zu\" data-value=\"%s\">%s</td>", k,
-               r->binding ? "true" : "false", r->binding ? "yes" : "no");
-        sb_data(&b, "td", "requirements.worst_time_h", (long)k, -1, r->worst_time_h, 6, NULL);
-        arw__text_str(&b, "</tr>\n");
-    }
-    arw__text_str(&b, "</table>\n<p>Binding: ");
-    size_t nb = 0;
-    for (size_t k = 0; k < nr; k++) {
-        if (!al->rows[k].binding)
-            continue;
-        arw__text_str(&b, nb++ ? ", " : "");
-        arw__text_xml(&b, al->rows[k].profile);
-        arw__text_str(&b, " / ");
-        arw__text_xml(&b, al->rows[k].id);
-    }
-    arw__text_str(&b, nb ? ".</p>\n" : "none.</p>\n");
-    if (!al->feasible) {
-        arw__text_str(&b, "<p>Best achievable with the best gyros allowed:</p>\n<table>\n<tr><th>id</th>"
-                   "<th>best achievable</th><th>limit</th><th>unit</th></tr>\n");
-        for (size_t k = 0; k < nr; k++) {
-            arw__text_str(&b, "<tr><td>");
-            arw__text_xml(&b, al->rows[k].id);
-            arw__text_str(&b, "</td>");
-            sb_data(&b, "td", "requirements.best_achievable", (long)k, -1, al->rows[k].best, 6, NULL);
-            sb_data(&b, "td", "requirements.limit", (long)k, -1, al->rows[k].limit, 10, NULL);
-            arw__text_str(&b, "<td>");
-            arw__text_xml(&b, al->rows[k].unit);
-            arw__text_str(&b, "</td></tr>\n");
-        }
-        arw__text_str(&b, "</table>\n");
-    }
+    html_compliance(&t, d);
 
-    /* curves */
-    arw__text_str(&b, "<h2>5. Errors over the mission</h2>\n<p>Each required statistic over the mission "
-               "(closed model), with its limit, the required times or window, and the worst "
-               "point.</p>\n");
-    for (size_t k = 0; k < nr; k++)
-        put_svg(&b, requirement_plot(d, k));
-
-    /* shares */
     arw__text_str(&b, "<h2>6. Each gyro's share</h2>\n<p>");
     arw__text_xml(&b, intro_share);
     arw__text_str(&b, "</p>\n");
     put_svg(&b, share_plot(d));
-    arw__text_str(&b, "<table>\n<tr><th>profile</th><th>id</th><th>at (h)</th><th>gyro x (%)</th>"
-               "<th>gyro y (%)</th><th>gyro z (%)</th></tr>\n");
-    for (size_t k = 0; k < nr; k++) {
-        const arw_json_report_row *w = &d->rows->rows[k];
-        arw__text_str(&b, "<tr><td>");
-        arw__text_xml(&b, w->profile);
-        arw__text_str(&b, "</td><td>");
-        arw__text_xml(&b, w->id);
-        arw__text_str(&b, "</td>");
-        sb_data(&b, "td", "report.requirements.worst_time_h", (long)k, -1, w->worst_time_h, 6, NULL);
-        for (int i = 0; i < 3; i++) {
-            char full[40], shown[40];
-            sb_fmt(&b, "<td class=\"n\" data-field=\"report.requirements.share\" data-req=\"%zu\" data-axis=\"%s\" "
-                       "data-value=\"%s\">%s</td>",
-                   k, axes[i], num(full, w->share[i], 17), num(shown, 100.0 * w->share[i], 4));
-        }
-        arw__text_str(&b, "</tr>\n");
-    }
-    arw__text_str(&b, "</table>\n");
+    table_shares(&t, d);
 
-    /* sensitivity */
     arw__text_str(&b, "<h2>7. A gyro 10 % worse</h2>\n<p>");
     arw__text_xml(&b, intro_worse);
-    arw__text_str(&b, "</p>\n<table>\n<tr><th>profile</th><th>id</th><th>margin (%)</th>"
-               "<th>x worse: margin (%)</th><th>y worse: margin (%)</th><th>z worse: margin (%)</th>"
-               "<th>linear estimate x / y / z (%)</th></tr>\n");
-    for (size_t k = 0; k < nr; k++) {
-        const arw_json_report_row *w = &d->rows->rows[k];
-        arw__text_str(&b, "<tr><td>");
-        arw__text_xml(&b, w->profile);
-        arw__text_str(&b, "</td><td>");
-        arw__text_xml(&b, w->id);
-        arw__text_str(&b, "</td>");
-        sb_data(&b, "td", "requirements.margin_percent", (long)k, -1, al->rows[k].margin_percent, PCT, NULL);
-        for (int i = 0; i < 3; i++)
-            sb_data(&b, "td", "report.requirements.worse_margin_percent", (long)k, i, w->worse_margin_percent[i], PCT, NULL);
-        arw__text_str(&b, "<td>");
-        for (int i = 0; i < 3; i++) {
-            arw__text_str(&b, i ? " / " : "");
-            sb_data(&b, "span", "report.requirements.worse_linear_margin_percent", (long)k, i,
-                    w->worse_linear_margin_percent[i], PCT, NULL);
-        }
-        arw__text_str(&b, "</td></tr>\n");
-    }
-    arw__text_str(&b, "</table>\n");
+    arw__text_str(&b, "</p>\n");
+    table_worse(&t, d);
 
-    /* model */
-    arw__text_str(&b, "<h2>8. Model</h2>\n<p>The allocation and the curves use the closed model (complete "
-               "closed-form responses of the Ren, Du and Shao (2013) error model, exact modal "
-               "frequencies, cross terms). The exact model (Van Loan matrix-exponential covariance "
-               "of the same linear system) re-evaluates each requirement at its worst time:</p>\n"
-               "<table>\n<tr><th>profile</th><th>id</th><th>binding</th><th>at (h)</th><th>closed</th>"
-               "<th>exact</th><th>unit</th><th>relative difference</th></tr>\n");
-    for (size_t k = 0; k < nr; k++) {
-        const arw_json_report_row *w = &d->rows->rows[k];
-        sb_fmt(&b, "<tr%s><td>", al->rows[k].binding ? " class=\"bind\"" : "");
-        arw__text_xml(&b, w->profile);
-        arw__text_str(&b, "</td><td>");
-        arw__text_xml(&b, w->id);
-        sb_fmt(&b, "</td><td>%s</td>", al->rows[k].binding ? "yes" : "no");
-        sb_data(&b, "td", "report.requirements.worst_time_h", (long)k, -1, w->worst_time_h, 6, NULL);
-        sb_data(&b, "td", "report.requirements.predicted", (long)k, -1, w->predicted, 12, NULL);
-        sb_data(&b, "td", "report.requirements.exact", (long)k, -1, w->exact, 12, NULL);
-        arw__text_str(&b, "<td>");
-        arw__text_xml(&b, w->unit);
-        arw__text_str(&b, "</td>");
-        sb_data(&b, "td", "report.requirements.relative_difference", (long)k, -1, w->relative_difference, 3, NULL);
-        arw__text_str(&b, "</tr>\n");
-    }
-    arw__text_str(&b, "</table>\n");
+    arw__text_str(&b, "<h2>8. Model</h2>\n<p>The allocation and the curves use the closed model "
+                      "(complete closed-form responses of the Ren, Du and Shao (2013) error model, "
+                      "exact modal frequencies, cross terms). The exact model (Van Loan "
+                      "matrix-exponential covariance of the same linear system) re-evaluates each "
+                      "requirement at its worst time:</p>\n");
+    table_models(&t, d);
 
-    /* traceability */
-    sb_fmt(&b, "<h2>9. Traceability</h2>\n<p>arwalloc <span data-field=\"arwalloc_version\">%s"
-               "</span>. SHA-256 (FIPS 180-4) of every input, as embedded in result.json:</p>\n"
-               "<table>\n<tr><th>input</th><th>name</th><th>bytes</th><th>SHA-256</th></tr>\n",
-           arw_version());
-    const arw_json_inputs *in = d->inputs;
-    for (size_t i = 0; i < in->profile_count + 2; i++) {
-        const arw_json_input *x = i < in->profile_count ? &in->profiles[i]
-                                  : i == in->profile_count ? in->requirements
-                                                           : in->cost;
-        if (!x)
-            continue;
-        char hex[ARW_SHA256_HEX_SIZE];
-        arw_sha256_hex(x->text, x->len, hex);
-        sb_fmt(&b, "<tr><td>%s</td><td>", i < in->profile_count ? "profile"
-                                          : i == in->profile_count ? "requirements" : "cost");
-        arw__text_xml(&b, x->label);
-        sb_fmt(&b, "</td><td class=\"n\">%zu</td><td><code data-field=\"inputs.sha256\" data-req=\"%zu\">"
-               "%s</code></td></tr>\n", x->len, i, hex);
-        if (i < in->profile_count && x->csv_path && x->csv_sha256) {
-            arw__text_str(&b, "<tr><td>attitude CSV (read, not embedded)</td><td>");
-            arw__text_xml(&b, x->csv_path);
-            sb_fmt(&b, "</td><td class=\"n\"></td><td><code data-field=\"inputs.attitude_csv.sha256\" "
-                       "data-req=\"%zu\">%s</code></td></tr>\n", i, x->csv_sha256);
-        }
-    }
-    arw__text_str(&b, "</table>\n");
-    if (!in->requirements)
-        arw__text_str(&b, "<p>Requirements: each profile's own.</p>\n");
-    if (!in->cost)
-        arw__text_str(&b, "<p>Cost model: the first profile's that has one.</p>\n");
+    html_traceability(&t, d->inputs);
     arw__text_str(&b, "</body>\n</html>\n");
     return arw__text_finish(&b);
 }
 
 /* ---- Markdown ---- */
 
+static void md_summary(const arw__rtab *t, const arw__report_doc *d)
+{
+    const arw_json_allocation *al = d->alloc;
+    char v[40];
+    arw__text_str(t->b, "## Summary: the gyro specification\n\nEach gyro's ARW shall not exceed the "
+                        "stated value: ");
+    if (al->grade[0])
+        arw__text_str(t->b, "the ARW of the grade chosen, as quoted.\n\n");
+    else
+        arw__text_printf(t->b, "the least-cost ARW less a design margin of %s %%, rounded down to 2 "
+                               "significant digits.\n\n",
+                         arw__report_num(v, al->design_margin_percent, 4));
+    table_stated_arw(t, al);
+    arw__text_str(t->b, "\n");
+    table_stated_margins(t, d);
+    arw__text_str(t->b, "\n");
+}
+
 char *arw__report_markdown(const arw__report_doc *d)
 {
     arw__text b = {0};
-    char v1[40], v2[40], v3[40], v4[40];
+    const arw__rtab t = {&b, true};
+    char v[40];
     const arw_json_allocation *al = d->alloc;
-    size_t nr = d->rows->row_count;
     arw__text_str(&b, "# Gyro ARW requirement report\n\n");
     arw__text_str(&b, al->feasible ? "**Feasible**: the gyros below meet every requirement.\n\n"
-                            : "**INFEASIBLE**: no allowed gyros meet every requirement. The gyros "
-                              "below are the best allowed; the values are what they achieve.\n\n");
+                                   : "**INFEASIBLE**: no allowed gyros meet every requirement. The "
+                                     "gyros below are the best allowed; the values are what they "
+                                     "achieve.\n\n");
     char v_opt[400];
     optimality_text(v_opt, sizeof v_opt, al);
     arw__text_str(&b, v_opt);
     arw__text_str(&b, "\n\n");
-    if (al->design_margin_percent >= 0.0 && al->stated_predicted) {
-        arw__text_str(&b, "## Summary: the gyro specification\n\nEach gyro's ARW shall not exceed the "
-                          "stated value: ");
-        if (al->grade[0])
-            arw__text_str(&b, "the ARW of the grade chosen, as quoted.\n\n");
-        else
-            sb_fmt(&b, "the least-cost ARW less a design margin of %s %%, rounded down to 2 significant "
-                       "digits.\n\n", num(v1, al->design_margin_percent, 4));
-        arw__text_str(&b, "| gyro | shall not exceed (deg/sqrt(h)) | (deg/h/sqrt(Hz)) | least-cost value "
-                          "(deg/sqrt(h)) |\n|---|---|---|---|\n");
-        for (int i = 0; i < 3; i++)
-            sb_fmt(&b, "| %s | %s | %s | %s |\n", axes[i], num(v1, al->stated_arw_deg_per_sqrt_h[i], 6),
-                   num(v2, al->stated_arw_deg_per_sqrt_h[i] * ARW_DEG_PER_SQRT_H_TO_DEG_PER_H_PER_SQRT_HZ, 6),
-                   num(v3, al->arw_deg_per_sqrt_h[i], 6));
-        arw__text_str(&b, "\n| profile | id | limit | unit | at the stated ARW | margin (%) | margin at the "
-                          "optimum (%) |\n|---|---|---|---|---|---|---|\n");
-        for (size_t k = 0; k < nr; k++) {
-            arw__text_str(&b, "| ");
-            sb_md(&b, al->rows[k].profile);
-            arw__text_str(&b, " | ");
-            sb_md(&b, al->rows[k].id);
-            sb_fmt(&b, " | %s | ", num(v1, al->rows[k].limit, 10));
-            sb_md(&b, al->rows[k].unit);
-            sb_fmt(&b, " | %s | %s | %s |\n", num(v2, al->stated_predicted[k], 6),
-                   num(v3, al->stated_margin_percent[k], PCT), num(v4, al->rows[k].margin_percent, PCT));
-        }
-        arw__text_str(&b, "\n");
-    }
-    arw__text_str(&b, "Plots: see report.html.\n\n## 1. Mission\n\n| profile | latitude (deg) | duration (h) | "
-               "description |\n|---|---|---|---|\n");
-    for (size_t m = 0; m < d->n_missions; m++) {
-        arw__text_str(&b, "| ");
-        sb_md(&b, d->missions[m].label);
-        sb_fmt(&b, " | %s | %s | ", num(v1, d->missions[m].latitude_deg, 10),
-               num(v2, d->missions[m].duration_h, 10));
-        sb_md(&b, d->missions[m].description);
-        arw__text_str(&b, " |\n");
-    }
-    arw__text_str(&b, "\n## 2. Requirements\n\n| profile | id | quantity | statistic | limit | unit | when |\n"
-               "|---|---|---|---|---|---|---|\n");
-    for (size_t k = 0; k < nr; k++) {
-        const arw_json_alloc_row *r = &al->rows[k];
-        const arw_requirement *q = req_of(d, k, NULL);
-        arw__text_str(&b, "| ");
-        sb_md(&b, r->profile);
-        arw__text_str(&b, " | ");
-        sb_md(&b, r->id);
-        sb_fmt(&b, " | %s | ", r->quantity);
-        sb_md(&b, r->statistic);
-        sb_fmt(&b, " | %s | %s | ", num(v1, r->limit, 10), r->unit);
-        if (q)
-            sb_times(&b, q);
-        arw__text_str(&b, " |\n");
-    }
-    sb_fmt(&b, "\n## 3. Gyro specification\n\n%s\n\n| gyro | ARW N (deg/sqrt(h), 1 sigma) | "
-               "ARW N (deg/h/sqrt(Hz)) |%s\n|---|---|---|%s\n",
-           intro_spec, al->grade[0] ? " grade |" : "", al->grade[0] ? "---|" : "");
-    for (int i = 0; i < 3; i++) {
-        sb_fmt(&b, "| %s | %s | %s |", axes[i], num(v1, al->arw_deg_per_sqrt_h[i], 6),
-               num(v2, al->arw_deg_per_sqrt_h[i] * ARW_DEG_PER_SQRT_H_TO_DEG_PER_H_PER_SQRT_HZ, 6));
-        if (al->grade[0]) {
-            arw__text_str(&b, " ");
-            sb_md(&b, al->grade[i]);
-            arw__text_str(&b, " |");
-        }
-        arw__text_str(&b, "\n");
-    }
-    sb_fmt(&b, "\nTotal cost: %s%s\n\n", num(v1, al->cost, 8), al->feasible ? "" : " (the best gyros allowed)");
-    arw__text_str(&b, "## 4. Requirements against the prediction\n\n| profile | id | predicted | limit | unit | "
-               "margin (%) | binding | worst time (h) |\n|---|---|---|---|---|---|---|---|\n");
-    for (size_t k = 0; k < nr; k++) {
-        const arw_json_alloc_row *r = &al->rows[k];
-        arw__text_str(&b, "| ");
-        sb_md(&b, r->profile);
-        arw__text_str(&b, " | ");
-        sb_md(&b, r->id);
-        sb_fmt(&b, " | %s | %s | %s | %s | %s | %s |\n", num(v1, r->predicted, 6), num(v2, r->limit, 10),
-               r->unit, num(v3, r->margin_percent, PCT), r->binding ? "**yes**" : "no",
-               num(v4, r->worst_time_h, 6));
-    }
+    if (al->design_margin_percent >= 0.0 && al->stated_predicted)
+        md_summary(&t, d);
+    arw__text_str(&b, "Plots: see report.html.\n\n## 1. Mission\n\n");
+    table_missions(&t, d);
+    arw__text_str(&b, "\n## 2. Requirements\n\n");
+    table_requirements(&t, d);
+    arw__text_printf(&b, "\n## 3. Gyro specification\n\n%s\n\n", intro_spec);
+    table_arw(&t, al);
+    arw__text_printf(&b, "\nTotal cost: %s%s\n\n", arw__report_num(v, al->cost, 8),
+                     al->feasible ? "" : " (the best gyros allowed)");
+    arw__text_str(&b, "## 4. Requirements against the prediction\n\n");
+    table_compliance(&t, d);
     if (!al->feasible) {
-        arw__text_str(&b, "\nBest achievable with the best gyros allowed:\n\n| id | best achievable | limit | unit |\n"
-                   "|---|---|---|---|\n");
-        for (size_t k = 0; k < nr; k++) {
-            arw__text_str(&b, "| ");
-            sb_md(&b, al->rows[k].id);
-            sb_fmt(&b, " | %s | %s | %s |\n", num(v1, al->rows[k].best, 6), num(v2, al->rows[k].limit, 10),
-                   al->rows[k].unit);
-        }
+        arw__text_str(&b, "\nBest achievable with the best gyros allowed:\n\n");
+        table_best(&t, d);
     }
-    sb_fmt(&b, "\n## 5. Each gyro's share\n\n%s\n\n| profile | id | at (h) | gyro x (%%) | gyro y (%%) | "
-               "gyro z (%%) |\n|---|---|---|---|---|---|\n", intro_share);
-    for (size_t k = 0; k < nr; k++) {
-        const arw_json_report_row *w = &d->rows->rows[k];
-        arw__text_str(&b, "| ");
-        sb_md(&b, w->profile);
-        arw__text_str(&b, " | ");
-        sb_md(&b, w->id);
-        sb_fmt(&b, " | %s | %s | %s | %s |\n", num(v1, w->worst_time_h, 6), num(v2, 100 * w->share[0], 4),
-               num(v3, 100 * w->share[1], 4), num(v4, 100 * w->share[2], 4));
-    }
-    sb_fmt(&b, "\n## 6. A gyro 10 %% worse\n\n%s\n\n| profile | id | margin (%%) | x worse (%%) | "
-               "y worse (%%) | z worse (%%) | linear estimate x / y / z (%%) |\n"
-               "|---|---|---|---|---|---|---|\n", intro_worse);
-    for (size_t k = 0; k < nr; k++) {
-        const arw_json_report_row *w = &d->rows->rows[k];
-        arw__text_str(&b, "| ");
-        sb_md(&b, w->profile);
-        arw__text_str(&b, " | ");
-        sb_md(&b, w->id);
-        sb_fmt(&b, " | %s | %s | %s | %s | ", num(v1, al->rows[k].margin_percent, PCT),
-               num(v2, w->worse_margin_percent[0], PCT), num(v3, w->worse_margin_percent[1], PCT),
-               num(v4, w->worse_margin_percent[2], PCT));
-        sb_fmt(&b, "%s / %s / %s |\n", num(v1, w->worse_linear_margin_percent[0], PCT),
-               num(v2, w->worse_linear_margin_percent[1], PCT), num(v3, w->worse_linear_margin_percent[2], PCT));
-    }
-    arw__text_str(&b, "\n## 7. Model\n\nThe allocation and the curves use the closed model; the exact model "
-               "(Van Loan) re-evaluates each requirement at its worst time.\n\n| profile | id | binding | "
-               "at (h) | closed | exact | unit | relative difference |\n|---|---|---|---|---|---|---|---|\n");
-    for (size_t k = 0; k < nr; k++) {
-        const arw_json_report_row *w = &d->rows->rows[k];
-        arw__text_str(&b, "| ");
-        sb_md(&b, w->profile);
-        arw__text_str(&b, " | ");
-        sb_md(&b, w->id);
-        sb_fmt(&b, " | %s | %s | %s | %s | %s | ", al->rows[k].binding ? "yes" : "no",
-               num(v1, w->worst_time_h, 6), num(v2, w->predicted, 12), num(v3, w->exact, 12), w->unit);
-        sb_fmt(&b, "%s |\n", num(v1, w->relative_difference, 3));
-    }
-    sb_fmt(&b, "\n## 8. Traceability\n\narwalloc %s. SHA-256 (FIPS 180-4) of every input, as embedded in "
-               "result.json:\n\n| input | name | bytes | SHA-256 |\n|---|---|---|---|\n", arw_version());
-    const arw_json_inputs *in = d->inputs;
-    for (size_t i = 0; i < in->profile_count + 2; i++) {
-        const arw_json_input *x = i < in->profile_count ? &in->profiles[i]
-                                  : i == in->profile_count ? in->requirements
-                                                           : in->cost;
-        if (!x)
-            continue;
-        char hex[ARW_SHA256_HEX_SIZE];
-        arw_sha256_hex(x->text, x->len, hex);
-        sb_fmt(&b, "| %s | ", i < in->profile_count ? "profile" : i == in->profile_count ? "requirements" : "cost");
-        sb_md(&b, x->label);
-        sb_fmt(&b, " | %zu | `%s` |\n", x->len, hex);
-        if (i < in->profile_count && x->csv_path && x->csv_sha256) {
-            arw__text_str(&b, "| attitude CSV (read, not embedded) | ");
-            sb_md(&b, x->csv_path);
-            sb_fmt(&b, " | | `%s` |\n", x->csv_sha256);
-        }
-    }
+    arw__text_printf(&b, "\n## 5. Each gyro's share\n\n%s\n\n", intro_share);
+    table_shares(&t, d);
+    arw__text_printf(&b, "\n## 6. A gyro 10 %% worse\n\n%s\n\n", intro_worse);
+    table_worse(&t, d);
+    arw__text_str(&b, "\n## 7. Model\n\nThe allocation and the curves use the closed model; the exact "
+                      "model (Van Loan) re-evaluates each requirement at its worst time.\n\n");
+    table_models(&t, d);
+    arw__text_printf(&b, "\n## 8. Traceability\n\narwalloc %s. SHA-256 (FIPS 180-4) of every input, as "
+                         "embedded in result.json:\n\n", arw_version());
+    table_inputs(&t, d->inputs);
     return arw__text_finish(&b);
 }
 
@@ -846,7 +726,7 @@ char *arw__report_csv(const arw__report_doc *d)
     char v[40];
     arw__text_str(&b, "profile,time_h,attitude_heading_deg,attitude_pitch_deg,attitude_roll_deg");
     for (size_t c = 0; c < sizeof cols / sizeof cols[0]; c++)
-        sb_fmt(&b, ",%s", cols[c].key);
+        arw__text_printf(&b, ",%s", cols[c].key);
     arw__text_str(&b, "\n");
     for (size_t m = 0; m < d->n_missions; m++) {
         size_t n = arw_report_curve_length(d->content, m);
@@ -854,15 +734,15 @@ char *arw__report_csv(const arw__report_doc *d)
             arw_report_point p;
             arw_report_curve_point(d->content, m, k, &p);
             csv_field(&b, d->missions[m].label);
-            sb_fmt(&b, ",%s", num(v, p.time_s / ARW_HOUR_S, 17));
-            sb_fmt(&b, ",%s", num(v, p.heading_rad / ARW_DEG_TO_RAD, 17));
-            sb_fmt(&b, ",%s", num(v, p.pitch_rad / ARW_DEG_TO_RAD, 17));
-            sb_fmt(&b, ",%s", num(v, p.roll_rad / ARW_DEG_TO_RAD, 17));
+            arw__text_printf(&b, ",%s", arw__report_num(v, p.time_s / ARW_HOUR_S, 17));
+            arw__text_printf(&b, ",%s", arw__report_num(v, p.heading_rad / ARW_DEG_TO_RAD, 17));
+            arw__text_printf(&b, ",%s", arw__report_num(v, p.pitch_rad / ARW_DEG_TO_RAD, 17));
+            arw__text_printf(&b, ",%s", arw__report_num(v, p.roll_rad / ARW_DEG_TO_RAD, 17));
             for (size_t c = 0; c < sizeof cols / sizeof cols[0]; c++) {
                 double s = cols[c].horizontal == 1 ? p.errors.position_horizontal_m
                            : cols[c].horizontal == 2 ? p.errors.velocity_horizontal_mps
                                                      : arw_errors_sigma(&p.errors, cols[c].m) * cols[c].scale;
-                sb_fmt(&b, ",%s", num(v, s, 17));
+                arw__text_printf(&b, ",%s", arw__report_num(v, s, 17));
             }
             arw__text_str(&b, "\n");
         }

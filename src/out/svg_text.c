@@ -1,8 +1,10 @@
 /*
- * out/svg_text.c - a growing text (see text.h).
+ * out/svg_text.c - a growing text (see svg_text.h).
  */
 #include "out/svg_text.h"
 
+#include <stdarg.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -30,6 +32,33 @@ void arw__text_add(arw__text *b, const char *t, size_t n)
 void arw__text_str(arw__text *b, const char *t)
 {
     arw__text_add(b, t, strlen(t));
+}
+
+void arw__text_printf(arw__text *b, const char *fmt, ...)
+{
+    char buf[1024];
+    va_list ap;
+    va_start(ap, fmt);
+    int n = vsnprintf(buf, sizeof buf, fmt, ap);
+    va_end(ap);
+    if (n < 0) {
+        b->failed = 1;
+        return;
+    }
+    if ((size_t)n < sizeof buf) {
+        arw__text_add(b, buf, (size_t)n);
+        return;
+    }
+    char *big = malloc((size_t)n + 1);
+    if (!big) {
+        b->failed = 1;
+        return;
+    }
+    va_start(ap, fmt);
+    vsnprintf(big, (size_t)n + 1, fmt, ap);
+    va_end(ap);
+    arw__text_add(b, big, (size_t)n);
+    free(big);
 }
 
 void arw__text_xml(arw__text *b, const char *t)

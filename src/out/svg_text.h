@@ -12,6 +12,8 @@
 
 #include <stddef.h>
 
+#include "core/core_internal.h"
+
 typedef struct arw__text {
     char *s;
     size_t len, cap;
@@ -20,6 +22,9 @@ typedef struct arw__text {
 
 void arw__text_add(arw__text *b, const char *t, size_t n);
 void arw__text_str(arw__text *b, const char *t);
+/* printf onto the text (numbers in the locale's form: the caller formats
+ * them first where that matters). */
+void arw__text_printf(arw__text *b, const char *fmt, ...) ARW__PRINTF(2, 3);
 /* XML text or attribute value: & < > " ' escaped, control characters other
  * than tab and newline (not allowed in XML 1.0) written as '?'; NULL adds
  * nothing. */

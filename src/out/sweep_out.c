@@ -1,44 +1,23 @@
 /*
  * out/sweep_out.c - JSON text of a sweep (cJSON); see sweep_out.h.
  *
- * As in json_out.c: numbers go in as raw text with the fewest of 15, 16 or
- * 17 digits that read back exactly, with a '.' whatever the locale; items
- * are attached as they are made, so one cJSON_Delete frees every path.
+ * Numbers go in as raw text that reads back exactly, a NaN or an infinity
+ * (a case without a value) as null (out/json_write.h); items are attached
+ * as they are made, so one cJSON_Delete frees every path.
  */
 #include "out/sweep_out.h"
 
 #include <math.h>
-#include <stdio.h>
-#include <stdlib.h>
-#include <string.h>
 
 #include <cjson/cJSON.h>
 
 #include "arwalloc/sweep.h"
-
-#define NUMBER_MAX_LEN 32
-
-static void format_number(char buf[NUMBER_MAX_LEN], double v)
-{
-    int len = 0;
-    for (int digits = 15; digits <= 17; digits++) {
-        len = snprintf(buf, NUMBER_MAX_LEN, "%.*g", digits, v);
-        if (strtod(buf, NULL) == v)
-            break;
-    }
-    for (int i = 0; i < len && i < NUMBER_MAX_LEN; i++)
-        if (buf[i] == ',')
-            buf[i] = '.';
-}
+#include "out/json_write.h"
 
 /* A number, or null for NaN/inf. */
 static arw_status add_number(cJSON *parent, const char *key, double v)
 {
-    char buf[NUMBER_MAX_LEN];
-    if (!isfinite(v))
-        return cJSON_AddNullToObject(parent, key) ? ARW_OK : ARW_ERR_NO_MEMORY;
-    format_number(buf, v);
-    return cJSON_AddRawToObject(parent, key, buf) ? ARW_OK : ARW_ERR_NO_MEMORY;
+    return arw__json_add_number(parent, key, v, ARW__JSON_NULL);
 }
 
 static arw_status add_string(cJSON *parent, const char *key, const char *v)
@@ -54,11 +33,9 @@ static arw_status add_bool(cJSON *parent, const char *key, bool v)
 
 static arw_status add_case(cJSON *arr, const arw_json_sweep_case *c)
 {
-    cJSON *o = cJSON_CreateObject();
-    if (!o || !cJSON_AddItemToArray(arr, o)) {
-        cJSON_Delete(o);
+    cJSON *o = arw__json_add_object(arr);
+    if (!o)
         return ARW_ERR_NO_MEMORY;
-    }
     arw_status st = ARW_OK;
     if (c->profile)
         st = add_string(o, "profile", c->profile);
@@ -82,10 +59,8 @@ static arw_status add_case(cJSON *arr, const arw_json_sweep_case *c)
     if (!isfinite(k[0]) || !isfinite(k[1]) || !isfinite(k[2])) {
         st = cJSON_AddNullToObject(o, "arw_deg_per_sqrt_h") ? ARW_OK : ARW_ERR_NO_MEMORY;
     } else {
-        cJSON *a = cJSON_AddObjectToObject(o, "arw_deg_per_sqrt_h");
-        st = a ? ARW_OK : ARW_ERR_NO_MEMORY;
-        for (int i = 0; i < 3 && st == ARW_OK; i++)
-            st = add_number(a, (const char *[]){"x", "y", "z"}[i], k[i]);
+        static const char *const axes[3] = {"x", "y", "z"};
+        st = arw__json_add_triple(o, "arw_deg_per_sqrt_h", axes, k, ARW__JSON_NULL);
     }
     if (st == ARW_OK)
         st = add_number(o, "cost", c->cost);
@@ -96,11 +71,9 @@ static arw_status add_case(cJSON *arr, const arw_json_sweep_case *c)
         return ARW_ERR_NO_MEMORY;
     for (size_t j = 0; j < c->requirement_count; j++) {
         const arw_json_sweep_req *r = &c->requirements[j];
-        cJSON *q = cJSON_CreateObject();
-        if (!q || !cJSON_AddItemToArray(reqs, q)) {
-            cJSON_Delete(q);
+        cJSON *q = arw__json_add_object(reqs);
+        if (!q)
             return ARW_ERR_NO_MEMORY;
-        }
         st = add_string(q, "id", r->id);
         if (st == ARW_OK)
             st = add_string(q, "quantity", r->quantity);
@@ -143,9 +116,8 @@ arw_status arw_json_sweep_render(const arw_json_sweep *s, char **text)
         st = ARW_ERR_NO_MEMORY;
     for (size_t i = 0; st == ARW_OK && i < s->base_count; i++) {
         const arw_json_sweep_base *b = &s->bases[i];
-        cJSON *o = cJSON_CreateObject();
-        if (!o || !cJSON_AddItemToArray(bases, o)) {
-            cJSON_Delete(o);
+        cJSON *o = arw__json_add_object(bases);
+        if (!o) {
             st = ARW_ERR_NO_MEMORY;
             break;
         }
@@ -172,11 +144,5 @@ arw_status arw_json_sweep_render(const arw_json_sweep *s, char **text)
         st = ARW_ERR_NO_MEMORY;
     for (size_t k = 0; st == ARW_OK && k < s->case_count; k++)
         st = add_case(cases, &s->cases[k]);
-    if (st == ARW_OK) {
-        *text = cJSON_Print(root);
-        if (!*text)
-            st = ARW_ERR_NO_MEMORY;
-    }
-    cJSON_Delete(root);
-    return st;
+    return arw__json_finish(root, st, 1, text);
 }

@@ -1,71 +1,28 @@
 /*
  * out/validate_out.c - JSON text of a validation report (cJSON).  Numbers
- * go in as raw text in the shortest form that reads back exactly, as in
- * json_out.c.  Every item is attached as it is made, so one cJSON_Delete
- * frees everything on every path.
+ * go in as raw text in the shortest form that reads back exactly, a NaN or
+ * an infinity as null (out/json_write.h).  Every item is attached as it is
+ * made, so one cJSON_Delete frees everything on every path.
  */
 #include "out/validate_out.h"
 
 #include <inttypes.h>
-#include <math.h>
 #include <stdio.h>
-#include <stdlib.h>
-#include <string.h>
 
 #include <cjson/cJSON.h>
 
-#define NUMBER_LEN 40
-
-/* The fewest of 15, 16, 17 digits that read back as v; '.' whatever the
- * locale; "null" for NaN or infinity. */
-static void format_number(char buf[NUMBER_LEN], double v)
-{
-    if (!isfinite(v)) {
-        strcpy(buf, "null");
-        return;
-    }
-    int len = 0;
-    for (int digits = 15; digits <= 17; digits++) {
-        len = snprintf(buf, NUMBER_LEN, "%.*g", digits, v);
-        if (strtod(buf, NULL) == v)
-            break;
-    }
-    for (int i = 0; i < len; i++) {
-        if (buf[i] == ',')
-            buf[i] = '.';
-    }
-}
+#include "out/json_write.h"
 
 static bool add_number(cJSON *parent, const char *key, double v)
 {
-    char buf[NUMBER_LEN];
-    format_number(buf, v);
-    return cJSON_AddRawToObject(parent, key, buf) != NULL;
+    return arw__json_add_number(parent, key, v, ARW__JSON_NULL) == ARW_OK;
 }
 
-/* An array of n numbers as one raw item. */
+/* An array of n numbers as one raw item: v[0], v[stride], ... */
 static bool add_array(cJSON *parent, const char *key, const double *v, size_t stride, size_t n)
 {
-    size_t cap = 2 + n * (NUMBER_LEN + 2);
-    char *text = malloc(cap);
-    if (!text)
-        return false;
-    size_t len = 0;
-    text[len++] = '[';
-    for (size_t i = 0; i < n; i++) {
-        char buf[NUMBER_LEN];
-        format_number(buf, v[i * stride]);
-        if (i > 0)
-            text[len++] = ',';
-        size_t l = strlen(buf);
-        memcpy(text + len, buf, l);
-        len += l;
-    }
-    text[len++] = ']';
-    text[len] = '\0';
-    bool ok = cJSON_AddRawToObject(parent, key, text) != NULL;
-    free(text);
-    return ok;
+    return arw__json_add_numbers(parent, key, v, stride * sizeof *v, n, ",", ARW__JSON_NULL) ==
+           ARW_OK;
 }
 
 /* {"position_east_m": [...], ...} from rows[n][quantity]. */
@@ -126,28 +83,15 @@ static bool add_head(cJSON *root, const arw_json_validation_head *h, bool paper)
     if (!paper &&
         !cJSON_AddStringToObject(root, "noise", h->navigation_axes ? "navigation" : "body"))
         return false;
-    cJSON *k = cJSON_AddObjectToObject(root, "arw_deg_per_sqrt_h");
-    if (!k)
-        return false;
-    for (int i = 0; i < 3; i++) {
-        if (paper) { /* one source at a time, each of this size */
-            if (!add_number(k, nav[i], h->arw_deg_per_sqrt_h[0]))
-                return false;
-        } else if (!add_number(k, h->navigation_axes ? nav[i] : body[i], h->arw_deg_per_sqrt_h[i])) {
-            return false;
-        }
-    }
-    return true;
+    /* the paper: one source at a time, each of the size of the first */
+    const double k = h->arw_deg_per_sqrt_h[0], paper_k[3] = {k, k, k};
+    return arw__json_add_triple(root, "arw_deg_per_sqrt_h", paper || h->navigation_axes ? nav : body,
+                                paper ? paper_k : h->arw_deg_per_sqrt_h, ARW__JSON_NULL) == ARW_OK;
 }
 
 static arw_status finish(cJSON *root, bool ok, char **text)
 {
-    if (ok) {
-        *text = cJSON_PrintUnformatted(root);
-        ok = *text != NULL;
-    }
-    cJSON_Delete(root);
-    return ok ? ARW_OK : ARW_ERR_NO_MEMORY;
+    return arw__json_finish(root, ok ? ARW_OK : ARW_ERR_NO_MEMORY, 0, text);
 }
 
 arw_status arw_json_validation_render(const arw_json_validation_head *head,

@@ -3,8 +3,8 @@
  * rules every one obeys, whoever builds it (not installed).
  *
  * The builders of arwalloc/requirements.h (arw_requirements_create/add,
- * arw_cost_create) and the JSON readers (io/requirements_json.c) share one
- * validation: the predicates below, on the values as stored (SI), and the
+ * arw_cost_create) and the JSON readers (io/requirements_json.c,
+ * io/cost_json.c) share one validation: the predicates below, on the values as stored (SI), and the
  * internal builders, which run them all again before anything is stored.
  * The readers call the predicates where they read each value, so that their
  * messages keep the JSON path and the value as written; the builders say

@@ -9,8 +9,6 @@
  * afterwards in run order, so every number is the same for any thread count.
  */
 #include <math.h>
-#include <stdarg.h>
-#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -21,6 +19,7 @@
 #include "arwalloc/attitude.h"
 #include "arwalloc/predict.h"
 #include "arwalloc/validate.h"
+#include "core/core_internal.h"
 #include "sim/sim_internal.h"
 
 /* Steps per block: about BLOCK_WORK run-steps per block (a fraction of a
@@ -54,14 +53,7 @@ struct arw_montecarlo {
     char errmsg[256];
 };
 
-static arw_status fail(arw_montecarlo *mc, arw_status st, const char *fmt, ...)
-{
-    va_list ap;
-    va_start(ap, fmt);
-    vsnprintf(mc->errmsg, sizeof mc->errmsg, fmt, ap);
-    va_end(ap);
-    return st;
-}
+#define fail(h, st, ...) ARW__FAIL((h)->errmsg, (st), __VA_ARGS__)
 
 static void invalidate(arw_montecarlo *mc)
 {
@@ -359,11 +351,59 @@ static void reduce(arw_montecarlo *mc)
     }
 }
 
-arw_status arw_montecarlo_run(arw_montecarlo *mc)
+/* What a run holds besides the handle's results: the report step and truth
+ * of every report time, the state, stream and next report of every run,
+ * and the ideal IMU of one block (with the truth at each of its steps). */
+typedef struct workspace {
+    size_t *rep_step;
+    double (*c_true)[3][3];
+    arw_strapdown *st;
+    arw__rng *rng;
+    size_t *next;
+    size_t block_steps;
+    double (*dth)[3], (*dv)[3];
+    double (*cb)[3][3];
+} workspace;
+
+static void workspace_free(workspace *w)
 {
-    if (!mc)
-        return ARW_ERR_INVALID_ARGUMENT;
-    invalidate(mc);
+    free(w->rep_step);
+    free(w->c_true);
+    free(w->st);
+    free(w->rng);
+    free(w->next);
+    free(w->dth);
+    free(w->dv);
+    free(w->cb);
+}
+
+/* The workspace and the handle's result arrays (err, points). */
+static arw_status workspace_alloc(arw_montecarlo *mc, workspace *w)
+{
+    const size_t N = mc->runs, T = mc->n_times;
+    w->rep_step = malloc(T * sizeof *w->rep_step);
+    w->c_true = malloc(T * sizeof *w->c_true);
+    w->st = malloc(N * sizeof *w->st);
+    w->rng = malloc(N * sizeof *w->rng);
+    w->next = calloc(N, sizeof *w->next);
+    double per_run = BLOCK_WORK / (double)N;
+    w->block_steps = per_run < BLOCK_MIN   ? BLOCK_MIN
+                     : per_run > BLOCK_MAX ? BLOCK_MAX
+                                           : (size_t)per_run;
+    w->dth = malloc(w->block_steps * sizeof *w->dth);
+    w->dv = malloc(w->block_steps * sizeof *w->dv);
+    w->cb = malloc((w->block_steps + 1) * sizeof *w->cb);
+    mc->err = calloc(N * T * ARW_OUTPUT_COUNT, sizeof *mc->err);
+    mc->points = calloc(T, sizeof *mc->points);
+    if (!w->rep_step || !w->c_true || !w->st || !w->rng || !w->next || !w->dth || !w->dv ||
+        !w->cb || !mc->err || !mc->points)
+        return fail(mc, ARW_ERR_NO_MEMORY, "out of memory (%zu runs x %zu report times)", N, T);
+    return ARW_OK;
+}
+
+/* The settings a run needs that the setters cannot check alone. */
+static arw_status check_run(arw_montecarlo *mc, double duration)
+{
     if (mc->n_times == 0)
         return fail(mc, ARW_ERR_STATE, "no report times set");
     const size_t N = mc->runs, T = mc->n_times;
@@ -371,8 +411,6 @@ arw_status arw_montecarlo_run(arw_montecarlo *mc)
         return fail(mc, ARW_ERR_OUT_OF_RANGE,
                     "%zu runs x %zu report times is too many (allowed: at most %.0f)", N, T,
                     ARW_MC_MAX_POINTS);
-    const double dt = 1.0 / mc->rate_hz;
-    const double duration = mc->history ? arw_history_duration_s(mc->history) : HUGE_VAL;
     if (mc->times_s[T - 1] > duration * (1.0 + 1e-12))
         return fail(mc, ARW_ERR_OUT_OF_RANGE,
                     "report time %g s is beyond the attitude history's duration %g s",
@@ -380,76 +418,51 @@ arw_status arw_montecarlo_run(arw_montecarlo *mc)
     if (!(mc->times_s[T - 1] * mc->rate_hz < 1e15))
         return fail(mc, ARW_ERR_OUT_OF_RANGE, "report time %g s at %g Hz: too many steps",
                     mc->times_s[T - 1], mc->rate_hz);
+    return ARW_OK;
+}
 
-    arw_status status = ARW_OK;
-    size_t *rep_step = malloc(T * sizeof *rep_step);
-    double(*c_true)[3][3] = malloc(T * sizeof *c_true);
-    arw_strapdown *st = malloc(N * sizeof *st);
-    arw__rng *rng = malloc(N * sizeof *rng);
-    size_t *next = calloc(N, sizeof *next);
-    double per_run = BLOCK_WORK / (double)N;
-    const size_t block_steps = per_run < BLOCK_MIN   ? BLOCK_MIN
-                               : per_run > BLOCK_MAX ? BLOCK_MAX
-                                                     : (size_t)per_run;
-    double(*dth)[3] = malloc(block_steps * sizeof *dth);
-    double(*dv)[3] = malloc(block_steps * sizeof *dv);
-    double(*cb)[3][3] = malloc((block_steps + 1) * sizeof *cb);
-    mc->err = calloc(N * T * ARW_OUTPUT_COUNT, sizeof *mc->err);
-    mc->points = calloc(T, sizeof *mc->points);
-    if (!rep_step || !c_true || !st || !rng || !next || !dth || !dv || !cb || !mc->err ||
-        !mc->points) {
-        status = fail(mc, ARW_ERR_NO_MEMORY, "out of memory (%zu runs x %zu report times)", N, T);
-        goto cleanup;
-    }
-
-    /* report times at the nearest step within the history */
-    for (size_t k = 0; k < T; k++) {
+/* Report times at the nearest step within the history, and the truth there. */
+static arw_status place_reports(arw_montecarlo *mc, workspace *w, double dt, double duration)
+{
+    for (size_t k = 0; k < mc->n_times; k++) {
         double s = floor(mc->times_s[k] * mc->rate_hz + 0.5);
         if (s * dt > duration)
             s -= 1.0;
-        rep_step[k] = s > 0.0 ? (size_t)s : 0;
-        if (k > 0 && rep_step[k] < rep_step[k - 1])
-            rep_step[k] = rep_step[k - 1];
-        mc->points[k].time_s = (double)rep_step[k] * dt;
-        status = truth_dcm(mc, mc->points[k].time_s, c_true[k]);
-        if (status != ARW_OK) {
-            fail(mc, status, "attitude history at %g s: %s", mc->points[k].time_s,
-                 arw_status_to_string(status));
-            goto cleanup;
-        }
+        w->rep_step[k] = s > 0.0 ? (size_t)s : 0;
+        if (k > 0 && w->rep_step[k] < w->rep_step[k - 1])
+            w->rep_step[k] = w->rep_step[k - 1];
+        mc->points[k].time_s = (double)w->rep_step[k] * dt;
+        arw_status status = truth_dcm(mc, mc->points[k].time_s, w->c_true[k]);
+        if (status != ARW_OK)
+            return fail(mc, status, "attitude history at %g s: %s", mc->points[k].time_s,
+                        arw_status_to_string(status));
     }
-    const size_t steps = rep_step[T - 1];
-    mc->steps = steps;
+    return ARW_OK;
+}
 
-    double c0[3][3];
-    status = truth_dcm(mc, 0.0, c0);
+/* Every run aligned perfectly at the truth c0 with its own stream. */
+static arw_status start_runs(arw_montecarlo *mc, workspace *w, double dt, double c0[3][3])
+{
+    const size_t N = mc->runs;
+    arw_status status = truth_dcm(mc, 0.0, c0);
     for (size_t r = 0; r < N && status == ARW_OK; r++) {
-        status = arw_strapdown_init(&st[r], &mc->earth, mc->latitude_rad, 0.0, c0, dt);
-        arw__rng_seed(&rng[r], mc->seed, r);
+        status = arw_strapdown_init(&w->st[r], &mc->earth, mc->latitude_rad, 0.0, c0, dt);
+        arw__rng_seed(&w->rng[r], mc->seed, r);
     }
-    if (status != ARW_OK) {
-        fail(mc, status, "strapdown initialisation: %s", arw_status_to_string(status));
-        goto cleanup;
-    }
+    if (status != ARW_OK)
+        return fail(mc, status, "strapdown initialisation: %s", arw_status_to_string(status));
     /* report times at step 0: a perfect alignment has no error (the slots
      * stay 0 rather than the round-off of a quaternion round trip) */
     for (size_t r = 0; r < N; r++) {
-        while (next[r] < T && rep_step[next[r]] == 0)
-            next[r]++;
+        while (w->next[r] < mc->n_times && w->rep_step[w->next[r]] == 0)
+            w->next[r]++;
     }
+    return ARW_OK;
+}
 
-    double c_id[3][3];
-    const int constant = !mc->history || arw_history_is_constant(mc->history, c_id);
-    const double sq = sqrt(dt);
-    const double sigma_step[3] = {mc->arw[0] * sq, mc->arw[1] * sq, mc->arw[2] * sq};
-    const report_set rep = {rep_step, (const double(*)[3][3])c_true, T};
-    memcpy(cb[0], c0, sizeof c0);
-    if (constant) {
-        status = arw_imu_ideal_increments(&mc->earth, mc->latitude_rad, c0, c0, dt, dth[0], dv[0]);
-        if (status != ARW_OK)
-            goto cleanup;
-    }
-    int stop = 0;
+/* The threads of the parallel loops: as set, or the machine's cores. */
+static int thread_count(const arw_montecarlo *mc)
+{
     int nthreads = mc->threads;
 #ifdef _OPENMP
     /* automatic: the machine's cores, whatever OMP_NUM_THREADS says */
@@ -459,38 +472,68 @@ arw_status arw_montecarlo_run(arw_montecarlo *mc)
             nthreads = omp_get_num_procs();
     }
 #endif
-    if (nthreads < 1)
-        nthreads = 1;
+    return nthreads < 1 ? 1 : nthreads;
+}
+
+/* The ideal IMU of the steps (first, last] of a varying attitude: w->cb[0]
+ * holds the truth at the block's start; the steps of a block are
+ * independent of each other. */
+static arw_status ideal_block(arw_montecarlo *mc, workspace *w, size_t first, size_t last,
+                              double dt, int nthreads)
+{
+    long long nb = (long long)(last - first);
+    int bad = 0;
+#ifdef _OPENMP
+#pragma omp parallel for schedule(static) reduction(| : bad) num_threads(nthreads)
+#endif
+    for (long long i = 0; i < nb; i++)
+        bad |= truth_dcm(mc, (double)(first + (size_t)i + 1) * dt, w->cb[i + 1]) != ARW_OK;
+#ifdef _OPENMP
+#pragma omp parallel for schedule(static) reduction(| : bad) num_threads(nthreads)
+#endif
+    for (long long i = 0; i < nb; i++)
+        bad |= arw_imu_ideal_increments(&mc->earth, mc->latitude_rad, w->cb[i], w->cb[i + 1], dt,
+                                        w->dth[i], w->dv[i]) != ARW_OK;
+    (void)nthreads;
+    if (bad)
+        return fail(mc, ARW_ERR_NUMERICAL, "the ideal IMU failed: %s",
+                    arw_status_to_string(ARW_ERR_NUMERICAL));
+    return ARW_OK;
+}
+
+/* Every run through the steps 1..steps, a block at a time; stops early when
+ * the progress callback asks (mc->cancelled). */
+static arw_status run_blocks(arw_montecarlo *mc, workspace *w, double dt, size_t steps,
+                             double c0[3][3])
+{
+    const size_t N = mc->runs, T = mc->n_times;
+    double c_id[3][3];
+    const int constant = !mc->history || arw_history_is_constant(mc->history, c_id);
+    const double sq = sqrt(dt);
+    const double sigma_step[3] = {mc->arw[0] * sq, mc->arw[1] * sq, mc->arw[2] * sq};
+    const report_set rep = {w->rep_step, (const double(*)[3][3])w->c_true, T};
+    memcpy(w->cb[0], c0, sizeof w->cb[0]);
+    if (constant) {
+        arw_status status = arw_imu_ideal_increments(&mc->earth, mc->latitude_rad, c0, c0, dt,
+                                                     w->dth[0], w->dv[0]);
+        if (status != ARW_OK)
+            return status;
+    }
+    const int nthreads = thread_count(mc);
     /* no more threads than runs for the run loop (idle threads only spin) */
     const int run_threads = (size_t)nthreads < N ? nthreads : (int)N;
     (void)run_threads;
-    for (size_t first = 0; first < steps && !stop; first += block_steps) {
-        size_t last = first + block_steps < steps ? first + block_steps : steps;
-        block b = {first, last, (const double(*)[3])dth, (const double(*)[3])dv, 1,
-                   (const double(*)[3][3])cb};
+    int stop = 0;
+    for (size_t first = 0; first < steps && !stop; first += w->block_steps) {
+        size_t last = first + w->block_steps < steps ? first + w->block_steps : steps;
+        block b = {first, last, (const double(*)[3])w->dth, (const double(*)[3])w->dv, 1,
+                   (const double(*)[3][3])w->cb};
         if (constant) {
             b.stride = 0;
         } else {
-            /* cb[0] holds the truth at the block's start; the steps of a block
-             * are independent of each other */
-            long long nb = (long long)(last - first);
-            int bad = 0;
-#ifdef _OPENMP
-#pragma omp parallel for schedule(static) reduction(| : bad) num_threads(nthreads)
-#endif
-            for (long long i = 0; i < nb; i++)
-                bad |= truth_dcm(mc, (double)(first + (size_t)i + 1) * dt, cb[i + 1]) != ARW_OK;
-#ifdef _OPENMP
-#pragma omp parallel for schedule(static) reduction(| : bad) num_threads(nthreads)
-#endif
-            for (long long i = 0; i < nb; i++)
-                bad |= arw_imu_ideal_increments(&mc->earth, mc->latitude_rad, cb[i], cb[i + 1],
-                                                dt, dth[i], dv[i]) != ARW_OK;
-            if (bad) {
-                status = ARW_ERR_NUMERICAL;
-                fail(mc, status, "the ideal IMU failed: %s", arw_status_to_string(status));
-                goto cleanup;
-            }
+            arw_status status = ideal_block(mc, w, first, last, dt, nthreads);
+            if (status != ARW_OK)
+                return status;
         }
         long long nr = (long long)N;
 #ifdef _OPENMP
@@ -498,32 +541,49 @@ arw_status arw_montecarlo_run(arw_montecarlo *mc)
 #endif
         for (long long r = 0; r < nr; r++) {
             size_t ru = (size_t)r;
-            run_block(mc, &b, &rep, &st[ru], &rng[ru], mc->err + ru * T * ARW_OUTPUT_COUNT,
-                      &next[ru], sigma_step);
+            run_block(mc, &b, &rep, &w->st[ru], &w->rng[ru], mc->err + ru * T * ARW_OUTPUT_COUNT,
+                      &w->next[ru], sigma_step);
         }
         if (!constant)
-            memcpy(cb[0], cb[last - first], sizeof cb[0]);
+            memcpy(w->cb[0], w->cb[last - first], sizeof w->cb[0]);
         if (mc->progress && mc->progress(mc->progress_user, (double)last / (double)steps) != 0)
             stop = 1;
     }
     mc->cancelled = stop;
-    mc->done_times = next[0];
-    for (size_t r = 1; r < N; r++) {
-        if (next[r] < mc->done_times)
-            mc->done_times = next[r];
-    }
-    reduce(mc);
-    mc->ran = 1;
+    return ARW_OK;
+}
 
-cleanup:
-    free(rep_step);
-    free(c_true);
-    free(st);
-    free(rng);
-    free(next);
-    free(dth);
-    free(dv);
-    free(cb);
+arw_status arw_montecarlo_run(arw_montecarlo *mc)
+{
+    if (!mc)
+        return ARW_ERR_INVALID_ARGUMENT;
+    invalidate(mc);
+    const double duration = mc->history ? arw_history_duration_s(mc->history) : HUGE_VAL;
+    arw_status status = check_run(mc, duration);
+    if (status != ARW_OK)
+        return status;
+    const double dt = 1.0 / mc->rate_hz;
+    workspace w = {0};
+    double c0[3][3];
+    status = workspace_alloc(mc, &w);
+    if (status == ARW_OK)
+        status = place_reports(mc, &w, dt, duration);
+    if (status == ARW_OK) {
+        mc->steps = w.rep_step[mc->n_times - 1];
+        status = start_runs(mc, &w, dt, c0);
+    }
+    if (status == ARW_OK)
+        status = run_blocks(mc, &w, dt, mc->steps, c0);
+    if (status == ARW_OK) {
+        mc->done_times = w.next[0];
+        for (size_t r = 1; r < mc->runs; r++) {
+            if (w.next[r] < mc->done_times)
+                mc->done_times = w.next[r];
+        }
+        reduce(mc);
+        mc->ran = 1;
+    }
+    workspace_free(&w);
     if (status != ARW_OK) {
         free(mc->err);
         free(mc->points);
