@@ -46,21 +46,11 @@ arw_status arw_allocator_add_mission(arw_allocator *a, const arw_earth *earth, d
 {
     if (!a || !h || !reqs)
         return ARW_ERR_INVALID_ARGUMENT;
-    mission m;
     char err[256];
-    arw_status st = arw__mission_eval_init(&m, a->n_missions, earth, latitude_rad, h, reqs, err,
-                                           sizeof err);
+    arw_status st = arw__mission_evals_add(&a->missions, &a->n_missions, earth, latitude_rad, h,
+                                           reqs, err, sizeof err);
     if (st != ARW_OK)
         return fail(a, st, "%s", err);
-    for (size_t i = 0; i < a->n_missions; i++) /* the array may move */
-        arw__mission_eval_drop_caches(&a->missions[i]);
-    mission *grown = realloc(a->missions, (a->n_missions + 1) * sizeof *grown);
-    if (!grown) {
-        arw__mission_eval_release(&m);
-        return fail(a, ARW_ERR_NO_MEMORY, "out of memory adding a mission");
-    }
-    a->missions = grown;
-    a->missions[a->n_missions++] = m;
     a->ran = 0;
     return ARW_OK;
 }

@@ -185,6 +185,27 @@ arw_status arw__mission_eval_init(arw__mission_eval *ms, size_t index, const arw
     return ARW_OK;
 }
 
+arw_status arw__mission_evals_add(arw__mission_eval **list, size_t *n, const arw_earth *earth,
+                                  double latitude_rad, const arw_attitude_history *h,
+                                  const arw_requirement_set *reqs, char *err, size_t err_size)
+{
+    arw__mission_eval m;
+    arw_status st = arw__mission_eval_init(&m, *n, earth, latitude_rad, h, reqs, err, err_size);
+    if (st != ARW_OK)
+        return st;
+    for (size_t i = 0; i < *n; i++) /* the array may move */
+        arw__mission_eval_drop_caches(&(*list)[i]);
+    arw__mission_eval *grown = realloc(*list, (*n + 1) * sizeof *grown);
+    if (!grown) {
+        arw__mission_eval_release(&m);
+        arw__set_err(err, err_size, "out of memory adding a mission");
+        return ARW_ERR_NO_MEMORY;
+    }
+    *list = grown;
+    (*list)[(*n)++] = m;
+    return ARW_OK;
+}
+
 void arw__mission_eval_drop_caches(arw__mission_eval *ms)
 {
     arw__history_eval_destroy(ms->ev);

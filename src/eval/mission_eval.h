@@ -42,6 +42,11 @@ arw_status arw__mission_eval_init(arw__mission_eval *ms, size_t index, const arw
                                   double latitude_rad, const arw_attitude_history *h,
                                   const arw_requirement_set *reqs, char *err, size_t err_size);
 void arw__mission_eval_release(arw__mission_eval *ms);
+/* Appends one, as init (its index *n), to the array list of *n (which may
+ * move: the caches of those already there are dropped first). */
+arw_status arw__mission_evals_add(arw__mission_eval **list, size_t *n, const arw_earth *earth,
+                                  double latitude_rad, const arw_attitude_history *h,
+                                  const arw_requirement_set *reqs, char *err, size_t err_size);
 
 /* Builds the caches: the checkpointed pass where it serves, and with
  * window_grids the windows' grid sensitivities too. */

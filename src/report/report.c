@@ -22,14 +22,15 @@
 #include "reqs/evaluate_internal.h"
 #include "core/core_internal.h"
 
-typedef struct rep_mission {
-    arw__mission_eval e; /* its models, history, requirements and caches */
+/* A mission's curve: the points on the grid of the last run. */
+typedef struct rep_curve {
     size_t n_points;
     arw_report_point *points;
-} rep_mission;
+} rep_curve;
 
 struct arw_report {
-    rep_mission *missions;
+    arw__mission_eval *missions; /* models, history, requirements, caches */
+    rep_curve *curve;             /* per mission, after a run */
     size_t n_missions;
     arw_report_row *reqs;
     double **curves; /* one per requirement */
@@ -47,9 +48,9 @@ arw_report *arw_report_create(void)
 static void clear_results(arw_report *r)
 {
     for (size_t m = 0; m < r->n_missions; m++) {
-        free(r->missions[m].points);
-        r->missions[m].points = NULL;
-        r->missions[m].n_points = 0;
+        free(r->curve[m].points);
+        r->curve[m].points = NULL;
+        r->curve[m].n_points = 0;
     }
     for (size_t k = 0; k < r->n_reqs; k++)
         free(r->curves[k]);
@@ -65,10 +66,10 @@ void arw_report_destroy(arw_report *r)
     if (!r)
         return;
     clear_results(r);
-    for (size_t m = 0; m < r->n_missions; m++) {
-        arw__mission_eval_release(&r->missions[m].e);
-    }
+    for (size_t m = 0; m < r->n_missions; m++)
+        arw__mission_eval_release(&r->missions[m]);
     free(r->missions);
+    free(r->curve);
     free(r);
 }
 
@@ -77,22 +78,16 @@ arw_status arw_report_add_mission(arw_report *r, const arw_earth *earth, double 
 {
     if (!r || !h || !reqs)
         return ARW_ERR_INVALID_ARGUMENT;
-    rep_mission ms;
-    memset(&ms, 0, sizeof ms);
+    rep_curve *grown = realloc(r->curve, (r->n_missions + 1) * sizeof *grown);
+    if (!grown)
+        return fail(r, ARW_ERR_NO_MEMORY, "out of memory adding a mission");
+    r->curve = grown;
+    r->curve[r->n_missions] = (rep_curve){0, NULL};
     char err[256];
-    arw_status st = arw__mission_eval_init(&ms.e, r->n_missions, earth, latitude_rad, h, reqs, err,
-                                           sizeof err);
+    arw_status st = arw__mission_evals_add(&r->missions, &r->n_missions, earth, latitude_rad, h,
+                                           reqs, err, sizeof err);
     if (st != ARW_OK)
         return fail(r, st, "%s", err);
-    for (size_t m = 0; m < r->n_missions; m++) /* they point into the array, which may move */
-        arw__mission_eval_drop_caches(&r->missions[m].e);
-    rep_mission *grown = realloc(r->missions, (r->n_missions + 1) * sizeof *grown);
-    if (!grown) {
-        arw__mission_eval_release(&ms.e);
-        return fail(r, ARW_ERR_NO_MEMORY, "out of memory adding a mission");
-    }
-    r->missions = grown;
-    r->missions[r->n_missions++] = ms;
     return ARW_OK;
 }
 
@@ -104,10 +99,10 @@ static double margin(double limit, double v)
     return 100.0 * (limit - v) / limit;
 }
 
-static arw_status run_requirement(arw_report *r, const rep_mission *ms, const arw_requirement *q,
+static arw_status run_requirement(arw_report *r, const arw__mission_eval *ms, const arw_requirement *q,
                                   const double k[3], arw_report_row *out)
 {
-    sens_ctx closed = {&ms->e, 0}, exact = {&ms->e, 1};
+    sens_ctx closed = {ms, 0}, exact = {ms, 1};
     out->limit_si = q->limit_si;
     arw_status st = arw_requirement_worst(q, sens_cb, &closed, k, &out->predicted_si,
                                           &out->worst_time_s);
@@ -149,31 +144,32 @@ static arw_status run_requirement(arw_report *r, const rep_mission *ms, const ar
     return ARW_OK;
 }
 
-static arw_status run_curves(arw_report *r, rep_mission *ms, size_t m, const double k[3], size_t n)
+static arw_status run_curves(arw_report *r, const arw__mission_eval *ms, rep_curve *cv, size_t m,
+                             const double k[3], size_t n)
 {
-    double dur = arw_history_duration_s(ms->e.h);
+    double dur = arw_history_duration_s(ms->h);
     double *t = malloc(n * sizeof *t);
     double (*s)[ARW_MOMENT_COUNT][3] = malloc(n * sizeof *s);
-    ms->points = calloc(n, sizeof *ms->points);
-    arw_status st = (!t || !s || !ms->points) ? ARW_ERR_NO_MEMORY : ARW_OK;
+    cv->points = calloc(n, sizeof *cv->points);
+    arw_status st = (!t || !s || !cv->points) ? ARW_ERR_NO_MEMORY : ARW_OK;
     if (st != ARW_OK) {
         fail(r, st, "out of memory for the curves");
         goto cleanup;
     }
     for (size_t i = 0; i < n; i++)
         t[i] = i + 1 == n ? dur : dur * (double)i / (double)(n - 1);
-    sens_ctx closed = {&ms->e, 0};
+    sens_ctx closed = {ms, 0};
     st = sens_cb(&closed, t, n, s);
     if (st != ARW_OK) {
         fail(r, st, "mission %zu curves: %s", m, arw_status_to_string(st));
         goto cleanup;
     }
-    ms->n_points = n;
+    cv->n_points = n;
     for (size_t i = 0; i < n; i++) {
-        arw_report_point *p = &ms->points[i];
+        arw_report_point *p = &cv->points[i];
         double c[3][3];
         p->time_s = t[i];
-        st = arw_history_dcm(ms->e.h, t[i], c);
+        st = arw_history_dcm(ms->h, t[i], c);
         if (st != ARW_OK) {
             fail(r, st, "mission %zu attitude at %.10g h: %s", m, t[i] / ARW_HOUR_S,
                  arw_status_to_string(st));
@@ -186,7 +182,7 @@ static arw_status run_curves(arw_report *r, rep_mission *ms, size_t m, const dou
     for (size_t q = 0; q < r->n_reqs; q++) {
         if (r->reqs[q].mission != m)
             continue;
-        const arw_requirement *rq = arw_requirements_get(ms->e.reqs, r->reqs[q].requirement);
+        const arw_requirement *rq = arw_requirements_get(ms->reqs, r->reqs[q].requirement);
         r->curves[q] = malloc(n * sizeof **r->curves);
         if (!r->curves[q]) {
             st = fail(r, ARW_ERR_NO_MEMORY, "out of memory for the curves");
@@ -225,7 +221,7 @@ arw_status arw_report_run(arw_report *r, const double arw_rad_per_sqrt_s[3], siz
     }
     size_t n = 0;
     for (size_t m = 0; m < r->n_missions; m++)
-        n += arw_requirements_count(r->missions[m].e.reqs);
+        n += arw_requirements_count(r->missions[m].reqs);
     r->reqs = calloc(n ? n : 1, sizeof *r->reqs);
     r->curves = calloc(n ? n : 1, sizeof *r->curves);
     if (!r->reqs || !r->curves) {
@@ -235,8 +231,7 @@ arw_status arw_report_run(arw_report *r, const double arw_rad_per_sqrt_s[3], siz
     r->n_reqs = n;
     arw_status st = ARW_OK;
     for (size_t m = 0; st == ARW_OK && m < r->n_missions; m++) {
-        rep_mission *ms = &r->missions[m];
-        st = arw__mission_eval_prepare(&ms->e, 0);
+        st = arw__mission_eval_prepare(&r->missions[m], 0);
         if (st != ARW_OK) {
             clear_results(r);
             return fail(r, st, "mission %zu: %s", m, arw_status_to_string(st));
@@ -244,16 +239,16 @@ arw_status arw_report_run(arw_report *r, const double arw_rad_per_sqrt_s[3], siz
     }
     size_t k = 0;
     for (size_t m = 0; st == ARW_OK && m < r->n_missions; m++) {
-        const rep_mission *ms = &r->missions[m];
-        for (size_t i = 0; st == ARW_OK && i < arw_requirements_count(ms->e.reqs); i++, k++) {
+        const arw__mission_eval *ms = &r->missions[m];
+        for (size_t i = 0; st == ARW_OK && i < arw_requirements_count(ms->reqs); i++, k++) {
             r->reqs[k].mission = m;
             r->reqs[k].requirement = i;
-            st = run_requirement(r, ms, arw_requirements_get(ms->e.reqs, i), arw_rad_per_sqrt_s,
+            st = run_requirement(r, ms, arw_requirements_get(ms->reqs, i), arw_rad_per_sqrt_s,
                                  &r->reqs[k]);
         }
     }
     for (size_t m = 0; st == ARW_OK && m < r->n_missions; m++)
-        st = run_curves(r, &r->missions[m], m, arw_rad_per_sqrt_s, curve_points);
+        st = run_curves(r, &r->missions[m], &r->curve[m], m, arw_rad_per_sqrt_s, curve_points);
     if (st != ARW_OK)
         clear_results(r);
     return st;
@@ -284,15 +279,15 @@ size_t arw_report_mission_count(const arw_report *r)
 
 size_t arw_report_curve_length(const arw_report *r, size_t mission)
 {
-    return (r && mission < r->n_missions) ? r->missions[mission].n_points : 0;
+    return (r && mission < r->n_missions) ? r->curve[mission].n_points : 0;
 }
 
 arw_status arw_report_curve_point(const arw_report *r, size_t mission, size_t k,
                                   arw_report_point *out)
 {
-    if (!r || !out || mission >= r->n_missions || k >= r->missions[mission].n_points)
+    if (!r || !out || mission >= r->n_missions || k >= r->curve[mission].n_points)
         return ARW_ERR_INVALID_ARGUMENT;
-    *out = r->missions[mission].points[k];
+    *out = r->curve[mission].points[k];
     return ARW_OK;
 }
 
