@@ -63,12 +63,12 @@ set(ARW_SRC_core core/status.c core/attitude.c core/earth.c core/sha256.c core/t
 set(ARW_SRC_mission mission/history.c mission/mission.c)
 set(ARW_SRC_model model/system.c model/gram.c model/closed.c model/expm.c model/exact.c
     model/paper.c model/model.c model/varying.c)
-set(ARW_SRC_reqs reqs/statistics.c reqs/requirements.c reqs/evaluate.c)
+set(ARW_SRC_reqs reqs/statistics.c reqs/chi2.c reqs/requirements.c reqs/evaluate.c)
 set(ARW_SRC_eval eval/predict.c eval/mission_eval.c)
 set(ARW_SRC_alloc alloc/allocate.c alloc/alloc_gp.c alloc/alloc_certify.c alloc/alloc_catalog.c)
 set(ARW_SRC_report report/report.c)
 set(ARW_SRC_sweep sweep/apply.c sweep/sweep.c)
-set(ARW_SRC_sim sim/rng.c sim/chi2.c sim/strapdown.c sim/montecarlo.c)
+set(ARW_SRC_sim sim/rng.c sim/strapdown.c sim/montecarlo.c)
 set(ARW_SRC_io io/json_util.c io/profile.c io/profile_attitude.c io/csv_attitude.c
     io/requirements_json.c io/cost_json.c)
 set(ARW_SRC_out out/json_write.c out/json_out.c out/report_json.c out/sweep_out.c

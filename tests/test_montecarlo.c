@@ -152,8 +152,8 @@ static void closed_model_lies_inside_the_99_percent_band(void **state)
     assert_true(f2 < 0.05);
     /* the band: at 99 % with N runs, about sigma (1 -+ 2.58 / sqrt(2N)) */
     const arw_mc_point *p = &c.pts[c.n - 1];
-    double lo = sqrt(RUNS / arw_chi2_quantile(0.995, RUNS));
-    double hi = sqrt(RUNS / arw_chi2_quantile(0.005, RUNS));
+    double lo = sqrt(RUNS / arw_stat_chi2_quantile(0.995, RUNS));
+    double hi = sqrt(RUNS / arw_stat_chi2_quantile(0.005, RUNS));
     assert_close(p->lower[ARW_OUT_HEADING], p->sigma[ARW_OUT_HEADING] * lo, 1e-14, 0.0, "lower");
     assert_close(p->upper[ARW_OUT_HEADING], p->sigma[ARW_OUT_HEADING] * hi, 1e-14, 0.0, "upper");
     assert_close(lo, 1.0 - 2.5758 / sqrt(2.0 * RUNS), 0.02, 0.0, "band width, lower");

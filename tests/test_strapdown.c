@@ -38,7 +38,7 @@ static void chi2_quantile_matches_published_tables(void **state)
     for (size_t i = 0; i < sizeof table / sizeof table[0]; i++) {
         char what[80];
         snprintf(what, sizeof what, "chi2 quantile p=%g nu=%g", table[i].p, table[i].nu);
-        assert_close(arw_chi2_quantile(table[i].p, table[i].nu), table[i].x, 6e-6, 0.0, what);
+        assert_close(arw_stat_chi2_quantile(table[i].p, table[i].nu), table[i].x, 6e-6, 0.0, what);
     }
 }
 
@@ -65,26 +65,26 @@ static void chi2_quantile_inverts_the_closed_form_cdf(void **state)
     static const double ps[] = {0.0005, 0.005, 0.025, 0.3, 0.5, 0.9, 0.975, 0.995};
     for (size_t i = 0; i < sizeof nus / sizeof nus[0]; i++) {
         for (size_t j = 0; j < sizeof ps / sizeof ps[0]; j++) {
-            double x = arw_chi2_quantile(ps[j], nus[i]);
+            double x = arw_stat_chi2_quantile(ps[j], nus[i]);
             char what[80];
             snprintf(what, sizeof what, "closed CDF at quantile p=%g nu=%d", ps[j], nus[i]);
             assert_close(cdf_closed(x, nus[i]), ps[j], 1e-10, 0.0, what);
             snprintf(what, sizeof what, "library CDF at quantile p=%g nu=%d", ps[j], nus[i]);
-            assert_close(arw_chi2_cdf(x, nus[i]), ps[j], 1e-12, 0.0, what);
+            assert_close(arw_stat_chi2_cdf(x, nus[i]), ps[j], 1e-12, 0.0, what);
         }
     }
     /* non-integer nu (Satterthwaite's): between its integer neighbours, and
      * within Wilson-Hilferty's accuracy */
-    double x1 = arw_chi2_quantile(0.995, 150.0), x2 = arw_chi2_quantile(0.995, 151.0);
-    double xm = arw_chi2_quantile(0.995, 150.5);
+    double x1 = arw_stat_chi2_quantile(0.995, 150.0), x2 = arw_stat_chi2_quantile(0.995, 151.0);
+    double xm = arw_stat_chi2_quantile(0.995, 150.5);
     assert_true(x1 < xm && xm < x2);
     double wh = 150.5 * pow(1.0 - 2.0 / (9 * 150.5) + 2.5758293035489 * sqrt(2.0 / (9 * 150.5)), 3);
     assert_close(xm, wh, 2e-4, 0.0, "nu=150.5 against Wilson-Hilferty");
     /* out of range: NaN */
-    assert_true(isnan(arw_chi2_quantile(0.0, 3)));
-    assert_true(isnan(arw_chi2_quantile(1.0, 3)));
-    assert_true(isnan(arw_chi2_quantile(0.5, 0)));
-    assert_true(isnan(arw_chi2_quantile(NAN, 3)));
+    assert_true(isnan(arw_stat_chi2_quantile(0.0, 3)));
+    assert_true(isnan(arw_stat_chi2_quantile(1.0, 3)));
+    assert_true(isnan(arw_stat_chi2_quantile(0.5, 0)));
+    assert_true(isnan(arw_stat_chi2_quantile(NAN, 3)));
 }
 
 /* ---- random streams ---- */

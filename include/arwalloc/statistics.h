@@ -178,6 +178,17 @@ ARW_API arw_status arw_stat_circular_radius_grad(double cov_en_m2[2][2], double 
 ARW_API arw_status arw_stat_circular_probability(double cov_en_m2[2][2], double radius_m,
                                                  double *probability);
 
+/* ---- the chi-square distribution (the Monte Carlo bands) ---- */
+
+/* The p-quantile of the chi-square distribution with nu > 0 degrees of
+ * freedom (nu need not be an integer), 0 < p < 1: Wilson-Hilferty start,
+ * Newton on the regularized lower incomplete gamma P(nu/2, x/2) (series and
+ * continued fraction, Numerical Recipes 6.2), relative accuracy ~1e-13.
+ * NaN for arguments out of range. */
+ARW_API double arw_stat_chi2_quantile(double p, double nu);
+/* The CDF P(chi2_nu <= x). */
+ARW_API double arw_stat_chi2_cdf(double x, double nu);
+
 #ifdef __cplusplus
 }
 #endif

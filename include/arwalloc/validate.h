@@ -110,17 +110,6 @@ ARW_API arw_status arw_imu_ideal_increments(const arw_earth *earth, double latit
                                             double dt_s, double dtheta_rad[3],
                                             double dv_mps[3]);
 
-/* ---- statistics ---- */
-
-/* The p-quantile of the chi-square distribution with nu > 0 degrees of
- * freedom (nu need not be an integer), 0 < p < 1: Wilson-Hilferty start,
- * Newton on the regularized lower incomplete gamma P(nu/2, x/2) (series and
- * continued fraction, Numerical Recipes 6.2), relative accuracy ~1e-13.
- * NaN for arguments out of range. */
-ARW_API double arw_chi2_quantile(double p, double nu);
-/* The CDF P(chi2_nu <= x). */
-ARW_API double arw_chi2_cdf(double x, double nu);
-
 /* ---- Monte Carlo ---- */
 
 /* Reported quantities: the seven model outputs (arw_output), then the

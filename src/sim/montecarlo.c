@@ -18,6 +18,7 @@
 
 #include "arwalloc/attitude.h"
 #include "arwalloc/predict.h"
+#include "arwalloc/statistics.h"
 #include "arwalloc/validate.h"
 #include "core/core_internal.h"
 #include "sim/sim_internal.h"
@@ -316,8 +317,8 @@ static void reduce(arw_montecarlo *mc)
     const size_t n = mc->runs, T = mc->n_times;
     const double lo_p = 0.5 * (1.0 - mc->confidence), hi_p = 0.5 * (1.0 + mc->confidence);
     const double nu = (double)n;
-    const double f_lo = sqrt(nu / arw_chi2_quantile(hi_p, nu));
-    const double f_hi = sqrt(nu / arw_chi2_quantile(lo_p, nu));
+    const double f_lo = sqrt(nu / arw_stat_chi2_quantile(hi_p, nu));
+    const double f_hi = sqrt(nu / arw_stat_chi2_quantile(lo_p, nu));
     for (size_t k = 0; k < mc->done_times; k++) {
         arw_mc_point *p = &mc->points[k];
         double ss[ARW_OUTPUT_COUNT] = {0}, pen = 0.0, ven = 0.0;
@@ -345,8 +346,8 @@ static void reduce(arw_montecarlo *mc)
             double nu_h = tr2 > 0.0 ? nu * (a + b) * (a + b) / tr2 : nu;
             p->sigma[q] = sqrt(a + b);
             p->dof[q] = nu_h;
-            p->lower[q] = p->sigma[q] * sqrt(nu_h / arw_chi2_quantile(hi_p, nu_h));
-            p->upper[q] = p->sigma[q] * sqrt(nu_h / arw_chi2_quantile(lo_p, nu_h));
+            p->lower[q] = p->sigma[q] * sqrt(nu_h / arw_stat_chi2_quantile(hi_p, nu_h));
+            p->upper[q] = p->sigma[q] * sqrt(nu_h / arw_stat_chi2_quantile(lo_p, nu_h));
         }
     }
 }

@@ -1,8 +1,8 @@
-/* chi2.c - the chi-square distribution: CDF and quantile (validate.h). */
+/* reqs/chi2.c - the chi-square distribution: CDF and quantile (statistics.h). */
 #include <float.h>
 #include <math.h>
 
-#include "arwalloc/validate.h"
+#include "arwalloc/statistics.h"
 
 /* ln Gamma(x), x > 0: Lanczos (g = 7, 9 terms; Numerical Recipes 3rd ed.
  * 6.1 coefficients as in Godfrey's table), relative error ~1e-15.  Own code
@@ -62,7 +62,7 @@ static double gamma_p(double a, double x)
     return 1.0 - exp(lg) * h;
 }
 
-double arw_chi2_cdf(double x, double nu)
+double arw_stat_chi2_cdf(double x, double nu)
 {
     if (!(nu > 0.0) || isnan(x))
         return NAN;
@@ -101,7 +101,7 @@ static double normal_quantile(double p)
            (((((b[0] * r + b[1]) * r + b[2]) * r + b[3]) * r + b[4]) * r + 1.0);
 }
 
-double arw_chi2_quantile(double p, double nu)
+double arw_stat_chi2_quantile(double p, double nu)
 {
     if (!(p > 0.0 && p < 1.0 && nu > 0.0 && isfinite(nu)))
         return NAN;
