@@ -95,7 +95,9 @@ static void rng_matches_the_reference_xoshiro(void **state)
 {
     (void)state;
     uint64_t s[4] = {1, 2, 3, 4};
-    arw__rng r = {{1, 2, 3, 4}, 0.0, 0};
+    static const uint64_t start[4] = {1, 2, 3, 4};
+    arw__rng r;
+    arw__rng_set_state(&r, start);
     for (int i = 0; i < 1000; i++) {
         uint64_t x = s[1] * 5;
         uint64_t ref = ((x << 7) | (x >> 57)) * 9;
@@ -109,7 +111,8 @@ static void rng_matches_the_reference_xoshiro(void **state)
         assert_true(arw__rng_next(&r) == ref);
     }
     /* the first outputs from {1, 2, 3, 4} worked by hand: 11520, 0 */
-    arw__rng r2 = {{1, 2, 3, 4}, 0.0, 0};
+    arw__rng r2;
+    arw__rng_set_state(&r2, start);
     assert_true(arw__rng_next(&r2) == 11520u);
     assert_true(arw__rng_next(&r2) == 0u);
 }

@@ -31,6 +31,14 @@ static uint64_t rotl(uint64_t x, int k)
     return (x << k) | (x >> (64 - k));
 }
 
+void arw__rng_set_state(arw__rng *r, const uint64_t s[4])
+{
+    for (int i = 0; i < 4; i++)
+        r->s[i] = s[i];
+    r->spare = 0.0;
+    r->has_spare = 0;
+}
+
 uint64_t arw__rng_next(arw__rng *r)
 {
     uint64_t *s = r->s;

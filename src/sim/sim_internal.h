@@ -17,6 +17,9 @@ typedef struct arw__rng {
  * sequence started at mix(seed) + (stream + 1) * golden gamma gives the four
  * state words.  Every (seed, stream) pair gives its own, reproducible stream. */
 void arw__rng_seed(arw__rng *r, uint64_t seed, uint64_t stream);
+/* A stream that starts at the state words s (not all 0), as the reference
+ * implementation of xoshiro256** is started; no cached Gaussian. */
+void arw__rng_set_state(arw__rng *r, const uint64_t s[4]);
 uint64_t arw__rng_next(arw__rng *r);
 /* Uniform on [0, 1) with 53 random bits. */
 double arw__rng_uniform(arw__rng *r);
