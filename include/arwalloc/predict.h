@@ -28,7 +28,7 @@ typedef struct arw_errors {
     double velocity_east_mps, velocity_north_mps, velocity_horizontal_mps;
     double heading_rad, tilt_east_rad, tilt_north_rad;
     double position_cov_m2[2][2];          /* east-north covariance of position */
-    double velocity_cov_m2_per_s2[2][2];   /* east-north covariance of velocity */
+    double velocity_cov_m2ps2[2][2];       /* east-north covariance of velocity, (m/s)^2 */
     double share[ARW_OUTPUT_COUNT][3];
 } arw_errors;
 

@@ -86,7 +86,7 @@ class Errors(ctypes.Structure):
                 ("heading_rad", c_double), ("tilt_east_rad", c_double),
                 ("tilt_north_rad", c_double),
                 ("position_cov_m2", (c_double * 2) * 2),
-                ("velocity_cov_m2_per_s2", (c_double * 2) * 2),
+                ("velocity_cov_m2ps2", (c_double * 2) * 2),
                 ("share", (c_double * 3) * OUTPUT_COUNT)]
 
 

@@ -197,11 +197,11 @@ def _collect(lib, p, ms, from_profile, check):
         sigma["tilt_east_deg"][k] = e.tilt_east_rad / _lib.DEG_TO_RAD
         sigma["tilt_north_deg"][k] = e.tilt_north_rad / _lib.DEG_TO_RAD
         cov_p[k] = e.position_cov_m2[0][1]
-        cov_v[k] = e.velocity_cov_m2_per_s2[0][1]
+        cov_v[k] = e.velocity_cov_m2ps2[0][1]
         for m, q in enumerate(_OUT_KEY):
             share[q][k] = e.share[m][:]
         share["position_horizontal_m"][k] = _horizontal_share(e, e.position_cov_m2, 0, 1)
-        share["velocity_horizontal_mps"][k] = _horizontal_share(e, e.velocity_cov_m2_per_s2, 2, 3)
+        share["velocity_horizontal_mps"][k] = _horizontal_share(e, e.velocity_cov_m2ps2, 2, 3)
         check(lib.arw_predictor_sensitivity(p, k, s))
         for m, q in enumerate(_OUT_KEY):
             for i in range(3):

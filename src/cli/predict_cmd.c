@@ -269,7 +269,7 @@ static cli_exit make_row(const arw_predictor *p, const predict_options *o, size_
     s[ARW_JSON_TILT_EAST] = e.tilt_east_rad / ARW_DEG_TO_RAD;
     s[ARW_JSON_TILT_NORTH] = e.tilt_north_rad / ARW_DEG_TO_RAD;
     row->position_en_m2 = e.position_cov_m2[0][1];
-    row->velocity_en_m2ps2 = e.velocity_cov_m2_per_s2[0][1];
+    row->velocity_en_m2ps2 = e.velocity_cov_m2ps2[0][1];
     for (size_t q = 0; q < ARW_JSON_QUANTITY_COUNT; q++) {
         arw_output m = quantity_output[q];
         if (m != NOT_AN_OUTPUT) {
@@ -279,7 +279,7 @@ static cli_exit make_row(const arw_predictor *p, const predict_options *o, size_
     horizontal_share(&e, e.position_cov_m2[0][0], e.position_cov_m2[1][1],
                      ARW_OUT_POSITION_EAST, ARW_OUT_POSITION_NORTH,
                      row->share[ARW_JSON_POSITION_HORIZONTAL]);
-    horizontal_share(&e, e.velocity_cov_m2_per_s2[0][0], e.velocity_cov_m2_per_s2[1][1],
+    horizontal_share(&e, e.velocity_cov_m2ps2[0][0], e.velocity_cov_m2ps2[1][1],
                      ARW_OUT_VELOCITY_EAST, ARW_OUT_VELOCITY_NORTH,
                      row->share[ARW_JSON_VELOCITY_HORIZONTAL]);
 

@@ -302,7 +302,7 @@ void arw_errors_from_sensitivity(double time_s, double s[ARW_MOMENT_COUNT][3],
     out->position_cov_m2[0][0] = var[ARW_OUT_POSITION_EAST] > 0.0 ? var[ARW_OUT_POSITION_EAST] : 0.0;
     out->position_cov_m2[1][1] = var[ARW_OUT_POSITION_NORTH] > 0.0 ? var[ARW_OUT_POSITION_NORTH] : 0.0;
     out->position_cov_m2[0][1] = out->position_cov_m2[1][0] = var[ARW_MOMENT_POSITION_EN];
-    out->velocity_cov_m2_per_s2[0][0] = var[ARW_OUT_VELOCITY_EAST] > 0.0 ? var[ARW_OUT_VELOCITY_EAST] : 0.0;
-    out->velocity_cov_m2_per_s2[1][1] = var[ARW_OUT_VELOCITY_NORTH] > 0.0 ? var[ARW_OUT_VELOCITY_NORTH] : 0.0;
-    out->velocity_cov_m2_per_s2[0][1] = out->velocity_cov_m2_per_s2[1][0] = var[ARW_MOMENT_VELOCITY_EN];
+    out->velocity_cov_m2ps2[0][0] = var[ARW_OUT_VELOCITY_EAST] > 0.0 ? var[ARW_OUT_VELOCITY_EAST] : 0.0;
+    out->velocity_cov_m2ps2[1][1] = var[ARW_OUT_VELOCITY_NORTH] > 0.0 ? var[ARW_OUT_VELOCITY_NORTH] : 0.0;
+    out->velocity_cov_m2ps2[0][1] = out->velocity_cov_m2ps2[1][0] = var[ARW_MOMENT_VELOCITY_EN];
 }
