@@ -203,24 +203,27 @@ static double time_allocation(const arw_mission *m, const arw_requirement_set *r
 int main(void)
 {
     char err[512];
-    arw_mission *dm = NULL, *ship = NULL;
-    arw_requirement_set *drs = NULL, *srs = NULL;
-    arw_cost_model *cost = NULL;
-    if (arw_mission_load(ARW_PROFILE_DIR "/default.json", &dm, err, sizeof err) ||
+    /* the default mission with its requirements and cost, as 'arwalloc allocate' reads it */
+    const char *default_profile[1] = {ARW_PROFILE_DIR "/default.json"};
+    const arw_inputs_spec spec = {.profiles = default_profile, .n_profiles = 1};
+    arw_inputs *in = NULL;
+    arw_mission *ship = NULL;
+    arw_requirement_set *srs = NULL;
+    if (arw_inputs_load(&spec, &in, err, sizeof err) ||
         arw_mission_load(ARW_PROFILE_DIR "/ship_1hz_72h.json", &ship, err, sizeof err)) {
         fprintf(stderr, "bench_allocate: %s\n", err);
         return 1;
     }
+    const arw_mission *dm = arw_inputs_mission(in, 0);
+    const arw_requirement_set *drs = arw_inputs_requirements(in, 0);
+    const arw_cost_model *cost = arw_inputs_cost(in);
     const char *ship_reqs =
         "[{\"id\": \"cep72\", \"quantity\": \"position_horizontal\", \"statistic\": \"cep\", \"limit_nmi\": 1, \"at_h\": [72]},"
         " {\"id\": \"cep_window\", \"quantity\": \"position_horizontal\", \"statistic\": \"drms\", \"limit_nmi\": 1.5, \"window_h\": [0, 72]},"
         " {\"id\": \"vel_window\", \"quantity\": \"velocity_horizontal\", \"limit_mps\": 3, \"window_h\": [24, 72]},"
         " {\"id\": \"hdg72\", \"quantity\": \"heading\", \"limit_deg\": 0.05, \"at_h\": [72]},"
         " {\"id\": \"tilt\", \"quantity\": \"tilt_east\", \"statistic\": \"3sigma\", \"limit_arcsec\": 200, \"at_h\": [24, 48, 72]}]";
-    if (arw_requirements_parse_mission(dm, "default", &drs, err, sizeof err) ||
-        arw_requirements_parse(ship_reqs, strlen(ship_reqs), "ship", 0, &srs, err, sizeof err) ||
-        arw_cost_parse(arw_mission_cost_json(dm), strlen(arw_mission_cost_json(dm)), "cost", &cost, err,
-                       sizeof err)) {
+    if (arw_requirements_parse(ship_reqs, strlen(ship_reqs), "ship", 0, &srs, err, sizeof err)) {
         fprintf(stderr, "bench_allocate: %s\n", err);
         return 1;
     }
@@ -257,10 +260,8 @@ int main(void)
         return 1;
     printf("  constant attitude, 3 windows: 10 h %.2f ms, 1000 h %.2f ms: ratio %.2f (target <= 2)\n",
            1e3 * t10, 1e3 * t1000, t1000 / t10);
-    arw_mission_destroy(dm);
+    arw_inputs_destroy(in);
     arw_mission_destroy(ship);
-    arw_requirements_destroy(drs);
     arw_requirements_destroy(srs);
-    arw_cost_destroy(cost);
     return 0;
 }

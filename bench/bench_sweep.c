@@ -7,7 +7,6 @@
  */
 #define _POSIX_C_SOURCE 199309L
 #include <stdio.h>
-#include <string.h>
 
 #include "arwalloc/arwalloc.h"
 #include "bench_util.h"
@@ -55,19 +54,17 @@ static double time_sweep(const arw_mission *m, const arw_requirement_set *rs,
 int main(void)
 {
     char err[512];
-    arw_mission *m = NULL;
-    arw_requirement_set *rs = NULL;
-    arw_cost_model *cost = NULL;
-    if (arw_mission_load(ARW_PROFILE_DIR "/default.json", &m, err, sizeof err)) {
+    /* the default mission with its requirements and cost, as 'arwalloc sweep' reads it */
+    const char *profile[1] = {ARW_PROFILE_DIR "/default.json"};
+    const arw_inputs_spec spec = {.profiles = profile, .n_profiles = 1};
+    arw_inputs *in = NULL;
+    if (arw_inputs_load(&spec, &in, err, sizeof err)) {
         fprintf(stderr, "bench_sweep: %s\n", err);
         return 1;
     }
-    const char *cj = arw_mission_cost_json(m);
-    if (arw_requirements_parse_mission(m, "default", &rs, err, sizeof err) ||
-        arw_cost_parse(cj, strlen(cj), "cost", &cost, err, sizeof err)) {
-        fprintf(stderr, "bench_sweep: %s\n", err);
-        return 1;
-    }
+    const arw_mission *m = arw_inputs_mission(in, 0);
+    const arw_requirement_set *rs = arw_inputs_requirements(in, 0);
+    const arw_cost_model *cost = arw_inputs_cost(in);
     size_t ok1 = 0, ok2 = 0;
     double t1 = time_sweep(m, rs, cost, 1, NULL, &ok1);
     double t2 = time_sweep(m, rs, cost, 2, NULL, &ok2);
@@ -88,8 +85,6 @@ int main(void)
         printf("  median %.4f s (%.3f ms per case); per case against allocation: %.3f (target <= 1)\n",
                tp, 1e3 * tp / (N * N), tp / t1);
     }
-    arw_cost_destroy(cost);
-    arw_requirements_destroy(rs);
-    arw_mission_destroy(m);
+    arw_inputs_destroy(in);
     return status;
 }

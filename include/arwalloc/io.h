@@ -76,6 +76,70 @@ ARW_API arw_status arw_requirements_parse_mission(const arw_mission *m, const ch
  * Errors as for requirements. */
 ARW_API arw_status arw_cost_parse(const char *json, size_t len, const char *label,
                                   arw_cost_model **out, char *err, size_t err_size);
+
+/* ---- the inputs of an allocation ---- */
+
+/* What arw_inputs_load reads: the missions, their requirements and the
+ * cost model of an allocation or a sweep. */
+typedef struct arw_inputs_spec {
+    /* the mission profiles, in order (arw_mission_load) */
+    const char *const *profiles;
+    size_t n_profiles;
+    /* with no profile: one profile from memory (arw_mission_parse, no
+     * base directory), named default_label (NULL: "default mission") */
+    const char *default_json;
+    size_t default_len;
+    const char *default_label;
+    /* a requirements file (a JSON array, or {"requirements": [...]}) for
+     * every mission, each of its times checked against each mission's
+     * duration; NULL: each profile's own "requirements" */
+    const char *requirements_path;
+    /* a cost file; NULL: the "cost" of the first profile that has one */
+    const char *cost_path;
+    /* nonzero: no cost model is loaded (a prediction needs none) */
+    int without_cost;
+    /* how the user gives the two files, for messages ("--requirements",
+     * "--cost"); NULL: "requirements file", "cost file" */
+    const char *requirements_name, *cost_name;
+} arw_inputs_spec;
+
+/* The loaded inputs: immutable, released with arw_inputs_destroy. */
+typedef struct arw_inputs arw_inputs;
+
+/* Loads what spec names, in this order: the profiles (or the default
+ * profile), the requirements file, each mission's requirements (the file's
+ * checked against its duration, or its own parsed with it), the cost model.
+ * The first failure ends it: *out is NULL and err holds one line, the
+ * reader's message, or
+ *   "NAME: cannot open 'PATH': REASON", "NAME: 'PATH' is larger than 16 MiB",
+ *   "NAME: cannot read 'PATH'" for the two files (PATH at most 60
+ *     characters, then "...", a byte that is not printable ASCII as '?'),
+ *   "MESSAGE (mission LABEL)" for a time of the requirements file beyond a
+ *     mission's duration,
+ *   "LABEL: no requirements (give them in the profile's \"requirements\" or
+ *     with NAME FILE)" for a profile without requirements (and no file),
+ *   "no cost model (give one in a profile's \"cost\" or with NAME FILE)"
+ * (LABEL: the profile's path as given, or default_label; with NAME NULL,
+ * "with a requirements file", "with a cost file").  Status: the reader's
+ * (the duration check's, ARW_ERR_OUT_OF_RANGE, for "(mission LABEL)");
+ * ARW_ERR_INVALID_ARGUMENT for the others; ARW_ERR_NO_MEMORY. */
+ARW_API arw_status arw_inputs_load(const arw_inputs_spec *spec, arw_inputs **out, char *err,
+                                   size_t err_size);
+ARW_API void arw_inputs_destroy(arw_inputs *in);
+
+/* The missions, in the order of the profiles (NULL for i out of range). */
+ARW_API size_t arw_inputs_mission_count(const arw_inputs *in);
+ARW_API const arw_mission *arw_inputs_mission(const arw_inputs *in, size_t i);
+/* Mission i's name in messages: its profile's path as given, or the
+ * default profile's label. */
+ARW_API const char *arw_inputs_label(const arw_inputs *in, size_t i);
+/* Mission i's requirements: its own, or the shared set of the file. */
+ARW_API const arw_requirement_set *arw_inputs_requirements(const arw_inputs *in, size_t i);
+/* The requirements file's set, or NULL when each mission has its own. */
+ARW_API const arw_requirement_set *arw_inputs_shared_requirements(const arw_inputs *in);
+/* The cost model (NULL with without_cost). */
+ARW_API const arw_cost_model *arw_inputs_cost(const arw_inputs *in);
+
 #ifdef __cplusplus
 }
 #endif

@@ -210,6 +210,36 @@ ARW_API double arw_mc_inside_fraction(const arw_mc_point *pts,
                                       const double (*model_sigma)[ARW_MC_QUANTITY_COUNT],
                                       size_t n);
 
+
+/* ---- the model at the runs' times ---- */
+
+/* What a Monte Carlo simulated, as the model sees it: the mission and the
+ * noise given to arw_montecarlo_set_earth, _set_latitude,
+ * _set_attitude_history and _set_gyros (or _set_navigation_noise). */
+typedef struct arw_mc_mission {
+    const arw_earth *earth;              /* NULL: the default Earth */
+    double latitude_rad;
+    const arw_attitude_history *history; /* NULL: constant level attitude, heading 0 */
+    /* nonzero: arw_rad_per_sqrt_s are the east, north and up equivalent ARW
+     * of arw_montecarlo_set_navigation_noise (the model in navigation-axis
+     * mode, where the attitude does not matter); 0: the body gyros x, y, z */
+    int navigation_noise;
+    double arw_rad_per_sqrt_s[3];
+} arw_mc_mission;
+
+/* The model's 1-sigma at the time of each of the n points of a Monte Carlo
+ * (pts[k].time_s, the step time the runs' errors were taken at), in the
+ * order and the SI units of arw_mc_point.sigma: model_sigma[k] is for
+ * pts[k], as arw_mc_inside_fraction pairs them.  kind: the model (the
+ * paper's assumes a constant attitude).  Computed as arw_predictor does.
+ * n == 0: nothing to do.  On error err holds one line (the predictor's
+ * message, e.g. "report time 11 h is beyond the attitude history's 10 h")
+ * and model_sigma is undefined. */
+ARW_API arw_status arw_mc_model_sigma(const arw_mc_mission *m, arw_model_kind kind,
+                                      const arw_mc_point *pts, size_t n,
+                                      double (*model_sigma)[ARW_MC_QUANTITY_COUNT], char *err,
+                                      size_t err_size);
+
 #ifdef __cplusplus
 }
 #endif

@@ -54,12 +54,7 @@ typedef struct {
     const char *output_dir; /* --output-dir DIR: the report */
     const char *old;        /* the old spelling used for it, or NULL */
     double margin_percent;  /* --margin-percent P */
-    /* loaded */
-    arw_mission *missions[MAX_PROFILES];
-    arw_requirement_set *reqs[MAX_PROFILES];
-    arw_requirement_set *shared_reqs;
-    arw_cost_model *cost;
-    size_t n_missions;
+    arw_inputs *in; /* loaded: the missions, their requirements, the cost model */
     cli_outdir od; /* the report being written */
 } alloc_options;
 
@@ -149,241 +144,315 @@ static cli_exit parse_options(int argc, char **argv, alloc_options *o, cli_error
 
 static cli_exit load_inputs(alloc_options *o, cli_error *err)
 {
-    return alloc_inputs_load(o->profiles, o->n_profiles, o->requirements_path, o->cost_path,
-                             o->missions, &o->n_missions, o->reqs, &o->shared_reqs, &o->cost, err);
+    return alloc_inputs_load(o->profiles, o->n_profiles, o->requirements_path, o->cost_path, true,
+                             &o->in, err);
 }
 
 static const char *mission_label(const alloc_options *o, size_t i)
 {
-    const char *n = arw_mission_name(o->missions[i]);
+    const char *n = arw_mission_name(arw_inputs_mission(o->in, i));
     return n[0] ? n : (o->n_profiles ? o->profiles[i] : "default");
 }
 
-static cli_exit write_result(FILE *f, alloc_options *o, const arw_allocator *a, cli_error *err)
+/* What the outputs of an allocation show, in output units.  al points into
+ * the struct: it is never copied. */
+typedef struct alloc_view {
+    size_t n;                 /* requirement rows */
+    arw_json_alloc_row *rows;
+    char (*ids)[72];          /* each row's id, "#N" when it has none */
+    double *stated_pred;      /* per row: the value and margin at the stated ARW */
+    double *stated_margin;
+    double k[3];              /* the ARW, rad/sqrt(s) */
+    const char *grade[3];     /* catalog costs: each axis's grade; NULL for power laws */
+    const char *alt_grade[ARW_ALLOC_MAX_ALTERNATIVES][3];
+    double alt_cost[ARW_ALLOC_MAX_ALTERNATIVES];
+    size_t n_alt;
+    arw_alloc_optimality opt;
+    arw_json_allocation al;
+} alloc_view;
+
+static void view_free(alloc_view *v)
 {
-    size_t n = arw_allocator_requirement_count(a);
-    arw_json_alloc_row *rows = calloc(n ? n : 1, sizeof *rows);
-    char (*ids)[72] = calloc(n ? n : 1, sizeof *ids);
-    if (!rows || !ids) {
-        free(rows);
-        free(ids);
+    free(v->rows);
+    free(v->ids);
+    free(v->stated_pred);
+    free(v->stated_margin);
+}
+
+/* The rows: each requirement in its own unit. */
+static cli_exit view_rows(const alloc_options *o, const arw_allocator *a, alloc_view *v,
+                          cli_error *err)
+{
+    size_t n = v->n = arw_allocator_requirement_count(a);
+    v->rows = calloc(n ? n : 1, sizeof *v->rows);
+    v->ids = calloc(n ? n : 1, sizeof *v->ids);
+    v->stated_pred = calloc(n ? n : 1, sizeof *v->stated_pred);
+    v->stated_margin = calloc(n ? n : 1, sizeof *v->stated_margin);
+    if (!v->rows || !v->ids || !v->stated_pred || !v->stated_margin) {
         cli_error_set(err, "out of memory");
         return CLI_EXIT_FAILURE;
     }
-    double k[3];
-    arw_allocator_arw(a, k);
     for (size_t i = 0; i < n; i++) {
         arw_alloc_requirement r;
         arw_allocator_requirement(a, i, &r);
-        const arw_requirement_set *rs = o->shared_reqs ? o->shared_reqs : o->reqs[r.mission];
+        const arw_requirement_set *rs = arw_inputs_requirements(o->in, r.mission);
         const arw_requirement *q = arw_requirements_get(rs, r.requirement);
         double to_unit = q->limit_value / q->limit_si;
         if (q->id[0])
-            snprintf(ids[i], sizeof ids[i], "%s", q->id);
+            snprintf(v->ids[i], sizeof v->ids[i], "%s", q->id);
         else
-            snprintf(ids[i], sizeof ids[i], "#%zu", r.requirement + 1);
-        rows[i] = (arw_json_alloc_row){
-            .profile = mission_label(o, r.mission), .id = ids[i],
+            snprintf(v->ids[i], sizeof v->ids[i], "#%zu", r.requirement + 1);
+        v->rows[i] = (arw_json_alloc_row){
+            .profile = mission_label(o, r.mission), .id = v->ids[i],
             .quantity = arw_quantity_name(q->quantity), .statistic = q->statistic.name,
             .limit = q->limit_value, .predicted = r.predicted_si * to_unit, .best = r.best_si * to_unit,
             .unit = q->limit_unit, .margin_percent = r.margin_percent, .binding = r.binding != 0,
             .worst_time_h = r.worst_time_s / ARW_HOUR_S, .cost_per_percent = r.cost_per_percent};
     }
-    bool feasible = arw_allocator_feasible(a) != 0;
-    cli_exit status = CLI_EXIT_OK;
-    /* catalog costs: grade names */
-    const char *grade[3] = {NULL, NULL, NULL};
-    const char *alt_grade[ARW_ALLOC_MAX_ALTERNATIVES][3];
-    double alt_cost[ARW_ALLOC_MAX_ALTERNATIVES];
-    size_t n_alt = arw_allocator_alternative_count(a), gi[3];
+    return CLI_EXIT_OK;
+}
+
+/* Catalog costs: the grade names of the answer and of the next-best
+ * combinations. */
+static void view_grades(const alloc_options *o, const arw_allocator *a, alloc_view *v)
+{
+    const arw_cost_model *cost = arw_inputs_cost(o->in);
+    size_t gi[3];
+    v->n_alt = arw_allocator_alternative_count(a);
     if (arw_allocator_grades(a, gi) == ARW_OK)
         for (int i = 0; i < 3; i++)
-            grade[i] = arw_cost_axis(o->cost, i)->grades[gi[i]].name;
-    for (size_t q = 0; q < n_alt; q++) {
-        arw_allocator_alternative(a, q, gi, &alt_cost[q]);
+            v->grade[i] = arw_cost_axis(cost, i)->grades[gi[i]].name;
+    for (size_t q = 0; q < v->n_alt; q++) {
+        arw_allocator_alternative(a, q, gi, &v->alt_cost[q]);
         for (int i = 0; i < 3; i++)
-            alt_grade[q][i] = arw_cost_axis(o->cost, i)->grades[gi[i]].name;
+            v->alt_grade[q][i] = arw_cost_axis(cost, i)->grades[gi[i]].name;
     }
-    arw_json_allocation al = {feasible, "closed",
-                              {k[0] / ARW_DEG_PER_SQRT_H_TO_RAD_PER_SQRT_S,
-                               k[1] / ARW_DEG_PER_SQRT_H_TO_RAD_PER_SQRT_S,
-                               k[2] / ARW_DEG_PER_SQRT_H_TO_RAD_PER_SQRT_S},
-                              arw_allocator_cost(a), n, rows,
-                              {grade[0], grade[1], grade[2]}, n_alt, alt_grade, alt_cost,
-                              -1.0, {0, 0, 0}, NULL, NULL,
-                              false, NULL, NULL, NAN, NAN, NAN};
-    /* the stated specification: a feasible power-law answer with the design
-     * margin, each ARW rounded down to 2 significant digits (a catalog's
-     * grades are what suppliers quote: stated as they are) */
-    double *stated_pred = calloc(n ? n : 1, sizeof *stated_pred);
-    double *stated_margin = calloc(n ? n : 1, sizeof *stated_margin);
-    if (!stated_pred || !stated_margin) {
-        free(rows);
-        free(ids);
-        free(stated_pred);
-        free(stated_margin);
-        cli_error_set(err, "out of memory");
+}
+
+/* The stated specification: a feasible power-law answer with the design
+ * margin, each ARW rounded down to 2 significant digits (a catalog's grades
+ * are what suppliers quote: stated as they are), and every requirement's
+ * value at it. */
+static cli_exit view_stated(const alloc_options *o, const arw_allocator *a, alloc_view *v,
+                            cli_error *err)
+{
+    arw_json_allocation *al = &v->al;
+    al->design_margin_percent = -1.0;
+    if (!al->feasible)
+        return CLI_EXIT_OK;
+    double ks[3];
+    for (int i = 0; i < 3; i++) {
+        double kd = v->k[i] / ARW_DEG_PER_SQRT_H_TO_RAD_PER_SQRT_S;
+        double s = v->grade[0] ? kd : kd * (1.0 - o->margin_percent / 100.0);
+        if (!v->grade[0] && s > 0.0) {
+            double unit = pow(10.0, floor(log10(s)) - 1.0); /* 2 significant digits */
+            double d = floor(s / unit);
+            s = d * unit;
+            if (s > kd * (1.0 - o->margin_percent / 100.0)) /* round-off in the division */
+                s = (d - 1.0) * unit;
+        }
+        al->stated_arw_deg_per_sqrt_h[i] = s;
+        ks[i] = s * ARW_DEG_PER_SQRT_H_TO_RAD_PER_SQRT_S;
+    }
+    arw_status se = ARW_OK;
+    for (size_t i = 0; se == ARW_OK && i < v->n; i++) {
+        double val, t;
+        se = arw_allocator_evaluate(a, ks, i, &val, &t);
+        arw_alloc_requirement r;
+        arw_allocator_requirement(a, i, &r);
+        if (se == ARW_OK) {
+            v->stated_pred[i] = v->rows[i].limit * val / r.limit_si;
+            v->stated_margin[i] = 100.0 * (r.limit_si - val) / r.limit_si;
+        }
+    }
+    if (se != ARW_OK) {
+        cli_error_set(err, "evaluating the stated specification: %s", arw_status_to_string(se));
         return CLI_EXIT_FAILURE;
     }
-    al.design_margin_percent = -1.0;
-    if (feasible) {
-        double ks[3];
-        for (int i = 0; i < 3; i++) {
-            double kd = k[i] / ARW_DEG_PER_SQRT_H_TO_RAD_PER_SQRT_S;
-            double s = grade[0] ? kd : kd * (1.0 - o->margin_percent / 100.0);
-            if (!grade[0] && s > 0.0) {
-                double unit = pow(10.0, floor(log10(s)) - 1.0); /* 2 significant digits */
-                double d = floor(s / unit);
-                s = d * unit;
-                if (s > kd * (1.0 - o->margin_percent / 100.0)) /* round-off in the division */
-                    s = (d - 1.0) * unit;
-            }
-            al.stated_arw_deg_per_sqrt_h[i] = s;
-            ks[i] = s * ARW_DEG_PER_SQRT_H_TO_RAD_PER_SQRT_S;
-        }
-        arw_status se = ARW_OK;
-        for (size_t i = 0; se == ARW_OK && i < n; i++) {
-            double v, t;
-            se = arw_allocator_evaluate(a, ks, i, &v, &t);
-            arw_alloc_requirement r;
-            arw_allocator_requirement(a, i, &r);
-            if (se == ARW_OK) {
-                stated_pred[i] = rows[i].limit * v / r.limit_si;
-                stated_margin[i] = 100.0 * (r.limit_si - v) / r.limit_si;
-            }
-        }
-        if (se != ARW_OK) {
-            free(rows);
-            free(ids);
-            free(stated_pred);
-            free(stated_margin);
-            cli_error_set(err, "evaluating the stated specification: %s", arw_status_to_string(se));
-            return CLI_EXIT_FAILURE;
-        }
-        al.design_margin_percent = grade[0] ? 0.0 : o->margin_percent;
-        al.stated_predicted = stated_pred;
-        al.stated_margin_percent = stated_margin;
+    al->design_margin_percent = v->grade[0] ? 0.0 : o->margin_percent;
+    al->stated_predicted = v->stated_pred;
+    al->stated_margin_percent = v->stated_margin;
+    return CLI_EXIT_OK;
+}
+
+/* Everything the outputs show, into *v (view_free releases it, also on
+ * failure). */
+static cli_exit make_view(const alloc_options *o, const arw_allocator *a, alloc_view *v,
+                          cli_error *err)
+{
+    memset(v, 0, sizeof *v);
+    cli_exit st = view_rows(o, a, v, err);
+    if (st != CLI_EXIT_OK)
+        return st;
+    arw_allocator_arw(a, v->k);
+    view_grades(o, a, v);
+    v->al = (arw_json_allocation){
+        .feasible = arw_allocator_feasible(a) != 0, .model = "closed",
+        .arw_deg_per_sqrt_h = {v->k[0] / ARW_DEG_PER_SQRT_H_TO_RAD_PER_SQRT_S,
+                               v->k[1] / ARW_DEG_PER_SQRT_H_TO_RAD_PER_SQRT_S,
+                               v->k[2] / ARW_DEG_PER_SQRT_H_TO_RAD_PER_SQRT_S},
+        .cost = arw_allocator_cost(a), .row_count = v->n, .rows = v->rows,
+        .grade = {v->grade[0], v->grade[1], v->grade[2]}, .alternative_count = v->n_alt,
+        .alternative_grade = v->alt_grade, .alternative_cost = v->alt_cost,
+        .design_margin_percent = -1.0, .certified = false,
+        .kkt_residual = NAN, .duality_gap = NAN, .max_violation = NAN};
+    st = view_stated(o, a, v, err);
+    if (st != CLI_EXIT_OK)
+        return st;
+    if (arw_allocator_optimality(a, &v->opt) == ARW_OK) {
+        v->al.certified = v->opt.certified != 0;
+        v->al.guarantee = arw_alloc_guarantee_name(v->opt.guarantee);
+        v->al.method = v->opt.method;
+        v->al.kkt_residual = v->opt.kkt_residual;
+        v->al.duality_gap = v->opt.duality_gap;
+        v->al.max_violation = v->opt.max_violation;
     }
-    arw_alloc_optimality opt;
-    memset(&opt, 0, sizeof opt);
-    if (arw_allocator_optimality(a, &opt) == ARW_OK) {
-        al.certified = opt.certified != 0;
-        al.guarantee = arw_alloc_guarantee_name(opt.guarantee);
-        al.method = opt.method;
-        al.kkt_residual = opt.kkt_residual;
-        al.duality_gap = opt.duality_gap;
-        al.max_violation = opt.max_violation;
+    return CLI_EXIT_OK;
+}
+
+static cli_exit write_json(FILE *f, const arw_json_allocation *al, cli_error *err)
+{
+    char *text = NULL;
+    arw_status st = arw_json_allocation_render(al, &text);
+    cli_exit status = CLI_EXIT_OK;
+    if (st != ARW_OK) {
+        cli_error_set(err, "cannot write JSON: %s", arw_status_to_string(st));
+        status = CLI_EXIT_FAILURE;
+    } else {
+        fputs(text, f);
+        fputc('\n', f);
     }
+    arw_json_free(text);
+    return status;
+}
+
+/* The table's head: the missions, the result and its certificate, the
+ * gyros, the cost and the stated specification. */
+static void write_table_head(FILE *f, const alloc_options *o, const arw_allocator *a,
+                             const alloc_view *v)
+{
+    const arw_json_allocation *al = &v->al;
+    const arw_alloc_optimality *opt = &v->opt;
+    bool feasible = al->feasible;
+    fprintf(f, "# arwalloc %s allocate: least-cost gyro ARW (closed model, exact post-check)\n",
+            arw_version());
+    char t1[80], t2[80], t3[80];
+    for (size_t i = 0; i < arw_inputs_mission_count(o->in); i++) {
+        const arw_mission *m = arw_inputs_mission(o->in, i);
+        fprintf(f, "# mission:   %s (%.10g deg, %.10g h)\n", cli_text(t1, sizeof t1, mission_label(o, i)),
+                arw_mission_latitude_rad(m) / ARW_DEG_TO_RAD, arw_mission_duration_s(m) / ARW_HOUR_S);
+    }
+    fprintf(f, "# result:    %s\n", feasible ? "feasible" : "INFEASIBLE: no allowed gyros meet every requirement");
+    if (feasible && opt->guarantee == ARW_ALLOC_GLOBAL)
+        fprintf(f, "# optimum:   global, certified: KKT residual %.1e, cost within %.1e of the least (%s)\n#\n",
+                opt->kkt_residual, opt->duality_gap, opt->method);
+    else if (feasible && opt->guarantee == ARW_ALLOC_LOCAL)
+        fprintf(f, "# optimum:   local (CEP limits), certified: KKT residual %.1e (%s)\n#\n",
+                opt->kkt_residual, opt->method);
+    else if (feasible)
+        fprintf(f, "# optimum:   exact (%s)\n#\n", opt->method);
+    else
+        fprintf(f, "# proof:     %s\n#\n", opt->method);
+    fprintf(f, "%-6s %16s %20s  %s\n", "gyro", "ARW [deg/sqrt(h)]", "[deg/h/sqrt(Hz)]",
+            v->grade[0] ? "grade" : "");
+    for (int i = 0; i < 3; i++) {
+        double kd = v->k[i] / ARW_DEG_PER_SQRT_H_TO_RAD_PER_SQRT_S;
+        fprintf(f, "%-6c %16.6g %20.6g  %s\n", "xyz"[i], kd,
+                kd * ARW_DEG_PER_SQRT_H_TO_DEG_PER_H_PER_SQRT_HZ,
+                cli_text(t1, sizeof t1, v->grade[i] ? v->grade[i] : ""));
+    }
+    for (size_t q = 0; q < v->n_alt; q++)
+        fprintf(f, "alternative %zu: %s, %s, %s at cost %.8g\n", q + 1,
+                cli_text(t1, sizeof t1, v->alt_grade[q][0]), cli_text(t2, sizeof t2, v->alt_grade[q][1]),
+                cli_text(t3, sizeof t3, v->alt_grade[q][2]), v->alt_cost[q]);
+    fprintf(f, "total cost: %.8g%s\n", arw_allocator_cost(a), feasible ? "" : " (the best gyros allowed)");
+    if (al->design_margin_percent >= 0.0 && v->grade[0])
+        fprintf(f, "stated (shall not exceed; the grades as quoted): x %.6g, y %.6g, z %.6g deg/sqrt(h)\n",
+                al->stated_arw_deg_per_sqrt_h[0], al->stated_arw_deg_per_sqrt_h[1],
+                al->stated_arw_deg_per_sqrt_h[2]);
+    else if (al->design_margin_percent >= 0.0)
+        fprintf(f, "stated (shall not exceed; %.4g %% design margin, rounded down to 2 significant "
+                   "digits): x %#.2g, y %#.2g, z %#.2g deg/sqrt(h)\n",
+                al->design_margin_percent, al->stated_arw_deg_per_sqrt_h[0],
+                al->stated_arw_deg_per_sqrt_h[1], al->stated_arw_deg_per_sqrt_h[2]);
+}
+
+/* The table's rows: every requirement, then its value at the stated ARW. */
+static void write_table_rows(FILE *f, const alloc_view *v)
+{
+    bool feasible = v->al.feasible;
+    char t1[80], t2[80], t3[80], t4[80], t5[80];
+    fputc('\n', f);
+    fprintf(f, "%-20s %-16s %-20s %-10s %12s %-7s %12s %10s %8s %10s %14s\n", "profile", "id",
+            "quantity", "statistic", "limit", "unit", feasible ? "predicted" : "best", "margin[%]",
+            "binding", "worst[h]", "cost/1%tighter");
+    for (size_t i = 0; i < v->n; i++) {
+        const arw_json_alloc_row *r = &v->rows[i];
+        /* three decimals of a percent: a binding limit's round-off
+         * (1e-14 %) prints as 0.000, not as -0.000 */
+        double margin = feasible ? r->margin_percent : 100.0 * (r->limit - r->best) / r->limit;
+        if (fabs(margin) < 5e-4)
+            margin = 0.0;
+        fprintf(f, "%-20s %-16s %-20s %-10s %12.6g %-7s %12.6g %10.3f %8s %10.4g %14.6g\n",
+                cli_text(t1, sizeof t1, r->profile), cli_text(t2, sizeof t2, r->id),
+                cli_text(t3, sizeof t3, r->quantity), cli_text(t4, sizeof t4, r->statistic),
+                r->limit, cli_text(t5, sizeof t5, r->unit), feasible ? r->predicted : r->best,
+                margin, r->binding ? "yes" : "no", r->worst_time_h, r->cost_per_percent);
+    }
+    if (v->al.design_margin_percent >= 0.0) {
+        fprintf(f, "\nat the stated ARW:\n%-20s %-16s %12s %10s\n", "profile", "id", "predicted",
+                "margin[%]");
+        for (size_t i = 0; i < v->n; i++) {
+            double m = fabs(v->stated_margin[i]) < 5e-4 ? 0.0 : v->stated_margin[i];
+            fprintf(f, "%-20s %-16s %12.6g %10.3f\n", cli_text(t1, sizeof t1, v->rows[i].profile),
+                    cli_text(t2, sizeof t2, v->rows[i].id), v->stated_pred[i], m);
+        }
+    }
+}
+
+/* An infeasible answer: the message naming the requirements that even the
+ * best gyros allowed miss. */
+static cli_exit infeasible(const alloc_options *o, const alloc_view *v, cli_error *err)
+{
+    size_t bad = 0;
+    bool several = arw_inputs_mission_count(o->in) > 1;
+    char list[400] = "";
+    for (size_t i = 0; i < v->n; i++) {
+        const arw_json_alloc_row *r = &v->rows[i];
+        if (!(r->best > r->limit))
+            continue;
+        bad++;
+        size_t len = strlen(list);
+        if (len + 80 < sizeof list)
+            snprintf(list + len, sizeof list - len, "%s%s%s%s (best %.6g, limit %.6g %s)",
+                     len ? "; " : "", several ? r->profile : "", several ? " " : "", r->id,
+                     r->best, r->limit, r->unit);
+        else if (len + 6 < sizeof list && !strstr(list, "; ..."))
+            snprintf(list + len, sizeof list - len, "; ...");
+    }
+    cli_error_set(err, "infeasible: %zu requirement%s cannot be met even with the best gyros allowed: %s",
+                  bad, bad == 1 ? "" : "s", list);
+    return CLI_EXIT_INFEASIBLE;
+}
+
+static cli_exit write_result(FILE *f, alloc_options *o, const arw_allocator *a, cli_error *err)
+{
+    alloc_view v;
+    cli_exit status = make_view(o, a, &v, err);
     /* the report first: if it fails, nothing is written */
-    if (o->output_dir)
-        status = cli_report_from_files(&al, o->profiles, o->n_profiles, arw_default_mission,
+    if (status == CLI_EXIT_OK && o->output_dir)
+        status = cli_report_from_files(&v.al, o->profiles, o->n_profiles, arw_default_mission,
                                        sizeof arw_default_mission, o->requirements_path,
                                        o->cost_path, o->output_dir, o->force, &o->od, err);
-    if (status != CLI_EXIT_OK) {
-        /* nothing more */
-    } else if (o->json) {
-        char *text = NULL;
-        arw_status st = arw_json_allocation_render(&al, &text);
-        if (st != ARW_OK) {
-            cli_error_set(err, "cannot write JSON: %s", arw_status_to_string(st));
-            status = CLI_EXIT_FAILURE;
-        } else {
-            fputs(text, f);
-            fputc('\n', f);
-        }
-        arw_json_free(text);
-    } else {
-        fprintf(f, "# arwalloc %s allocate: least-cost gyro ARW (closed model, exact post-check)\n",
-                arw_version());
-        char t1[80], t2[80], t3[80], t4[80], t5[80];
-        for (size_t i = 0; i < o->n_missions; i++)
-            fprintf(f, "# mission:   %s (%.10g deg, %.10g h)\n", cli_text(t1, sizeof t1, mission_label(o, i)),
-                    arw_mission_latitude_rad(o->missions[i]) / ARW_DEG_TO_RAD,
-                    arw_mission_duration_s(o->missions[i]) / ARW_HOUR_S);
-        fprintf(f, "# result:    %s\n", feasible ? "feasible" : "INFEASIBLE: no allowed gyros meet every requirement");
-        if (feasible && opt.guarantee == ARW_ALLOC_GLOBAL)
-            fprintf(f, "# optimum:   global, certified: KKT residual %.1e, cost within %.1e of the least (%s)\n#\n",
-                    opt.kkt_residual, opt.duality_gap, opt.method);
-        else if (feasible && opt.guarantee == ARW_ALLOC_LOCAL)
-            fprintf(f, "# optimum:   local (CEP limits), certified: KKT residual %.1e (%s)\n#\n",
-                    opt.kkt_residual, opt.method);
-        else if (feasible)
-            fprintf(f, "# optimum:   exact (%s)\n#\n", opt.method);
-        else
-            fprintf(f, "# proof:     %s\n#\n", opt.method);
-        fprintf(f, "%-6s %16s %20s  %s\n", "gyro", "ARW [deg/sqrt(h)]", "[deg/h/sqrt(Hz)]",
-                grade[0] ? "grade" : "");
-        for (int i = 0; i < 3; i++) {
-            double kd = k[i] / ARW_DEG_PER_SQRT_H_TO_RAD_PER_SQRT_S;
-            fprintf(f, "%-6c %16.6g %20.6g  %s\n", "xyz"[i], kd,
-                    kd * ARW_DEG_PER_SQRT_H_TO_DEG_PER_H_PER_SQRT_HZ,
-                    cli_text(t1, sizeof t1, grade[i] ? grade[i] : ""));
-        }
-        for (size_t q = 0; q < n_alt; q++)
-            fprintf(f, "alternative %zu: %s, %s, %s at cost %.8g\n", q + 1,
-                    cli_text(t1, sizeof t1, alt_grade[q][0]), cli_text(t2, sizeof t2, alt_grade[q][1]),
-                    cli_text(t3, sizeof t3, alt_grade[q][2]), alt_cost[q]);
-        fprintf(f, "total cost: %.8g%s\n", arw_allocator_cost(a), feasible ? "" : " (the best gyros allowed)");
-        if (al.design_margin_percent >= 0.0 && grade[0])
-            fprintf(f, "stated (shall not exceed; the grades as quoted): x %.6g, y %.6g, z %.6g deg/sqrt(h)\n",
-                    al.stated_arw_deg_per_sqrt_h[0], al.stated_arw_deg_per_sqrt_h[1],
-                    al.stated_arw_deg_per_sqrt_h[2]);
-        else if (al.design_margin_percent >= 0.0)
-            fprintf(f, "stated (shall not exceed; %.4g %% design margin, rounded down to 2 significant "
-                       "digits): x %#.2g, y %#.2g, z %#.2g deg/sqrt(h)\n",
-                    al.design_margin_percent, al.stated_arw_deg_per_sqrt_h[0],
-                    al.stated_arw_deg_per_sqrt_h[1], al.stated_arw_deg_per_sqrt_h[2]);
-        fputc('\n', f);
-        fprintf(f, "%-20s %-16s %-20s %-10s %12s %-7s %12s %10s %8s %10s %14s\n", "profile", "id",
-                "quantity", "statistic", "limit", "unit", feasible ? "predicted" : "best", "margin[%]",
-                "binding", "worst[h]", "cost/1%tighter");
-        for (size_t i = 0; i < n; i++) {
-            const arw_json_alloc_row *r = &rows[i];
-            /* three decimals of a percent: a binding limit's round-off
-             * (1e-14 %) prints as 0.000, not as -0.000 */
-            double margin = feasible ? r->margin_percent : 100.0 * (r->limit - r->best) / r->limit;
-            if (fabs(margin) < 5e-4)
-                margin = 0.0;
-            fprintf(f, "%-20s %-16s %-20s %-10s %12.6g %-7s %12.6g %10.3f %8s %10.4g %14.6g\n",
-                    cli_text(t1, sizeof t1, r->profile), cli_text(t2, sizeof t2, r->id),
-                    cli_text(t3, sizeof t3, r->quantity), cli_text(t4, sizeof t4, r->statistic),
-                    r->limit, cli_text(t5, sizeof t5, r->unit), feasible ? r->predicted : r->best,
-                    margin, r->binding ? "yes" : "no", r->worst_time_h, r->cost_per_percent);
-        }
-        if (al.design_margin_percent >= 0.0) {
-            fprintf(f, "\nat the stated ARW:\n%-20s %-16s %12s %10s\n", "profile", "id", "predicted",
-                    "margin[%]");
-            for (size_t i = 0; i < n; i++) {
-                double m = fabs(stated_margin[i]) < 5e-4 ? 0.0 : stated_margin[i];
-                fprintf(f, "%-20s %-16s %12.6g %10.3f\n", cli_text(t1, sizeof t1, rows[i].profile),
-                        cli_text(t2, sizeof t2, rows[i].id), stated_pred[i], m);
-            }
-        }
+    if (status == CLI_EXIT_OK && o->json) {
+        status = write_json(f, &v.al, err);
+    } else if (status == CLI_EXIT_OK) {
+        write_table_head(f, o, a, &v);
+        write_table_rows(f, &v);
     }
-    if (status == CLI_EXIT_OK && !feasible) {
-        size_t bad = 0;
-        char list[400] = "";
-        for (size_t i = 0; i < n; i++) {
-            if (!(rows[i].best > rows[i].limit))
-                continue;
-            bad++;
-            size_t len = strlen(list);
-            if (len + 80 < sizeof list)
-                snprintf(list + len, sizeof list - len, "%s%s%s%s (best %.6g, limit %.6g %s)",
-                         len ? "; " : "", o->n_missions > 1 ? rows[i].profile : "",
-                         o->n_missions > 1 ? " " : "", rows[i].id, rows[i].best, rows[i].limit,
-                         rows[i].unit);
-            else if (len + 6 < sizeof list && !strstr(list, "; ..."))
-                snprintf(list + len, sizeof list - len, "; ...");
-        }
-        cli_error_set(err, "infeasible: %zu requirement%s cannot be met even with the best gyros allowed: %s",
-                      bad, bad == 1 ? "" : "s", list);
-        status = CLI_EXIT_INFEASIBLE;
-    }
-    free(rows);
-    free(ids);
-    free(stated_pred);
-    free(stated_margin);
+    if (status == CLI_EXIT_OK && !v.al.feasible)
+        status = infeasible(o, &v, err);
+    view_free(&v);
     return status;
 }
 
@@ -411,17 +480,18 @@ cli_exit cli_allocate(int argc, char **argv)
             status = CLI_EXIT_FAILURE;
         }
     }
-    for (size_t i = 0; status == CLI_EXIT_OK && i < opt.n_missions; i++) {
-        arw_earth e = arw_mission_earth(opt.missions[i]);
-        arw_status st = arw_allocator_add_mission(a, &e, arw_mission_latitude_rad(opt.missions[i]),
-                                                  arw_mission_history(opt.missions[i]),
-                                                  opt.shared_reqs ? opt.shared_reqs : opt.reqs[i]);
+    for (size_t i = 0; status == CLI_EXIT_OK && i < arw_inputs_mission_count(opt.in); i++) {
+        const arw_mission *m = arw_inputs_mission(opt.in, i);
+        arw_earth e = arw_mission_earth(m);
+        arw_status st = arw_allocator_add_mission(a, &e, arw_mission_latitude_rad(m),
+                                                  arw_mission_history(m),
+                                                  arw_inputs_requirements(opt.in, i));
         if (st != ARW_OK) {
             cli_error_set(&err, "%s", arw_allocator_errmsg(a));
             status = CLI_EXIT_USAGE;
         }
     }
-    if (status == CLI_EXIT_OK && arw_allocator_set_cost(a, opt.cost) != ARW_OK) {
+    if (status == CLI_EXIT_OK && arw_allocator_set_cost(a, arw_inputs_cost(opt.in)) != ARW_OK) {
         cli_error_set(&err, "%s", arw_allocator_errmsg(a));
         status = CLI_EXIT_USAGE;
     }
@@ -449,11 +519,6 @@ cleanup:
     cli_outdir_discard(&opt.od);
     cli_output_discard(&out);
     arw_allocator_destroy(a);
-    for (size_t i = 0; i < opt.n_missions; i++) {
-        arw_requirements_destroy(opt.reqs[i]);
-        arw_mission_destroy(opt.missions[i]);
-    }
-    arw_requirements_destroy(opt.shared_reqs);
-    arw_cost_destroy(opt.cost);
+    arw_inputs_destroy(opt.in);
     return status;
 }

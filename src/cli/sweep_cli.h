@@ -43,12 +43,7 @@ typedef struct sweep_options {
     double rotation_rate_deg_per_s;
     double arw_deg_per_sqrt_h[3];
     int threads;
-    /* loaded */
-    arw_mission *missions[SWEEP_MAX_PROFILES];
-    arw_requirement_set *reqs[SWEEP_MAX_PROFILES];
-    arw_requirement_set *shared_reqs;
-    arw_cost_model *cost;
-    size_t n_missions;
+    arw_inputs *in; /* loaded: the base missions, their requirements, the cost model */
 } sweep_options;
 
 /* The results, in output units. */
@@ -66,7 +61,10 @@ typedef struct sweep_results {
     size_t n_parameters;
 } sweep_results;
 
-/* Base b's requirements (its own, or the shared --requirements). */
+/* The base missions (one per profile, or the default mission), base b,
+ * and its requirements (its own, or the shared --requirements). */
+size_t sweep_base_count(const sweep_options *o);
+const arw_mission *sweep_base(const sweep_options *o, size_t b);
 const arw_requirement_set *sweep_base_reqs(const sweep_options *o, size_t b);
 
 /* The cases of a finished sweep in output units, into *r (freed with

@@ -271,10 +271,12 @@ static cli_exit run_sweep(sweep_options *o, arw_sweep **out, cli_error *err)
         return CLI_EXIT_FAILURE;
     }
     arw_status st = ARW_OK;
-    for (size_t b = 0; st == ARW_OK && b < o->n_missions; b++) {
-        arw_earth e = arw_mission_earth(o->missions[b]);
-        st = arw_sweep_add_base(sw, &e, arw_mission_latitude_rad(o->missions[b]),
-                                arw_mission_history(o->missions[b]), sweep_base_reqs(o, b));
+    bool own_failure = false; /* this function's, not the sweep's */
+    for (size_t b = 0; st == ARW_OK && b < sweep_base_count(o); b++) {
+        const arw_mission *m = sweep_base(o, b);
+        arw_earth e = arw_mission_earth(m);
+        st = arw_sweep_add_base(sw, &e, arw_mission_latitude_rad(m), arw_mission_history(m),
+                                sweep_base_reqs(o, b));
     }
     static const double to_si[G_COUNT] = {ARW_DEG_TO_RAD, ARW_HOUR_S, ARW_DEG_TO_RAD, 1.0};
     for (int g = 0; st == ARW_OK && g < G_COUNT; g++) {
@@ -283,6 +285,7 @@ static cli_exit run_sweep(sweep_options *o, arw_sweep **out, cli_error *err)
         double *v = malloc(o->n_grid[g] * sizeof *v);
         if (!v) {
             st = ARW_ERR_NO_MEMORY;
+            own_failure = true;
             break;
         }
         for (size_t i = 0; i < o->n_grid[g]; i++)
@@ -298,14 +301,16 @@ static cli_exit run_sweep(sweep_options *o, arw_sweep **out, cli_error *err)
             k[i] = o->arw_deg_per_sqrt_h[i] * ARW_DEG_PER_SQRT_H_TO_RAD_PER_SQRT_S;
         st = arw_sweep_set_gyros(sw, k);
     } else if (st == ARW_OK) {
-        st = arw_sweep_set_cost(sw, o->cost);
+        st = arw_sweep_set_cost(sw, arw_inputs_cost(o->in));
     }
     if (st == ARW_OK)
         st = arw_sweep_set_threads(sw, o->threads);
     if (st == ARW_OK)
         st = arw_sweep_run(sw);
     if (st != ARW_OK) {
-        cli_error_set(err, "the sweep failed: %s", arw_status_to_string(st));
+        /* the sweep's own message says what it refused */
+        const char *msg = own_failure ? "" : arw_sweep_errmsg(sw);
+        cli_error_set(err, "the sweep failed: %s", msg[0] ? msg : arw_status_to_string(st));
         return CLI_EXIT_FAILURE;
     }
     return CLI_EXIT_OK;
@@ -330,8 +335,7 @@ cli_exit cli_sweep(int argc, char **argv)
         status = cli_outdir_check(opt.output_dir, opt.force, &sweep_dir_kind, &err);
     if (status == CLI_EXIT_OK)
         status = alloc_inputs_load(opt.profiles, opt.n_profiles, opt.requirements_path,
-                                   opt.cost_path, opt.missions, &opt.n_missions, opt.reqs,
-                                   &opt.shared_reqs, opt.predict ? NULL : &opt.cost, &err);
+                                   opt.cost_path, !opt.predict, &opt.in, &err);
     if (status == CLI_EXIT_OK)
         status = cli_output_open(&out, opt.output_path, opt.force, &err);
     if (status == CLI_EXIT_OK)
@@ -339,13 +343,16 @@ cli_exit cli_sweep(int argc, char **argv)
     if (status == CLI_EXIT_OK)
         status = sweep_collect(&opt, sw, &res, &err);
     arw_json_sweep_base bases[SWEEP_MAX_PROFILES];
-    for (size_t b = 0; b < opt.n_missions; b++)
+    size_t n_bases = sweep_base_count(&opt);
+    for (size_t b = 0; b < n_bases; b++) {
+        const arw_mission *m = sweep_base(&opt, b);
         bases[b] = (arw_json_sweep_base){
             .profile = opt.n_profiles ? opt.profiles[b] : NULL,
-            .name = arw_mission_name(opt.missions[b]),
-            .latitude_deg = arw_mission_latitude_rad(opt.missions[b]) / ARW_DEG_TO_RAD,
-            .duration_h = arw_mission_duration_s(opt.missions[b]) / ARW_HOUR_S};
-    arw_json_sweep js = {opt.predict ? "predict" : "allocate", opt.n_missions, bases,
+            .name = arw_mission_name(m),
+            .latitude_deg = arw_mission_latitude_rad(m) / ARW_DEG_TO_RAD,
+            .duration_h = arw_mission_duration_s(m) / ARW_HOUR_S};
+    }
+    arw_json_sweep js = {opt.predict ? "predict" : "allocate", n_bases, bases,
                          res.n_parameters, res.parameters, res.n, res.cases};
     if (status == CLI_EXIT_OK && (opt.format == CLI_FORMAT_JSON || opt.output_dir)) {
         arw_status st = arw_json_sweep_render(&js, &json);
@@ -392,11 +399,6 @@ cleanup:
     arw_sweep_destroy(sw);
     for (int g = 0; g < G_COUNT; g++)
         free(opt.grid[g]);
-    for (size_t i = 0; i < opt.n_missions; i++) {
-        arw_requirements_destroy(opt.reqs[i]);
-        arw_mission_destroy(opt.missions[i]);
-    }
-    arw_requirements_destroy(opt.shared_reqs);
-    arw_cost_destroy(opt.cost);
+    arw_inputs_destroy(opt.in);
     return status;
 }

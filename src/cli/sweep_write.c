@@ -40,14 +40,25 @@ void sweep_free_results(sweep_results *r)
     memset(r, 0, sizeof *r);
 }
 
-const arw_requirement_set *sweep_base_reqs(const sweep_options *o, size_t b)
+size_t sweep_base_count(const sweep_options *o)
 {
-    return o->shared_reqs ? o->shared_reqs : o->reqs[b];
+    return arw_inputs_mission_count(o->in);
 }
 
+const arw_mission *sweep_base(const sweep_options *o, size_t b)
+{
+    return arw_inputs_mission(o->in, b);
+}
+
+const arw_requirement_set *sweep_base_reqs(const sweep_options *o, size_t b)
+{
+    return arw_inputs_requirements(o->in, b);
+}
+
+/* the profile's path, or "default mission" */
 static const char *base_label(const sweep_options *o, size_t b)
 {
-    return o->n_profiles ? o->profiles[b] : "default mission";
+    return arw_inputs_label(o->in, b);
 }
 
 cli_exit sweep_collect(const sweep_options *o, const arw_sweep *sw, sweep_results *r,
@@ -55,7 +66,7 @@ cli_exit sweep_collect(const sweep_options *o, const arw_sweep *sw, sweep_result
 {
     memset(r, 0, sizeof *r);
     size_t n = arw_sweep_case_count(sw), total = 0, n_ids = 0;
-    for (size_t b = 0; b < o->n_missions; b++)
+    for (size_t b = 0; b < sweep_base_count(o); b++)
         n_ids += arw_requirements_count(sweep_base_reqs(o, b));
     for (size_t k = 0; k < n; k++) {
         arw_sweep_case c;
@@ -66,7 +77,7 @@ cli_exit sweep_collect(const sweep_options *o, const arw_sweep *sw, sweep_result
     r->cases = calloc(n ? n : 1, sizeof *r->cases);
     r->reqs = calloc(total ? total : 1, sizeof *r->reqs);
     r->ids = calloc(n_ids ? n_ids : 1, sizeof *r->ids);
-    r->id_offset = calloc(o->n_missions, sizeof *r->id_offset);
+    r->id_offset = calloc(sweep_base_count(o), sizeof *r->id_offset);
     r->errors = calloc(n ? n : 1, sizeof *r->errors);
     r->min_margin = calloc(n ? n : 1, sizeof *r->min_margin);
     r->worst_id = calloc(n ? n : 1, sizeof *r->worst_id);
@@ -77,7 +88,7 @@ cli_exit sweep_collect(const sweep_options *o, const arw_sweep *sw, sweep_result
         return CLI_EXIT_FAILURE;
     }
     size_t id = 0;
-    for (size_t b = 0; b < o->n_missions; b++) {
+    for (size_t b = 0; b < sweep_base_count(o); b++) {
         r->id_offset[b] = id;
         const arw_requirement_set *rs = sweep_base_reqs(o, b);
         for (size_t j = 0; j < arw_requirements_count(rs); j++, id++) {
@@ -105,7 +116,7 @@ cli_exit sweep_collect(const sweep_options *o, const arw_sweep *sw, sweep_result
         jc->has_heading = (c.point.set & ARW_SWEEP_HEADING) != 0;
         jc->has_rotation = (c.point.set & ARW_SWEEP_ROTATION) != 0;
         /* the values as the user gave them */
-        size_t rest = k % (n / o->n_missions), idx[G_COUNT];
+        size_t rest = k % (n / sweep_base_count(o)), idx[G_COUNT];
         for (int g = G_COUNT - 1; g >= 0; g--) {
             size_t m = o->grid[g] ? o->n_grid[g] : 1;
             idx[g] = rest % m;
@@ -231,12 +242,12 @@ void sweep_write_table(FILE *f, const sweep_options *o, const sweep_results *r)
             o->predict ? "requirements predicted with the given gyros (closed model)"
                        : "least-cost gyro ARW per case (closed model, exact post-check)",
             r->n, r->n == 1 ? "" : "s");
-    for (size_t b = 0; b < o->n_missions; b++) {
-        const char *name = arw_mission_name(o->missions[b]);
+    for (size_t b = 0; b < sweep_base_count(o); b++) {
+        const char *name = arw_mission_name(sweep_base(o, b));
         fprintf(f, "# base:      %s%s%s%s (%.10g deg, %.10g h)\n", base_label(o, b),
                 name[0] ? " (" : "", name, name[0] ? ")" : "",
-                arw_mission_latitude_rad(o->missions[b]) / ARW_DEG_TO_RAD,
-                arw_mission_duration_s(o->missions[b]) / ARW_HOUR_S);
+                arw_mission_latitude_rad(sweep_base(o, b)) / ARW_DEG_TO_RAD,
+                arw_mission_duration_s(sweep_base(o, b)) / ARW_HOUR_S);
     }
     if (o->predict)
         fprintf(f, "# gyros:     x %.10g, y %.10g, z %.10g deg/sqrt(h)\n", o->arw_deg_per_sqrt_h[0],
@@ -340,6 +351,193 @@ static size_t case_index(const sweep_options *o, size_t base, const size_t idx[G
     return k;
 }
 
+/* One line chart against the one numeric parameter p swept: per group (a
+ * base, and a rotation state when rotation is swept) the three axes' ARW,
+ * or (predict) the margin of each requirement. */
+static cli_exit line_chart(const sweep_options *o, const sweep_results *r, int p,
+                           size_t n_series_per_group, chart *out, size_t *n_charts,
+                           cli_error *err)
+{
+    size_t n_rot = o->grid[G_ROTATION] ? o->n_grid[G_ROTATION] : 1;
+    size_t n_bases = sweep_base_count(o);
+    size_t nx = o->n_grid[p], m = n_series_per_group * n_bases * n_rot;
+    size_t *order = malloc(nx * sizeof *order);
+    double *xs = malloc(nx * sizeof *xs), *ys = malloc(m * nx * sizeof *ys);
+    arw__svg_series *series = calloc(m, sizeof *series);
+    char (*labels)[128] = calloc(m, sizeof *labels);
+    cli_exit st = CLI_EXIT_OK;
+    if (!order || !xs || !ys || !series || !labels) {
+        st = CLI_EXIT_FAILURE;
+        goto done;
+    }
+    sort_order(o->grid[p], nx, order);
+    for (size_t i = 0; i < nx; i++)
+        xs[i] = o->grid[p][order[i]];
+    for (size_t b = 0; b < n_bases; b++)
+        for (size_t ir = 0; ir < n_rot; ir++)
+            for (size_t s = 0; s < n_series_per_group; s++) {
+                size_t grp = b * n_rot + ir, si = grp * n_series_per_group + s;
+                for (size_t i = 0; i < nx; i++) {
+                    size_t idx[G_COUNT] = {0, 0, 0, ir};
+                    idx[p] = order[i];
+                    ys[si * nx + i] = plotted(o, r, case_index(o, b, idx), s);
+                }
+                const char *what = o->predict ? r->ids[r->id_offset[b] + s]
+                                              : (const char *[]){"x", "y", "z"}[s];
+                int len = snprintf(labels[si], sizeof labels[si], "%s", what);
+                if (n_bases > 1)
+                    len += snprintf(labels[si] + len, sizeof labels[si] - (size_t)len, ", %s",
+                                    base_label(o, b));
+                if (o->grid[G_ROTATION])
+                    snprintf(labels[si] + len, sizeof labels[si] - (size_t)len, ", rotation %s",
+                             o->grid[G_ROTATION][ir] != 0.0 ? "on" : "off");
+                series[si] = (arw__svg_series){.label = labels[si], .x = xs,
+                                               .y = ys + si * nx, .n = nx,
+                                               .style = (arw__svg_style)(grp % 2),
+                                               .color = (int)si};
+            }
+    char title[128];
+    snprintf(title, sizeof title, "%s against %s",
+             o->predict ? "requirement margin" : "required gyro ARW", grid_name[p]);
+    arw__svg_hline zero = {0.0, "limit"};
+    arw__svg_plot plot = {.title = title, .x_label = grid_label[p],
+                          .y_label = o->predict ? "margin (%)" : "ARW (deg/sqrt(h))",
+                          .series = series, .n_series = m,
+                          .hlines = o->predict ? &zero : NULL, .n_hlines = o->predict ? 1 : 0,
+                          .y_from_zero = true};
+    out->svg = arw__svg_render_plot(&plot);
+    if (!out->svg)
+        st = CLI_EXIT_FAILURE;
+    else {
+        snprintf(out->name, sizeof out->name, "%s_vs_%s.svg", o->predict ? "margin" : "arw",
+                 grid_key[p]);
+        *n_charts = 1;
+    }
+done:
+    free(order);
+    free(xs);
+    free(ys);
+    free(series);
+    free(labels);
+    if (st != CLI_EXIT_OK)
+        cli_error_set(err, "out of memory (charts)");
+    return st;
+}
+
+/* The maps of a sweep of two numeric parameters, one base, no rotation
+ * grid: allocation, the ARW of each axis (s 0 to 2), the cost (3) and which
+ * requirement binds (4, its number in the base's list); predict, the
+ * smallest margin. */
+#define HEAT_COST 3
+#define HEAT_BINDING 4
+
+/* Map s's value at case k (NaN: no value). */
+static double heat_value(const sweep_options *o, const sweep_results *r, size_t k, size_t s)
+{
+    if (o->predict)
+        return r->min_margin[k];
+    if (s < HEAT_COST)
+        return plotted(o, r, k, s);
+    if (s == HEAT_COST)
+        return r->cases[k].error ? NAN : r->cases[k].cost;
+    if (r->cases[k].error || !r->worst_id[k])
+        return NAN;
+    size_t id0 = r->id_offset[0];
+    return (double)((size_t)(r->worst_id[k] - r->ids[id0]) / sizeof r->ids[0] + 1);
+}
+
+/* Map s's title, colour-scale label and file name. */
+static void heat_text(const sweep_options *o, const sweep_results *r, size_t s, int px, int py,
+                      char title[160], char zl[160], char name[64])
+{
+    const char *mission = base_label(o, 0);
+    size_t id0 = r->id_offset[0], nreq = arw_requirements_count(sweep_base_reqs(o, 0));
+    if (o->predict) {
+        snprintf(title, 160, "smallest requirement margin: %s", mission);
+        snprintf(zl, 160, "margin (%%)");
+    } else if (s < HEAT_COST) {
+        snprintf(title, 160, "required %c-gyro ARW: %s", "xyz"[s], mission);
+        snprintf(zl, 160, "ARW %c (deg/sqrt(h))", "xyz"[s]);
+    } else if (s == HEAT_COST) {
+        snprintf(title, 160, "least cost: %s", mission);
+        snprintf(zl, 160, "cost");
+    } else {
+        snprintf(title, 160, "the requirement with the least margin: %s", mission);
+        int len = snprintf(zl, 160, "requirement:");
+        for (size_t j = 0; j < nreq && len > 0 && (size_t)len < 160; j++)
+            len += snprintf(zl + len, 160 - (size_t)len, "%s %zu %s", j ? "," : "", j + 1,
+                            r->ids[id0 + j]);
+    }
+    if (o->predict)
+        snprintf(name, 64, "margin_%s_%s.svg", grid_key[px], grid_key[py]);
+    else if (s < HEAT_COST)
+        snprintf(name, 64, "arw_%c_%s_%s.svg", "xyz"[s], grid_key[px], grid_key[py]);
+    else
+        snprintf(name, 64, "%s_%s_%s.svg", s == HEAT_COST ? "cost" : "binding", grid_key[px],
+                 grid_key[py]);
+}
+
+static cli_exit heatmaps(const sweep_options *o, const sweep_results *r, int px, int py,
+                         chart *charts, size_t *n_charts, cli_error *err)
+{
+    size_t nx = o->n_grid[px], ny = o->n_grid[py];
+    size_t *ox = malloc(nx * sizeof *ox), *oy = malloc(ny * sizeof *oy);
+    double *xs = malloc(nx * sizeof *xs), *ys = malloc(ny * sizeof *ys);
+    double *z = malloc(nx * ny * sizeof *z);
+    cli_exit st = CLI_EXIT_OK;
+    if (!ox || !oy || !xs || !ys || !z) {
+        st = CLI_EXIT_FAILURE;
+        goto done;
+    }
+    sort_order(o->grid[px], nx, ox);
+    sort_order(o->grid[py], ny, oy);
+    for (size_t i = 0; i < nx; i++)
+        xs[i] = o->grid[px][ox[i]];
+    for (size_t i = 0; i < ny; i++)
+        ys[i] = o->grid[py][oy[i]];
+    size_t maps = o->predict ? 1 : HEAT_BINDING + 1;
+    for (size_t s = 0; s < maps; s++) {
+        double lo = INFINITY, hi = 0.0;
+        for (size_t iy = 0; iy < ny; iy++)
+            for (size_t ix = 0; ix < nx; ix++) {
+                size_t idx[G_COUNT] = {0, 0, 0, 0};
+                idx[px] = ox[ix];
+                idx[py] = oy[iy];
+                double v = heat_value(o, r, case_index(o, 0, idx), s);
+                z[iy * nx + ix] = v;
+                if (v > 0.0 && isfinite(v)) {
+                    lo = fmin(lo, v);
+                    hi = fmax(hi, v);
+                }
+            }
+        char title[160], zl[160];
+        heat_text(o, r, s, px, py, title, zl, charts[*n_charts].name);
+        /* a log colour scale when the map spans more than a factor of 10 */
+        bool log_z = !o->predict && s < HEAT_BINDING && hi > 10.0 * lo;
+        arw__svg_heatmap hm = {.title = title, .x_label = grid_label[px],
+                               .y_label = grid_label[py], .z_label = zl, .x = xs, .nx = nx,
+                               .y = ys, .ny = ny, .z = z, .log_z = log_z};
+        charts[*n_charts].svg = arw__svg_render_heatmap(&hm);
+        if (!charts[*n_charts].svg) {
+            st = CLI_EXIT_FAILURE;
+            break;
+        }
+        (*n_charts)++;
+    }
+done:
+    free(ox);
+    free(oy);
+    free(xs);
+    free(ys);
+    free(z);
+    if (st != CLI_EXIT_OK)
+        cli_error_set(err, "out of memory (charts)");
+    return st;
+}
+
+/* The charts of this shape of sweep (docs/sweeps.md): a line chart for one
+ * numeric parameter, maps for two with one base and no rotation grid, else
+ * none. */
 static cli_exit make_charts(const sweep_options *o, const sweep_results *r, chart *charts,
                             size_t *n_charts, cli_error *err)
 {
@@ -350,173 +548,17 @@ static cli_exit make_charts(const sweep_options *o, const sweep_results *r, char
     if (o->predict) {
         /* one series per requirement: only when every base has the same count */
         n_series_per_group = arw_requirements_count(sweep_base_reqs(o, 0));
-        for (size_t b = 1; b < o->n_missions; b++)
+        for (size_t b = 1; b < sweep_base_count(o); b++)
             if (arw_requirements_count(sweep_base_reqs(o, b)) != n_series_per_group)
                 return CLI_EXIT_OK;
     }
     size_t n_rot = o->grid[G_ROTATION] ? o->n_grid[G_ROTATION] : 1;
-    size_t groups = o->n_missions * n_rot;
-    if (np == 1) {
-        int p = g[0];
-        size_t nx = o->n_grid[p], m = n_series_per_group * groups;
-        size_t *order = malloc(nx * sizeof *order);
-        double *xs = malloc(nx * sizeof *xs), *ys = malloc(m * nx * sizeof *ys);
-        arw__svg_series *series = calloc(m, sizeof *series);
-        char (*labels)[128] = calloc(m, sizeof *labels);
-        cli_exit st = CLI_EXIT_OK;
-        if (!order || !xs || !ys || !series || !labels) {
-            st = CLI_EXIT_FAILURE;
-            goto line_done;
-        }
-        sort_order(o->grid[p], nx, order);
-        for (size_t i = 0; i < nx; i++)
-            xs[i] = o->grid[p][order[i]];
-        for (size_t b = 0; b < o->n_missions; b++)
-            for (size_t ir = 0; ir < n_rot; ir++)
-                for (size_t s = 0; s < n_series_per_group; s++) {
-                    size_t grp = b * n_rot + ir, si = grp * n_series_per_group + s;
-                    for (size_t i = 0; i < nx; i++) {
-                        size_t idx[G_COUNT] = {0, 0, 0, ir};
-                        idx[p] = order[i];
-                        ys[si * nx + i] = plotted(o, r, case_index(o, b, idx), s);
-                    }
-                    const char *what = o->predict ? r->ids[r->id_offset[b] + s]
-                                                  : (const char *[]){"x", "y", "z"}[s];
-                    int len = snprintf(labels[si], sizeof labels[si], "%s", what);
-                    if (o->n_missions > 1)
-                        len += snprintf(labels[si] + len, sizeof labels[si] - (size_t)len, ", %s",
-                                        base_label(o, b));
-                    if (o->grid[G_ROTATION])
-                        snprintf(labels[si] + len, sizeof labels[si] - (size_t)len, ", rotation %s",
-                                 o->grid[G_ROTATION][ir] != 0.0 ? "on" : "off");
-                    series[si] = (arw__svg_series){.label = labels[si], .x = xs,
-                                                   .y = ys + si * nx, .n = nx,
-                                                   .style = (arw__svg_style)(grp % 2),
-                                                   .color = (int)si};
-                }
-        char title[128];
-        snprintf(title, sizeof title, "%s against %s",
-                 o->predict ? "requirement margin" : "required gyro ARW", grid_name[p]);
-        arw__svg_hline zero = {0.0, "limit"};
-        arw__svg_plot plot = {.title = title, .x_label = grid_label[p],
-                              .y_label = o->predict ? "margin (%)" : "ARW (deg/sqrt(h))",
-                              .series = series, .n_series = m,
-                              .hlines = o->predict ? &zero : NULL, .n_hlines = o->predict ? 1 : 0,
-                              .y_from_zero = true};
-        charts[0].svg = arw__svg_render_plot(&plot);
-        if (!charts[0].svg)
-            st = CLI_EXIT_FAILURE;
-        else {
-            snprintf(charts[0].name, sizeof charts[0].name, "%s_vs_%s.svg",
-                     o->predict ? "margin" : "arw", grid_key[p]);
-            *n_charts = 1;
-        }
-    line_done:
-        free(order);
-        free(xs);
-        free(ys);
-        free(series);
-        free(labels);
-        if (st != CLI_EXIT_OK)
-            cli_error_set(err, "out of memory (charts)");
-        return st;
-    }
-    if (np == 2 && groups == 1) {
-        int px = g[0], py = g[1];
-        size_t nx = o->n_grid[px], ny = o->n_grid[py];
-        size_t *ox = malloc(nx * sizeof *ox), *oy = malloc(ny * sizeof *oy);
-        double *xs = malloc(nx * sizeof *xs), *ys = malloc(ny * sizeof *ys);
-        double *z = malloc(nx * ny * sizeof *z);
-        cli_exit st = CLI_EXIT_OK;
-        if (!ox || !oy || !xs || !ys || !z) {
-            st = CLI_EXIT_FAILURE;
-            goto heat_done;
-        }
-        sort_order(o->grid[px], nx, ox);
-        sort_order(o->grid[py], ny, oy);
-        for (size_t i = 0; i < nx; i++)
-            xs[i] = o->grid[px][ox[i]];
-        for (size_t i = 0; i < ny; i++)
-            ys[i] = o->grid[py][oy[i]];
-        /* allocation: the ARW of each axis, the cost, and which requirement
-         * binds (its number in the base's list); predict: the margin */
-        size_t maps = o->predict ? 1 : 5;
-        const char *mission = base_label(o, 0);
-        size_t id0 = r->id_offset[0], nreq = arw_requirements_count(sweep_base_reqs(o, 0));
-        for (size_t s = 0; s < maps && st == CLI_EXIT_OK; s++) {
-            double lo = INFINITY, hi = 0.0;
-            for (size_t iy = 0; iy < ny; iy++)
-                for (size_t ix = 0; ix < nx; ix++) {
-                    size_t idx[G_COUNT] = {0, 0, 0, 0};
-                    idx[px] = ox[ix];
-                    idx[py] = oy[iy];
-                    size_t k = case_index(o, 0, idx);
-                    double v;
-                    if (o->predict)
-                        v = r->min_margin[k];
-                    else if (s < 3)
-                        v = plotted(o, r, k, s);
-                    else if (s == 3)
-                        v = r->cases[k].error ? NAN : r->cases[k].cost;
-                    else
-                        v = r->cases[k].error || !r->worst_id[k]
-                                ? NAN
-                                : (double)((size_t)(r->worst_id[k] - r->ids[id0]) / sizeof r->ids[0] + 1);
-                    z[iy * nx + ix] = v;
-                    if (v > 0.0 && isfinite(v)) {
-                        lo = fmin(lo, v);
-                        hi = fmax(hi, v);
-                    }
-                }
-            char title[160], zl[160];
-            if (o->predict) {
-                snprintf(title, sizeof title, "smallest requirement margin: %s", mission);
-                snprintf(zl, sizeof zl, "margin (%%)");
-            } else if (s < 3) {
-                snprintf(title, sizeof title, "required %c-gyro ARW: %s", "xyz"[s], mission);
-                snprintf(zl, sizeof zl, "ARW %c (deg/sqrt(h))", "xyz"[s]);
-            } else if (s == 3) {
-                snprintf(title, sizeof title, "least cost: %s", mission);
-                snprintf(zl, sizeof zl, "cost");
-            } else {
-                snprintf(title, sizeof title, "the requirement with the least margin: %s", mission);
-                int len = snprintf(zl, sizeof zl, "requirement:");
-                for (size_t j = 0; j < nreq && len > 0 && (size_t)len < sizeof zl; j++)
-                    len += snprintf(zl + len, sizeof zl - (size_t)len, "%s %zu %s", j ? "," : "",
-                                    j + 1, r->ids[id0 + j]);
-            }
-            /* a log colour scale when the map spans more than a factor of 10 */
-            bool log_z = !o->predict && s < 4 && hi > 10.0 * lo;
-            arw__svg_heatmap hm = {.title = title, .x_label = grid_label[px],
-                                   .y_label = grid_label[py], .z_label = zl, .x = xs, .nx = nx,
-                                   .y = ys, .ny = ny, .z = z, .log_z = log_z};
-            charts[*n_charts].svg = arw__svg_render_heatmap(&hm);
-            if (!charts[*n_charts].svg) {
-                st = CLI_EXIT_FAILURE;
-                break;
-            }
-            if (o->predict)
-                snprintf(charts[*n_charts].name, sizeof charts[0].name, "margin_%s_%s.svg",
-                         grid_key[px], grid_key[py]);
-            else if (s < 3)
-                snprintf(charts[*n_charts].name, sizeof charts[0].name, "arw_%c_%s_%s.svg",
-                         "xyz"[s], grid_key[px], grid_key[py]);
-            else
-                snprintf(charts[*n_charts].name, sizeof charts[0].name, "%s_%s_%s.svg",
-                         s == 3 ? "cost" : "binding", grid_key[px], grid_key[py]);
-            (*n_charts)++;
-        }
-    heat_done:
-        free(ox);
-        free(oy);
-        free(xs);
-        free(ys);
-        free(z);
-        if (st != CLI_EXIT_OK)
-            cli_error_set(err, "out of memory (charts)");
-        return st;
-    }
-    return CLI_EXIT_OK; /* no chart for this shape of sweep (docs/sweeps.md) */
+    size_t groups = sweep_base_count(o) * n_rot;
+    if (np == 1)
+        return line_chart(o, r, g[0], n_series_per_group, &charts[0], n_charts, err);
+    if (np == 2 && groups == 1)
+        return heatmaps(o, r, g[0], g[1], charts, n_charts, err);
+    return CLI_EXIT_OK;
 }
 
 /* ---- the output directory ---- */

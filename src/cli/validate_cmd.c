@@ -3,8 +3,8 @@
  * mechanisation against the fast model, and the paper's Fig. 1-3.
  *
  * parse options -> run an arw_montecarlo (progress bar on a terminal,
- * Ctrl-C stops it cleanly) -> the model's sigma at the same times from an
- * arw_predictor (validate_run.c) -> a table, CSV or JSON report, and SVG
+ * Ctrl-C stops it cleanly) -> the model's sigma at the same times
+ * (arw_mc_model_sigma; validate_run.c) -> a table, CSV or JSON report, and SVG
  * plots (validate_write.c).  Units are converted at the edge.
  */
 #include <stdbool.h>

@@ -2,7 +2,7 @@
  * cli/validate_run.c - the runs of 'arwalloc validate' (cli/validate_cli.h):
  * an arw_montecarlo with its progress bar on a terminal (lines in a batch
  * job) and a clean stop on Ctrl-C, and the model's sigma at the same times
- * from an arw_predictor, in output units.
+ * (arw_mc_model_sigma), in output units.
  */
 #define _POSIX_C_SOURCE 200809L /* isatty, fileno, clock_gettime */
 
@@ -159,42 +159,26 @@ static double unit_of(int q)
                : 1.0;
 }
 
-/* The model's sigma at the runs' step times; library-order rows. */
-static cli_exit model_sigma(const validate_mission *ms, arw_model_kind kind, const double *t_s,
-                            size_t n, double (*out)[ARW_MC_QUANTITY_COUNT], cli_error *err)
+/* The model kind's sigma at the times of the runs' points (library-order
+ * rows, arw_mc_model_sigma). */
+static cli_exit model_sigma(const validate_mission *ms, arw_model_kind kind,
+                            const arw_mc_point *pts, size_t n,
+                            double (*out)[ARW_MC_QUANTITY_COUNT], cli_error *err)
 {
-    arw_predictor *p = arw_predictor_create();
-    arw_status st = p ? ARW_OK : ARW_ERR_NO_MEMORY;
-    if (st == ARW_OK)
-        st = arw_predictor_set_latitude(p, ms->latitude_rad);
-    if (st == ARW_OK)
-        st = arw_predictor_set_earth(p, &ms->earth);
-    if (st == ARW_OK)
-        st = arw_predictor_set_model(p, kind);
-    if (st == ARW_OK) {
-        if (ms->navigation_axes)
-            st = arw_predictor_set_navigation_axes(p);
-        else if (ms->history)
-            st = arw_predictor_set_attitude_history(p, ms->history);
+    const arw_mc_mission m = {
+        .earth = &ms->earth,
+        .latitude_rad = ms->latitude_rad,
+        .history = ms->history,
+        .navigation_noise = ms->navigation_axes,
+        .arw_rad_per_sqrt_s = {ms->arw_rad_per_sqrt_s[0], ms->arw_rad_per_sqrt_s[1],
+                               ms->arw_rad_per_sqrt_s[2]},
+    };
+    char msg[sizeof err->msg];
+    if (arw_mc_model_sigma(&m, kind, pts, n, out, msg, sizeof msg) != ARW_OK) {
+        cli_error_set(err, "model: %s", msg);
+        return CLI_EXIT_FAILURE;
     }
-    if (st == ARW_OK)
-        st = arw_predictor_set_times(p, t_s, n);
-    if (st == ARW_OK)
-        st = arw_predictor_run(p);
-    for (size_t k = 0; k < n && st == ARW_OK; k++) {
-        arw_errors e;
-        st = arw_predictor_errors(p, k, ms->arw_rad_per_sqrt_s, &e);
-        for (int m = 0; m < ARW_OUTPUT_COUNT && st == ARW_OK; m++)
-            out[k][m] = arw_errors_sigma(&e, (arw_output)m);
-        out[k][ARW_MC_POSITION_HORIZONTAL] = e.position_horizontal_m;
-        out[k][ARW_MC_VELOCITY_HORIZONTAL] = e.velocity_horizontal_mps;
-    }
-    if (st != ARW_OK) {
-        const char *msg = p ? arw_predictor_errmsg(p) : "";
-        cli_error_set(err, "model: %s", msg[0] ? msg : arw_status_to_string(st));
-    }
-    arw_predictor_destroy(p);
-    return st == ARW_OK ? CLI_EXIT_OK : CLI_EXIT_FAILURE;
+    return CLI_EXIT_OK;
 }
 
 static void to_report_row(const double lib[ARW_MC_QUANTITY_COUNT], arw_json_sigma_row row)
@@ -261,17 +245,13 @@ cli_exit validate_run(const validate_options *o, const validate_mission *ms, arw
     }
     res->n = arw_montecarlo_time_count(mc);
     res->completed = !arw_montecarlo_cancelled(mc);
-    for (size_t k = 0; k < res->n; k++) {
+    for (size_t k = 0; k < res->n; k++)
         (void)arw_montecarlo_point(mc, k, &pts[k]);
-        t_s[k] = pts[k].time_s;
-    }
-    if (res->n > 0) {
-        status = model_sigma(ms, kind, t_s, res->n, mod, err);
-        if (status == CLI_EXIT_OK && with_paper)
-            status = model_sigma(ms, ARW_MODEL_PAPER, t_s, res->n, pap, err);
-        if (status != CLI_EXIT_OK)
-            goto done;
-    }
+    status = model_sigma(ms, kind, pts, res->n, mod, err);
+    if (status == CLI_EXIT_OK && with_paper)
+        status = model_sigma(ms, ARW_MODEL_PAPER, pts, res->n, pap, err);
+    if (status != CLI_EXIT_OK)
+        goto done;
     res->inside = arw_mc_inside_fraction(pts, (const double(*)[ARW_MC_QUANTITY_COUNT])mod, res->n);
     res->paper_inside =
         with_paper ? arw_mc_inside_fraction(pts, (const double(*)[ARW_MC_QUANTITY_COUNT])pap, res->n)
