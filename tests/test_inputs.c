@@ -346,23 +346,30 @@ static void bad_arguments(void **state)
 
 /* sigma[q] from sensitivities s and ARW k, in the order of arw_mc_point. */
 static void sigma_of(double s[ARW_MOMENT_COUNT][3], const double k[3],
-                     double sigma[ARW_MC_QUANTITY_COUNT])
+                     double sigma[ARW_QUANTITY_COUNT])
 {
-    for (int q = 0; q < ARW_OUTPUT_COUNT; q++) {
-        double v = k[0] * k[0] * s[q][0] + k[1] * k[1] * s[q][1] + k[2] * k[2] * s[q][2];
-        sigma[q] = sqrt(v > 0.0 ? v : 0.0);
+    double out[ARW_OUTPUT_COUNT];
+    for (int o = 0; o < ARW_OUTPUT_COUNT; o++) {
+        double v = k[0] * k[0] * s[o][0] + k[1] * k[1] * s[o][1] + k[2] * k[2] * s[o][2];
+        out[o] = sqrt(v > 0.0 ? v : 0.0);
     }
-    sigma[ARW_MC_POSITION_HORIZONTAL] =
-        hypot(sigma[ARW_OUT_POSITION_EAST], sigma[ARW_OUT_POSITION_NORTH]);
-    sigma[ARW_MC_VELOCITY_HORIZONTAL] =
-        hypot(sigma[ARW_OUT_VELOCITY_EAST], sigma[ARW_OUT_VELOCITY_NORTH]);
+    /* written out, not through the library's table */
+    sigma[ARW_Q_POSITION_EAST] = out[ARW_OUT_POSITION_EAST];
+    sigma[ARW_Q_POSITION_NORTH] = out[ARW_OUT_POSITION_NORTH];
+    sigma[ARW_Q_POSITION_HORIZONTAL] = hypot(out[ARW_OUT_POSITION_EAST], out[ARW_OUT_POSITION_NORTH]);
+    sigma[ARW_Q_VELOCITY_EAST] = out[ARW_OUT_VELOCITY_EAST];
+    sigma[ARW_Q_VELOCITY_NORTH] = out[ARW_OUT_VELOCITY_NORTH];
+    sigma[ARW_Q_VELOCITY_HORIZONTAL] = hypot(out[ARW_OUT_VELOCITY_EAST], out[ARW_OUT_VELOCITY_NORTH]);
+    sigma[ARW_Q_HEADING] = out[ARW_OUT_HEADING];
+    sigma[ARW_Q_TILT_EAST] = out[ARW_OUT_TILT_EAST];
+    sigma[ARW_Q_TILT_NORTH] = out[ARW_OUT_TILT_NORTH];
 }
 
-static void check_rows(double (*got)[ARW_MC_QUANTITY_COUNT],
-                       double (*want)[ARW_MC_QUANTITY_COUNT], size_t n, const char *what)
+static void check_rows(double (*got)[ARW_QUANTITY_COUNT],
+                       double (*want)[ARW_QUANTITY_COUNT], size_t n, const char *what)
 {
     for (size_t k = 0; k < n; k++)
-        for (int q = 0; q < ARW_MC_QUANTITY_COUNT; q++) {
+        for (int q = 0; q < ARW_QUANTITY_COUNT; q++) {
             char w[160];
             snprintf(w, sizeof w, "%s: point %zu, quantity %d", what, k, q);
             assert_close(got[k][q], want[k][q], 1e-12, 0.0, w);
@@ -403,7 +410,7 @@ static void mc_constant_attitude(void **state)
     /* the step times differ from the times asked for: the model is at the step times */
     assert_true(t[1] != times[1]);
 
-    double got[4][ARW_MC_QUANTITY_COUNT], want[4][ARW_MC_QUANTITY_COUNT];
+    double got[4][ARW_QUANTITY_COUNT], want[4][ARW_QUANTITY_COUNT];
     char err[256] = "x";
     arw_mc_mission m = {.earth = &e, .latitude_rad = lat, .history = h,
                         .arw_rad_per_sqrt_s = {k[0], k[1], k[2]}};
@@ -420,12 +427,12 @@ static void mc_constant_attitude(void **state)
         sigma_of(s[i], k, want[i]);
     check_rows(got, want, n, "closed, constant attitude");
     /* a different model kind gives different numbers: the kind is used */
-    double paper[4][ARW_MC_QUANTITY_COUNT];
+    double paper[4][ARW_QUANTITY_COUNT];
     assert_int_equal(arw_mc_model_sigma(&m, ARW_MODEL_PAPER, pts, n, paper, err, sizeof err), ARW_OK);
     assert_true(fabs(paper[3][ARW_OUT_POSITION_EAST] - got[3][ARW_OUT_POSITION_EAST]) >
                 1e-6 * got[3][ARW_OUT_POSITION_EAST]);
     /* and the pairing is what arw_mc_inside_fraction takes */
-    double frac = arw_mc_inside_fraction(pts, (const double(*)[ARW_MC_QUANTITY_COUNT])got, n);
+    double frac = arw_mc_inside_fraction(pts, (const double(*)[ARW_QUANTITY_COUNT])got, n);
     assert_true(frac >= 0.0 && frac <= 1.0);
 
     /* a NULL earth is the default one */
@@ -455,7 +462,7 @@ static void mc_navigation_noise(void **state)
         pts[i].time_s = t[i];
     arw_mc_mission m = {.latitude_rad = lat, .history = h, .navigation_noise = 1,
                         .arw_rad_per_sqrt_s = {k[0], k[1], k[2]}};
-    double got[3][ARW_MC_QUANTITY_COUNT], want[3][ARW_MC_QUANTITY_COUNT];
+    double got[3][ARW_QUANTITY_COUNT], want[3][ARW_QUANTITY_COUNT];
     char err[256];
     assert_int_equal(arw_mc_model_sigma(&m, ARW_MODEL_EXACT, pts, 3, got, err, sizeof err), ARW_OK);
     arw_model *model = NULL;
@@ -491,7 +498,7 @@ static void mc_varying_attitude(void **state)
     arw_earth e = arw_earth_default();
     arw_mc_mission m = {.earth = &e, .latitude_rad = lat, .history = h,
                         .arw_rad_per_sqrt_s = {k[0], k[1], k[2]}};
-    double got[4][ARW_MC_QUANTITY_COUNT], want[4][ARW_MC_QUANTITY_COUNT];
+    double got[4][ARW_QUANTITY_COUNT], want[4][ARW_QUANTITY_COUNT];
     char err[256];
     assert_int_equal(arw_mc_model_sigma(&m, ARW_MODEL_CLOSED, pts, 4, got, err, sizeof err), ARW_OK);
     arw_model *model = NULL;

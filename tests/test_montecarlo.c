@@ -80,7 +80,7 @@ static double inside_fraction(const mc_case *c, double lat, const arw_attitude_h
                               int nav, const double k[3], double scale, arw_model_kind kind)
 {
     double *t = malloc(c->n * sizeof *t);
-    double(*model)[ARW_MC_QUANTITY_COUNT] = malloc(c->n * sizeof *model);
+    double(*model)[ARW_QUANTITY_COUNT] = malloc(c->n * sizeof *model);
     assert_non_null(t);
     assert_non_null(model);
     for (size_t i = 0; i < c->n; i++)
@@ -100,11 +100,11 @@ static double inside_fraction(const mc_case *c, double lat, const arw_attitude_h
         arw_errors e;
         assert_int_equal(arw_predictor_errors(p, i, ks, &e), ARW_OK);
         for (int m = 0; m < ARW_OUTPUT_COUNT; m++)
-            model[i][m] = arw_errors_sigma(&e, (arw_output)m);
-        model[i][ARW_MC_POSITION_HORIZONTAL] = e.position_horizontal_m;
-        model[i][ARW_MC_VELOCITY_HORIZONTAL] = e.velocity_horizontal_mps;
+            model[i][arw_output_quantity((arw_output)m)] = arw_errors_sigma(&e, (arw_output)m);
+        model[i][ARW_Q_POSITION_HORIZONTAL] = e.position_horizontal_m;
+        model[i][ARW_Q_VELOCITY_HORIZONTAL] = e.velocity_horizontal_mps;
     }
-    double f = arw_mc_inside_fraction(c->pts, (const double(*)[ARW_MC_QUANTITY_COUNT])model, c->n);
+    double f = arw_mc_inside_fraction(c->pts, (const double(*)[ARW_QUANTITY_COUNT])model, c->n);
     arw_predictor_destroy(p);
     free(model);
     free(t);
@@ -157,8 +157,8 @@ static void closed_model_lies_inside_the_99_percent_band(void **state)
     assert_close(p->lower[ARW_OUT_HEADING], p->sigma[ARW_OUT_HEADING] * lo, 1e-14, 0.0, "lower");
     assert_close(p->upper[ARW_OUT_HEADING], p->sigma[ARW_OUT_HEADING] * hi, 1e-14, 0.0, "upper");
     assert_close(lo, 1.0 - 2.5758 / sqrt(2.0 * RUNS), 0.02, 0.0, "band width, lower");
-    assert_true(p->dof[ARW_MC_POSITION_HORIZONTAL] > 1.0 * RUNS &&
-                p->dof[ARW_MC_POSITION_HORIZONTAL] <= 2.0 * RUNS);
+    assert_true(p->dof[ARW_Q_POSITION_HORIZONTAL] > 1.0 * RUNS &&
+                p->dof[ARW_Q_POSITION_HORIZONTAL] <= 2.0 * RUNS);
     /* time 0: perfect alignment, no error, not counted */
     assert_close(c.pts[0].sigma[ARW_OUT_POSITION_EAST], 0.0, 0.0, 1e-9, "sigma at t = 0");
     arw_history_destroy(h);

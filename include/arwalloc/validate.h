@@ -112,14 +112,6 @@ ARW_API arw_status arw_imu_ideal_increments(const arw_earth *earth, double latit
 
 /* ---- Monte Carlo ---- */
 
-/* Reported quantities: the seven model outputs (arw_output), then the
- * horizontal position and velocity sqrt(east^2 + north^2). */
-enum {
-    ARW_MC_POSITION_HORIZONTAL = ARW_OUTPUT_COUNT,
-    ARW_MC_VELOCITY_HORIZONTAL,
-    ARW_MC_QUANTITY_COUNT
-};
-
 /* The estimate at one report time.  sigma = sqrt(sum of squares / N) (the
  * errors have a known zero mean); lower..upper is the confidence interval
  * of sigma: N sigma^2 / sigma_true^2 ~ chi2_N, so
@@ -130,10 +122,11 @@ enum {
  * At time 0 every error is 0 (perfect alignment) and so are the bands. */
 typedef struct arw_mc_point {
     double time_s; /* the step time the errors were taken at */
-    double sigma[ARW_MC_QUANTITY_COUNT];
-    double lower[ARW_MC_QUANTITY_COUNT];
-    double upper[ARW_MC_QUANTITY_COUNT];
-    double dof[ARW_MC_QUANTITY_COUNT];
+    /* indexed by arw_quantity (arwalloc/quantity.h), SI units */
+    double sigma[ARW_QUANTITY_COUNT];
+    double lower[ARW_QUANTITY_COUNT];
+    double upper[ARW_QUANTITY_COUNT];
+    double dof[ARW_QUANTITY_COUNT];
 } arw_mc_point;
 
 /* Called by the calling thread between blocks of steps with the fraction
@@ -202,12 +195,12 @@ ARW_API arw_status arw_montecarlo_sample(const arw_montecarlo *mc, size_t r, siz
 /* The last error's message; "" when there is none.  Never NULL. */
 ARW_API const char *arw_montecarlo_errmsg(const arw_montecarlo *mc);
 
-/* The fraction of points (k, q), k < n, q < ARW_MC_QUANTITY_COUNT, whose model
+/* The fraction of points (k, q), k < n, q < ARW_QUANTITY_COUNT, whose model
  * sigma model_sigma[k][q] lies within [lower, upper] of pts[k]; points where
  * the runs show no error at all (time 0) are not counted (a model sigma of
  * 0 elsewhere counts, and is outside).  NaN when none counts. */
 ARW_API double arw_mc_inside_fraction(const arw_mc_point *pts,
-                                      const double (*model_sigma)[ARW_MC_QUANTITY_COUNT],
+                                      const double (*model_sigma)[ARW_QUANTITY_COUNT],
                                       size_t n);
 
 
@@ -237,7 +230,7 @@ typedef struct arw_mc_mission {
  * and model_sigma is undefined. */
 ARW_API arw_status arw_mc_model_sigma(const arw_mc_mission *m, arw_model_kind kind,
                                       const arw_mc_point *pts, size_t n,
-                                      double (*model_sigma)[ARW_MC_QUANTITY_COUNT], char *err,
+                                      double (*model_sigma)[ARW_QUANTITY_COUNT], char *err,
                                       size_t err_size);
 
 #ifdef __cplusplus

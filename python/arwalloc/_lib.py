@@ -30,7 +30,7 @@ ERR_SIZE = 512  # the message buffer the CLI gives the parsers (same truncation)
 
 OUTPUT_COUNT = 7        # ARW_OUTPUT_COUNT
 MOMENT_COUNT = 9        # ARW_MOMENT_COUNT
-MC_QUANTITY_COUNT = 9   # ARW_MC_QUANTITY_COUNT
+QUANTITY_COUNT = 9      # ARW_QUANTITY_COUNT
 ALLOC_MAX_ALTERNATIVES = 3
 
 MODEL_KINDS = {"closed": 0, "exact": 1, "paper": 2}
@@ -110,10 +110,10 @@ class AllocOptimality(ctypes.Structure):
 
 class McPoint(ctypes.Structure):
     """arw_mc_point (validate.h): 1 + 4 x 9 doubles = 296 bytes."""
-    _fields_ = [("time_s", c_double), ("sigma", c_double * MC_QUANTITY_COUNT),
-                ("lower", c_double * MC_QUANTITY_COUNT),
-                ("upper", c_double * MC_QUANTITY_COUNT),
-                ("dof", c_double * MC_QUANTITY_COUNT)]
+    _fields_ = [("time_s", c_double), ("sigma", c_double * QUANTITY_COUNT),
+                ("lower", c_double * QUANTITY_COUNT),
+                ("upper", c_double * QUANTITY_COUNT),
+                ("dof", c_double * QUANTITY_COUNT)]
 
 
 class Statistic(ctypes.Structure):

@@ -10,13 +10,14 @@ from . import _lib
 from ._common import MissionSetup
 from ._predict import QUANTITIES
 
-# library quantity index (arw_output, then ARW_MC_POSITION_HORIZONTAL,
-# ARW_MC_VELOCITY_HORIZONTAL) -> key
-_MC_KEY = ("position_east_m", "position_north_m", "velocity_east_mps", "velocity_north_mps",
-           "heading_deg", "tilt_east_deg", "tilt_north_deg", "position_horizontal_m",
-           "velocity_horizontal_mps")
+# the library's quantity index (arw_quantity) -> key, and its model outputs
+# (arw_output, the order of arw_montecarlo_sample) -> key
+_MC_KEY = QUANTITIES
+_OUT_KEY = ("position_east_m", "position_north_m", "velocity_east_mps", "velocity_north_mps",
+            "heading_deg", "tilt_east_deg", "tilt_north_deg")
 _RAD_TO_DEG = 1.0 / _lib.DEG_TO_RAD  # the CLI multiplies by this factor
 _UNIT = tuple(_RAD_TO_DEG if k.endswith("_deg") else 1.0 for k in _MC_KEY)
+_OUT_UNIT = tuple(_RAD_TO_DEG if k.endswith("_deg") else 1.0 for k in _OUT_KEY)
 
 
 class Validation:
@@ -170,7 +171,7 @@ def validate(profile=None, *, arw_deg_per_sqrt_h=None, arw_enu_deg_per_sqrt_h=No
 def _model_sigma(lib, ms, history, t_s):
     """The model's sigma (library order, SI) at times t_s, as the CLI gets it."""
     n = len(t_s)
-    out = np.zeros((n, _lib.MC_QUANTITY_COUNT))
+    out = np.zeros((n, _lib.QUANTITY_COUNT))
     p = lib.arw_predictor_create()
     if not p:
         raise lib.error(5)
@@ -196,9 +197,9 @@ def _model_sigma(lib, ms, history, t_s):
                                    lambda addr: lib.arw_predictor_errors(p, k, arw, addr))
             check(st)
             for m in range(_lib.OUTPUT_COUNT):
-                out[k, m] = lib.arw_errors_sigma(ctypes.byref(e), m)
-            out[k, 7] = e.position_horizontal_m
-            out[k, 8] = e.velocity_horizontal_mps
+                out[k, _MC_KEY.index(_OUT_KEY[m])] = lib.arw_errors_sigma(ctypes.byref(e), m)
+            out[k, _MC_KEY.index("position_horizontal_m")] = e.position_horizontal_m
+            out[k, _MC_KEY.index("velocity_horizontal_mps")] = e.velocity_horizontal_mps
     finally:
         lib.arw_predictor_destroy(p)
     return out
@@ -245,7 +246,7 @@ def _collect(lib, mc, ms, history, samples, runs, seed, imu_rate_hz, confidence)
             for k in range(n):
                 lib.check(lib.arw_montecarlo_sample(mc, r, k, err), lib.arw_montecarlo_errmsg, mc)
                 raw[r, k] = err[:]
-        smp = {key: raw[:, :, j] * _UNIT[j] for j, key in enumerate(_MC_KEY[:7])}
+        smp = {key: raw[:, :, j] * _OUT_UNIT[j] for j, key in enumerate(_OUT_KEY)}
     return Validation(
         times_h=times_h, monte_carlo=mc_out, model=model,
         inside_band_fraction=inside, completed=completed, runs=runs, seed=seed,

@@ -139,31 +139,11 @@ void validate_result_free(validate_result *r)
     memset(r, 0, sizeof *r);
 }
 
-/* library output index -> report quantity, and unit factor (rad -> deg) */
-static const arw_json_quantity quantity_of[ARW_MC_QUANTITY_COUNT] = {
-    [ARW_OUT_POSITION_EAST] = ARW_JSON_POSITION_EAST,
-    [ARW_OUT_POSITION_NORTH] = ARW_JSON_POSITION_NORTH,
-    [ARW_OUT_VELOCITY_EAST] = ARW_JSON_VELOCITY_EAST,
-    [ARW_OUT_VELOCITY_NORTH] = ARW_JSON_VELOCITY_NORTH,
-    [ARW_OUT_HEADING] = ARW_JSON_HEADING,
-    [ARW_OUT_TILT_EAST] = ARW_JSON_TILT_EAST,
-    [ARW_OUT_TILT_NORTH] = ARW_JSON_TILT_NORTH,
-    [ARW_MC_POSITION_HORIZONTAL] = ARW_JSON_POSITION_HORIZONTAL,
-    [ARW_MC_VELOCITY_HORIZONTAL] = ARW_JSON_VELOCITY_HORIZONTAL,
-};
-
-static double unit_of(int q)
-{
-    return (q == ARW_OUT_HEADING || q == ARW_OUT_TILT_EAST || q == ARW_OUT_TILT_NORTH)
-               ? 1.0 / ARW_DEG_TO_RAD
-               : 1.0;
-}
-
 /* The model kind's sigma at the times of the runs' points (library-order
  * rows, arw_mc_model_sigma). */
 static cli_exit model_sigma(const validate_mission *ms, arw_model_kind kind,
                             const arw_mc_point *pts, size_t n,
-                            double (*out)[ARW_MC_QUANTITY_COUNT], cli_error *err)
+                            double (*out)[ARW_QUANTITY_COUNT], cli_error *err)
 {
     const arw_mc_mission m = {
         .earth = &ms->earth,
@@ -181,10 +161,11 @@ static cli_exit model_sigma(const validate_mission *ms, arw_model_kind kind,
     return CLI_EXIT_OK;
 }
 
-static void to_report_row(const double lib[ARW_MC_QUANTITY_COUNT], arw_json_sigma_row row)
+/* SI values by arw_quantity -> a report row (the same order, angles in deg) */
+static void to_report_row(const double lib[ARW_QUANTITY_COUNT], arw_json_sigma_row row)
 {
-    for (int q = 0; q < ARW_MC_QUANTITY_COUNT; q++)
-        row[quantity_of[q]] = lib[q] * unit_of(q);
+    for (int q = 0; q < ARW_QUANTITY_COUNT; q++)
+        row[(arw_json_quantity)q] = lib[q] * arw_quantity_unit_per_si((arw_quantity)q);
 }
 
 cli_exit validate_run(const validate_options *o, const validate_mission *ms, arw_model_kind kind,
@@ -195,8 +176,8 @@ cli_exit validate_run(const validate_options *o, const validate_mission *ms, arw
     size_t n = o->m.time_count;
     double *t_s = malloc(n * sizeof *t_s);
     arw_mc_point *pts = malloc(n * sizeof *pts);
-    double(*mod)[ARW_MC_QUANTITY_COUNT] = malloc(n * sizeof *mod);
-    double(*pap)[ARW_MC_QUANTITY_COUNT] = malloc(n * sizeof *pap);
+    double(*mod)[ARW_QUANTITY_COUNT] = malloc(n * sizeof *mod);
+    double(*pap)[ARW_QUANTITY_COUNT] = malloc(n * sizeof *pap);
     res->times_h = malloc(n * sizeof *res->times_h);
     res->mc = malloc(n * sizeof *res->mc);
     res->lo = malloc(n * sizeof *res->lo);
@@ -252,9 +233,9 @@ cli_exit validate_run(const validate_options *o, const validate_mission *ms, arw
         status = model_sigma(ms, ARW_MODEL_PAPER, pts, res->n, pap, err);
     if (status != CLI_EXIT_OK)
         goto done;
-    res->inside = arw_mc_inside_fraction(pts, (const double(*)[ARW_MC_QUANTITY_COUNT])mod, res->n);
+    res->inside = arw_mc_inside_fraction(pts, (const double(*)[ARW_QUANTITY_COUNT])mod, res->n);
     res->paper_inside =
-        with_paper ? arw_mc_inside_fraction(pts, (const double(*)[ARW_MC_QUANTITY_COUNT])pap, res->n)
+        with_paper ? arw_mc_inside_fraction(pts, (const double(*)[ARW_QUANTITY_COUNT])pap, res->n)
                    : NAN;
     for (size_t k = 0; k < res->n; k++) {
         res->times_h[k] = pts[k].time_s / ARW_HOUR_S;

@@ -28,11 +28,11 @@ static const struct {
                               ARW_OUT_VELOCITY_NORTH, ARW_OUT_VELOCITY_NORTH},
     [ARW_Q_VELOCITY_HORIZONTAL] = {"velocity_horizontal_mps", "m/s", 1.0,
                                    ARW_OUT_VELOCITY_EAST, ARW_OUT_VELOCITY_NORTH},
-    [ARW_Q_HEADING] = {"heading_deg", "deg", 180.0 / ARW_PI, ARW_OUT_HEADING,
+    [ARW_Q_HEADING] = {"heading_deg", "deg", 1.0 / ARW_DEG_TO_RAD, ARW_OUT_HEADING,
                        ARW_OUT_HEADING},
-    [ARW_Q_TILT_EAST] = {"tilt_east_deg", "deg", 180.0 / ARW_PI, ARW_OUT_TILT_EAST,
+    [ARW_Q_TILT_EAST] = {"tilt_east_deg", "deg", 1.0 / ARW_DEG_TO_RAD, ARW_OUT_TILT_EAST,
                          ARW_OUT_TILT_EAST},
-    [ARW_Q_TILT_NORTH] = {"tilt_north_deg", "deg", 180.0 / ARW_PI,
+    [ARW_Q_TILT_NORTH] = {"tilt_north_deg", "deg", 1.0 / ARW_DEG_TO_RAD,
                           ARW_OUT_TILT_NORTH, ARW_OUT_TILT_NORTH},
 };
 

@@ -12,7 +12,7 @@
 
 arw_status arw_mc_model_sigma(const arw_mc_mission *m, arw_model_kind kind,
                               const arw_mc_point *pts, size_t n,
-                              double (*model_sigma)[ARW_MC_QUANTITY_COUNT], char *err,
+                              double (*model_sigma)[ARW_QUANTITY_COUNT], char *err,
                               size_t err_size)
 {
     if (err && err_size)
@@ -50,10 +50,10 @@ arw_status arw_mc_model_sigma(const arw_mc_mission *m, arw_model_kind kind,
         st = arw_predictor_errors(p, k, m->arw_rad_per_sqrt_s, &e);
         if (st != ARW_OK)
             break;
-        for (int q = 0; q < ARW_OUTPUT_COUNT; q++)
-            model_sigma[k][q] = arw_errors_sigma(&e, (arw_output)q);
-        model_sigma[k][ARW_MC_POSITION_HORIZONTAL] = e.position_horizontal_m;
-        model_sigma[k][ARW_MC_VELOCITY_HORIZONTAL] = e.velocity_horizontal_mps;
+        for (int o = 0; o < ARW_OUTPUT_COUNT; o++)
+            model_sigma[k][arw_output_quantity((arw_output)o)] = arw_errors_sigma(&e, (arw_output)o);
+        model_sigma[k][ARW_Q_POSITION_HORIZONTAL] = e.position_horizontal_m;
+        model_sigma[k][ARW_Q_VELOCITY_HORIZONTAL] = e.velocity_horizontal_mps;
     }
     if (st != ARW_OK) {
         const char *msg = p ? arw_predictor_errmsg(p) : "";

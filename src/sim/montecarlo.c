@@ -330,17 +330,19 @@ static void reduce(arw_montecarlo *mc)
             ven += e[ARW_OUT_VELOCITY_EAST] * e[ARW_OUT_VELOCITY_NORTH];
         }
         for (int m = 0; m < ARW_OUTPUT_COUNT; m++) {
-            p->sigma[m] = sqrt(ss[m] / nu);
-            p->lower[m] = p->sigma[m] * f_lo;
-            p->upper[m] = p->sigma[m] * f_hi;
-            p->dof[m] = nu;
+            arw_quantity q = arw_output_quantity((arw_output)m);
+            p->sigma[q] = sqrt(ss[m] / nu);
+            p->lower[q] = p->sigma[q] * f_lo;
+            p->upper[q] = p->sigma[q] * f_hi;
+            p->dof[q] = nu;
         }
         /* horizontal: Satterthwaite's nu = N (tr S)^2 / tr(S^2) */
         const int east[2] = {ARW_OUT_POSITION_EAST, ARW_OUT_VELOCITY_EAST};
         const int north[2] = {ARW_OUT_POSITION_NORTH, ARW_OUT_VELOCITY_NORTH};
         const double cross_sum[2] = {pen, ven};
+        const arw_quantity horizontal[2] = {ARW_Q_POSITION_HORIZONTAL, ARW_Q_VELOCITY_HORIZONTAL};
         for (int h = 0; h < 2; h++) {
-            int q = ARW_MC_POSITION_HORIZONTAL + h;
+            arw_quantity q = horizontal[h];
             double a = ss[east[h]] / nu, b = ss[north[h]] / nu, c = cross_sum[h] / nu;
             double tr2 = a * a + b * b + 2.0 * c * c;
             double nu_h = tr2 > 0.0 ? nu * (a + b) * (a + b) / tr2 : nu;
@@ -646,13 +648,13 @@ const char *arw_montecarlo_errmsg(const arw_montecarlo *mc)
 }
 
 double arw_mc_inside_fraction(const arw_mc_point *pts,
-                              const double (*model_sigma)[ARW_MC_QUANTITY_COUNT], size_t n)
+                              const double (*model_sigma)[ARW_QUANTITY_COUNT], size_t n)
 {
     if (!pts || !model_sigma)
         return NAN;
     size_t counted = 0, inside = 0;
     for (size_t k = 0; k < n; k++) {
-        for (int q = 0; q < ARW_MC_QUANTITY_COUNT; q++) {
+        for (int q = 0; q < ARW_QUANTITY_COUNT; q++) {
             double m = model_sigma[k][q];
             if (!(pts[k].sigma[q] > 0.0)) /* time 0: no error, no band */
                 continue;
