@@ -63,7 +63,7 @@ set(ARW_SRC_core core/status.c core/attitude.c core/earth.c core/sha256.c core/t
 set(ARW_SRC_mission mission/history.c mission/mission.c)
 set(ARW_SRC_model model/system.c model/gram.c model/closed.c model/expm.c model/exact.c
     model/paper.c model/model.c model/varying.c)
-set(ARW_SRC_reqs reqs/statistics.c reqs/chi2.c reqs/requirements.c reqs/evaluate.c)
+set(ARW_SRC_reqs reqs/statistics.c reqs/chi2.c reqs/requirements.c reqs/cost.c reqs/evaluate.c)
 set(ARW_SRC_eval eval/predict.c eval/mission_eval.c)
 set(ARW_SRC_alloc alloc/allocate.c alloc/alloc_gp.c alloc/alloc_certify.c alloc/alloc_catalog.c)
 set(ARW_SRC_report report/report.c)

@@ -35,6 +35,12 @@ extern const arw__limit_unit arw__limit_units[ARW__LIMIT_UNIT_COUNT];
 /* The statistic with the parser's name for it ("1sigma", "p=0.99", "cep"). */
 void arw__statistic_set(arw_statistic *s, arw_statistic_kind kind, double value);
 
+/* A name for a message: at most ARW__SHOW_MAX bytes of s (size bytes, up to
+ * its NUL), quoted as arw__quote does. */
+#define ARW__SHOW_MAX 48
+#define ARW__SHOW_SIZE (4 * ARW__SHOW_MAX + 4)
+void arw__rq_show(char out[ARW__SHOW_SIZE], const char *s, size_t size);
+
 /* ---- requirement checks ---- */
 
 typedef enum arw__rq_code {
