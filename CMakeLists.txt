@@ -72,9 +72,10 @@ set(ARW_SRC_sim sim/rng.c sim/strapdown.c sim/montecarlo.c sim/mc_compare.c)
 set(ARW_SRC_io io/json_util.c io/profile.c io/profile_attitude.c io/csv_attitude.c
     io/requirements_json.c io/cost_json.c io/inputs.c)
 set(ARW_SRC_out out/json_write.c out/json_out.c out/report_json.c out/sweep_out.c
-    out/validate_out.c out/report_text.c out/report_write.c out/svg.c out/svg_text.c)
-# the library proper: every layer but out (the CLI's writers)
-set(ARW_LIB_LAYERS core mission model reqs eval alloc report sweep sim io)
+    out/validate_out.c out/report_text.c out/report_write.c out/svg.c out/svg_text.c
+    out/alloc_view.c out/report_build.c out/result_check.c out/report_files.c)
+# the library proper: every layer (out: the writers, and the report files of arwalloc/report_files.h)
+set(ARW_LIB_LAYERS core mission model reqs eval alloc report sweep sim io out)
 
 # sweeps and Monte Carlo runs are parallel (OpenMP; Debian's gcc has libgomp)
 find_package(OpenMP REQUIRED COMPONENTS C)
@@ -128,9 +129,11 @@ target_include_directories(arwalloc_static PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/in
 add_library(arw_internal_headers INTERFACE)
 target_include_directories(arw_internal_headers INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 
-# The writers (JSON, CSV, SVG, HTML, Markdown), linked by the CLI
-add_library(arwalloc_out STATIC $<TARGET_OBJECTS:arw_out>)
-target_link_libraries(arwalloc_out PUBLIC arwalloc_static PkgConfig::CJSON m)
+# The writers (JSON, CSV, SVG, HTML, Markdown) and the report files
+# (arwalloc/report_files.h) are in both libraries; arwalloc_out names them for
+# the CLI and the tests that link them.
+add_library(arwalloc_out INTERFACE)
+target_link_libraries(arwalloc_out INTERFACE arwalloc_static)
 
 # ---- command-line tool ----
 # the default mission of 'arwalloc allocate', compiled into the tool
@@ -355,6 +358,15 @@ if(ARW_BUILD_TESTS)
     target_link_options(test_report PRIVATE -Wl,--wrap=malloc,--wrap=calloc,--wrap=realloc,--wrap=free)
   endif()
   add_test(NAME test_report_cli COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/tests/test_report_cli.sh
+           $<TARGET_FILE:arwalloc_cli> ${CMAKE_CURRENT_SOURCE_DIR})
+  # the report files of the public API (against the shared library) byte for byte as the
+  # CLI writes them; and every value of a result.json changed in turn, each refused
+  add_executable(test_report_files tests/test_report_files.c)
+  target_compile_options(test_report_files PRIVATE ${ARW_WARNINGS})
+  target_link_libraries(test_report_files PRIVATE arwalloc PkgConfig::CMOCKA m)
+  add_test(NAME test_report_files COMMAND test_report_files $<TARGET_FILE:arwalloc_cli>
+           ${CMAKE_CURRENT_SOURCE_DIR})
+  add_test(NAME test_report_tamper COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/tests/test_report_tamper.py
            $<TARGET_FILE:arwalloc_cli> ${CMAKE_CURRENT_SOURCE_DIR})
   # skipped (77) only where chromium is not installed; CI installs it
   add_test(NAME test_report_render COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/tests/test_report_render.sh

@@ -287,6 +287,28 @@ run report noinputs.json --output-dir out
 expect_err "no inputs" 2 "arwalloc report: noinputs.json: \$: missing member \"inputs\" (allowed: the result.json that 'arwalloc allocate --output-dir' writes)"
 run report badarw.json --output-dir out
 expect_err "bad ARW" 2 "arwalloc report: badarw.json: \$.arw_deg_per_sqrt_h: y: -1 is out of range (allowed: > 0 deg/sqrt(h))"
+# values that are not those the embedded inputs give: the allocation is run
+# again, and the first difference is named (tests/test_report_tamper.py
+# changes every value in turn)
+python3 - "$W/rep/result.json" "$W/limit.json" "$W/margin.json" "$W/rowid.json" <<'PY'
+import json, sys
+r = json.load(open(sys.argv[1]))
+t = json.loads(json.dumps(r)); t["requirements"][0]["limit"] = 0.55
+json.dump(t, open(sys.argv[2], "w"), indent=1)
+t = json.loads(json.dumps(r)); t["specification"]["design_margin_percent"] = 30
+json.dump(t, open(sys.argv[3], "w"), indent=1)
+t = json.loads(json.dumps(r)); t["requirements"][1]["id"] = "other"
+json.dump(t, open(sys.argv[4], "w"), indent=1)
+PY
+run report limit.json --output-dir out
+expect_err "changed limit" 2 "arwalloc report: limit.json: \$.requirements[0].limit: 0.55 is not what the embedded inputs give (0.5): the file was changed after it was written"
+run report margin.json --output-dir out
+if [ "$status" -eq 2 ] && grep -q '^arwalloc report: margin.json: \$\.specification\.arw_deg_per_sqrt_h\.x: .* is not what the embedded inputs give at design_margin_percent 30 (.*): the file was changed after it was written$' "$T/err"; then
+    pass; else fail "changed design margin: exit $status" "$(cat "$T/err")"; fi
+id1=$(python3 -c 'import json,sys; print(json.load(open(sys.argv[1]))["requirements"][1]["id"])' "$W/rep/result.json")
+run report rowid.json --output-dir out
+expect_err "changed row id" 2 "arwalloc report: rowid.json: \$.requirements[1].id: 'other' of profile 'default' is not the inputs' requirement '$id1' of 'default'"
+[ -e "$W/out" ] && fail "a changed value left a report" || pass
 # ---- an attitude CSV: recorded by path and SHA-256, checked again on rebuild ----
 mkdir "$W/csvp"
 python3 - "$W/csvp" <<'PY'

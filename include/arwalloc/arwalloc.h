@@ -15,5 +15,6 @@
 #include "arwalloc/allocate.h"
 #include "arwalloc/sweep.h"
 #include "arwalloc/report.h"
+#include "arwalloc/report_files.h"
 #include "arwalloc/validate.h"
 #endif

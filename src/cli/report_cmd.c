@@ -2,27 +2,27 @@
  * cli/report_cmd.c - 'arwalloc report RESULT.json --output-dir DIR': a
  * requirement report rebuilt from a result.json alone; and the report that
  * 'arwalloc allocate --output-dir DIR' writes too (cli/report_out.h).
+ *
+ * The texts are the library's (arwalloc/report_files.h); the directory they
+ * go into is written here (cli/outdir.h).
  */
 #define _XOPEN_SOURCE 700 /* realpath, strdup, strndup */
-#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
 #include <arwalloc/arwalloc.h>
+#include <arwalloc/report_files.h>
 
 #include "cli/args.h"
 #include "cli/cli.h"
 #include "cli/files.h"
 #include "cli/outdir.h"
 #include "cli/report_out.h"
-#include "out/report_json.h"
-#include "out/report_write.h"
+#include "out/report_files_internal.h"
 
 #define PREFIX CLI_PROGRAM " report"
 #define MAX_BYTES (64u * 1024u * 1024u)
-
-static const char *const report_files[4] = {"result.json", "sigma.csv", "report.md", "report.html"};
 
 /* ---- reading files ---- */
 
@@ -37,8 +37,8 @@ static char *slurp(const char *path, size_t max, size_t *len, const char *what, 
 
 static bool is_report_file(const char *name)
 {
-    for (int i = 0; i < 4; i++)
-        if (strcmp(name, report_files[i]) == 0)
+    for (size_t i = 0; i < ARW_REPORT_FILE_COUNT; i++)
+        if (strcmp(name, arw_report_file_name(i)) == 0)
             return true;
     return false;
 }
@@ -46,13 +46,15 @@ static bool is_report_file(const char *name)
 const cli_outdir_kind cli_report_dir_kind = {
     "a report directory", "report.html, report.md, result.json and sigma.csv", is_report_file};
 
-/* The four files into a new DIR, put in place. */
-static cli_exit write_dir(const char *dir, bool force, char *const text[4], cli_outdir *od,
+/* The four files of f into a new DIR, put in place. */
+static cli_exit write_dir(const char *dir, bool force, const arw_report_files *f, cli_outdir *od,
                           cli_error *err)
 {
     cli_exit status = cli_outdir_open(od, dir, force, &cli_report_dir_kind, err);
-    for (int i = 0; i < 4 && status == CLI_EXIT_OK; i++)
-        status = cli_outdir_put(od, report_files[i], text[i], err);
+    for (size_t i = 0; i < ARW_REPORT_FILE_COUNT && status == CLI_EXIT_OK; i++) {
+        const char *name = arw_report_file_name(i);
+        status = cli_outdir_put(od, name, arw_report_files_text(f, name, NULL), err);
+    }
     if (status == CLI_EXIT_OK)
         status = cli_outdir_commit(od, err);
     if (status != CLI_EXIT_OK)
@@ -60,233 +62,92 @@ static cli_exit write_dir(const char *dir, bool force, char *const text[4], cli_
     return status;
 }
 
-/* ---- building the report ---- */
+/* A status of the report library as an exit status: a bad input is the
+ * user's (exit 2), anything else a runtime failure. */
+static cli_exit exit_of(arw_status st)
+{
+    return st == ARW_OK                     ? CLI_EXIT_OK
+           : st == ARW_ERR_INVALID_ARGUMENT ? CLI_EXIT_USAGE
+                                            : CLI_EXIT_FAILURE;
+}
 
-typedef struct built {
-    arw_mission **missions;
-    arw_requirement_set **reqs; /* per mission (shared points to the same set) */
-    arw_requirement_set *shared;
-    arw__report_mission *info;
+/* ---- the inputs as given, for allocate ---- */
+
+typedef struct given_files {
+    arw_report_input *p;
+    arw_report_input req, cost;
+    char **texts, **dirs; /* n + 2 texts, n directories */
     size_t n;
-    arw_report *content;
-    arw_json_report_row *rows;
-    char (*ids)[72];
-} built;
+    arw_report_inputs in;
+} given_files;
 
-static void built_free(built *b)
+static void given_free(given_files *g)
 {
-    for (size_t i = 0; i < b->n; i++) {
-        if (b->reqs && b->reqs[i] != b->shared)
-            arw_requirements_destroy(b->reqs[i]);
-        if (b->missions)
-            arw_mission_destroy(b->missions[i]);
-    }
-    arw_requirements_destroy(b->shared);
-    free(b->missions);
-    free(b->reqs);
-    free(b->info);
-    free(b->rows);
-    free(b->ids);
-    arw_report_destroy(b->content);
+    for (size_t i = 0; g->texts && i < g->n + 2; i++)
+        free(g->texts[i]);
+    for (size_t i = 0; g->dirs && i < g->n; i++)
+        free(g->dirs[i]);
+    free(g->texts);
+    free(g->dirs);
+    free(g->p);
 }
 
-static cli_exit load(built *b, const arw_json_inputs *in, cli_error *err)
+/* Reads the inputs as given (profile paths, or the built-in default mission
+ * when n_profiles is 0; the --requirements and --cost files or NULL). */
+static cli_exit given_read(given_files *g, const char *const *profiles, size_t n_profiles,
+                           const unsigned char *default_mission, size_t default_len,
+                           const char *requirements_path, const char *cost_path, cli_error *err)
 {
-    char msg[512];
-    size_t n = in->profile_count;
-    b->missions = calloc(n, sizeof *b->missions);
-    b->reqs = calloc(n, sizeof *b->reqs);
-    b->info = calloc(n, sizeof *b->info);
-    if (!b->missions || !b->reqs || !b->info) {
+    size_t n = n_profiles ? n_profiles : 1;
+    memset(g, 0, sizeof *g);
+    g->n = n;
+    g->p = calloc(n, sizeof *g->p);
+    g->texts = calloc(n + 2, sizeof *g->texts);
+    g->dirs = calloc(n, sizeof *g->dirs);
+    cli_exit status = (g->p && g->texts && g->dirs) ? CLI_EXIT_OK : CLI_EXIT_FAILURE;
+    if (status != CLI_EXIT_OK)
         cli_error_set(err, "out of memory");
-        return CLI_EXIT_FAILURE;
-    }
-    if (in->requirements) {
-        arw_status st = arw_requirements_parse(in->requirements->text, in->requirements->len,
-                                               in->requirements->label, 0.0, &b->shared, msg, sizeof msg);
-        if (st != ARW_OK) {
-            cli_error_set(err, "%s", msg);
-            return st == ARW_ERR_NO_MEMORY ? CLI_EXIT_FAILURE : CLI_EXIT_USAGE;
-        }
-    }
-    for (size_t i = 0; i < n; i++) {
-        const arw_json_input *p = &in->profiles[i];
-        arw_status st = arw_mission_parse(p->text, p->len, p->label, p->base_dir, &b->missions[i], msg,
-                                          sizeof msg);
-        if (st != ARW_OK) {
-            cli_error_set(err, "%s", msg);
-            return st == ARW_ERR_NO_MEMORY ? CLI_EXIT_FAILURE : CLI_EXIT_USAGE;
-        }
-        b->n = i + 1;
-        const arw_mission *m = b->missions[i];
-        /* an attitude CSV recorded by digest must be the same bytes now */
-        const char *now = arw_mission_attitude_csv_sha256(m);
-        const char *was = p->csv_sha256 ? p->csv_sha256 : "";
-        if (in->from_result && strcmp(was, now) != 0) {
-            char q1[CLI_QUOTE_SIZE], q2[CLI_QUOTE_SIZE];
-            const char *path = arw_mission_attitude_csv_path(m);
-            if (!now[0] || !was[0])
-                cli_error_set(err, "%s: $.inputs.profiles[%zu].attitude_csv: %s (allowed: the "
-                                   "record that 'arwalloc allocate --output-dir' writes)",
-                              p->label, i, now[0] ? "missing, but the profile reads an attitude CSV"
-                                                  : "given, but the profile reads no attitude CSV");
-            else
-                cli_error_set(err, "%s: attitude CSV '%s': sha256 %.16s... is not the recorded %s...: "
-                                   "the file changed after the report was made",
-                              p->label, cli_quote(q1, path, strlen(path)), now,
-                              cli_quote(q2, was, strlen(was) < 16 ? strlen(was) : 16));
-            return CLI_EXIT_USAGE;
-        }
-        double dur = arw_mission_duration_s(m);
-        if (b->shared) {
-            st = arw_requirements_check_duration(b->shared, dur, in->requirements->label, msg, sizeof msg);
-            b->reqs[i] = b->shared;
-        } else {
-            if (!arw_mission_requirements_json(m)) {
-                cli_error_set(err, "%s: no requirements", p->label);
-                return CLI_EXIT_USAGE;
-            }
-            st = arw_requirements_parse_mission(m, p->label, &b->reqs[i], msg, sizeof msg);
-        }
-        if (st != ARW_OK) {
-            cli_error_set(err, "%s", msg);
-            return st == ARW_ERR_NO_MEMORY ? CLI_EXIT_FAILURE : CLI_EXIT_USAGE;
-        }
-        const char *name = arw_mission_name(m);
-        b->info[i] = (arw__report_mission){name[0] ? name : p->label, arw_mission_description(m),
-                                           arw_mission_latitude_rad(m) / ARW_DEG_TO_RAD, dur / ARW_HOUR_S};
-    }
-    return CLI_EXIT_OK;
-}
-
-cli_exit cli_report_write(const arw_json_allocation *al, const arw_json_inputs *in, const char *source,
-                          const char *dir, bool force, cli_outdir *od, cli_error *err)
-{
-    built b;
-    memset(&b, 0, sizeof b);
-    char *text[4] = {NULL, NULL, NULL, NULL};
-    cli_exit status = load(&b, in, err);
-    /* the allocation's rows must be the inputs' requirements, in order */
-    size_t total = 0;
-    for (size_t i = 0; status == CLI_EXIT_OK && i < b.n; i++)
-        total += arw_requirements_count(b.reqs[i]);
-    if (status == CLI_EXIT_OK && total != al->row_count) {
-        cli_error_set(err, "%s: $.requirements: %zu rows, but the embedded inputs hold %zu requirements",
-                      source, al->row_count, total);
-        status = CLI_EXIT_USAGE;
-    }
-    if (status == CLI_EXIT_OK) {
-        b.content = arw_report_create();
-        b.rows = calloc(total ? total : 1, sizeof *b.rows);
-        b.ids = calloc(total ? total : 1, sizeof *b.ids);
-        if (!b.content || !b.rows || !b.ids) {
+    if (status == CLI_EXIT_OK && n_profiles == 0) {
+        g->texts[0] = malloc(default_len + 1);
+        if (!g->texts[0]) {
             cli_error_set(err, "out of memory");
             status = CLI_EXIT_FAILURE;
-        }
-    }
-    for (size_t i = 0, k = 0; status == CLI_EXIT_OK && i < b.n; i++) {
-        arw_earth e = arw_mission_earth(b.missions[i]);
-        if (arw_report_add_mission(b.content, &e, arw_mission_latitude_rad(b.missions[i]),
-                                   arw_mission_history(b.missions[i]), b.reqs[i]) != ARW_OK) {
-            cli_error_set(err, "%s", arw_report_errmsg(b.content));
-            status = CLI_EXIT_USAGE;
-        }
-        for (size_t j = 0; status == CLI_EXIT_OK && j < arw_requirements_count(b.reqs[i]); j++, k++) {
-            const arw_requirement *q = arw_requirements_get(b.reqs[i], j);
-            if (q->id[0])
-                snprintf(b.ids[k], sizeof b.ids[k], "%s", q->id);
-            else
-                snprintf(b.ids[k], sizeof b.ids[k], "#%zu", j + 1);
-            const arw_json_alloc_row *r = &al->rows[k];
-            if (strcmp(r->id, b.ids[k]) != 0 || strcmp(r->profile, b.info[i].label) != 0) {
-                char q1[CLI_QUOTE_SIZE], q2[CLI_QUOTE_SIZE];
-                cli_error_set(err, "%s: $.requirements[%zu]: '%s' of profile '%s' is not the inputs' "
-                              "requirement '%s' of '%s'", source, k, cli_quote(q1, r->id, strlen(r->id)),
-                              cli_quote(q2, r->profile, strlen(r->profile)), b.ids[k], b.info[i].label);
-                status = CLI_EXIT_USAGE;
-            }
-        }
-    }
-    double k[3];
-    for (int i = 0; i < 3; i++)
-        k[i] = al->arw_deg_per_sqrt_h[i] * ARW_DEG_PER_SQRT_H_TO_RAD_PER_SQRT_S;
-    if (status == CLI_EXIT_OK && arw_report_run(b.content, k, 0) != ARW_OK) {
-        cli_error_set(err, "%s", arw_report_errmsg(b.content));
-        status = CLI_EXIT_FAILURE;
-    }
-    for (size_t j = 0; status == CLI_EXIT_OK && j < total; j++) {
-        arw_report_row row;
-        arw_report_requirement(b.content, j, &row);
-        const arw_requirement *q = arw_requirements_get(b.reqs[row.mission], row.requirement);
-        double u = q->limit_value / q->limit_si;
-        arw_json_report_row *w = &b.rows[j];
-        w->profile = b.info[row.mission].label;
-        w->id = b.ids[j];
-        w->unit = q->limit_unit;
-        w->predicted = row.predicted_si * u;
-        w->exact = row.exact_si * u;
-        double mx = fmax(fabs(row.predicted_si), fabs(row.exact_si));
-        w->relative_difference = mx > 0 ? fabs(row.predicted_si - row.exact_si) / mx : 0.0;
-        w->worst_time_h = row.worst_time_s / ARW_HOUR_S;
-        for (int i = 0; i < 3; i++) {
-            w->share[i] = row.share[i];
-            w->worse_predicted[i] = row.worse_si[i] * u;
-            w->worse_time_h[i] = row.worse_time_s[i] / ARW_HOUR_S;
-            w->worse_margin_percent[i] = row.worse_margin_percent[i];
-            w->worse_linear_margin_percent[i] = row.worse_linear_margin_percent[i];
-        }
-    }
-    arw_json_report rep = {ARW_REPORT_WORSE_FACTOR, total, b.rows};
-    /* the inputs as written: each profile with its attitude CSV's digest */
-    arw_json_input *pw = status == CLI_EXIT_OK ? calloc(b.n ? b.n : 1, sizeof *pw) : NULL;
-    arw_json_inputs inw = *in;
-    if (status == CLI_EXIT_OK && !pw) {
-        cli_error_set(err, "out of memory");
-        status = CLI_EXIT_FAILURE;
-    }
-    for (size_t i = 0; status == CLI_EXIT_OK && i < b.n; i++) {
-        pw[i] = in->profiles[i];
-        const char *path = arw_mission_attitude_csv_path(b.missions[i]);
-        pw[i].csv_path = path[0] ? path : NULL;
-        pw[i].csv_sha256 = path[0] ? arw_mission_attitude_csv_sha256(b.missions[i]) : NULL;
-    }
-    inw.profiles = pw;
-    in = &inw;
-    if (status == CLI_EXIT_OK) {
-        char *json = NULL;
-        arw_status st = arw_json_result_render(al, in, &rep, &json);
-        if (st != ARW_OK) {
-            cli_error_set(err, "cannot write result.json: %s", arw_status_to_string(st));
-            status = CLI_EXIT_FAILURE;
         } else {
-            /* a copy the writer can free() like the others, with a final newline */
-            size_t n = strlen(json);
-            text[0] = malloc(n + 2);
-            if (text[0]) {
-                memcpy(text[0], json, n);
-                text[0][n] = '\n';
-                text[0][n + 1] = '\0';
-            }
-            arw_json_free(json);
+            memcpy(g->texts[0], default_mission, default_len);
+            g->texts[0][default_len] = '\0';
+            g->p[0] = (arw_report_input){"default mission", g->texts[0], default_len, NULL};
         }
     }
-    if (status == CLI_EXIT_OK) {
-        const arw_requirement_set *const *rs = (const arw_requirement_set *const *)b.reqs;
-        arw__report_doc doc = {al, &rep, b.content, b.n, b.info, rs, in};
-        text[1] = arw__report_csv(&doc);
-        text[2] = arw__report_markdown(&doc);
-        text[3] = arw__report_html(&doc);
-        if (!text[0] || !text[1] || !text[2] || !text[3]) {
-            cli_error_set(err, "out of memory writing the report");
-            status = CLI_EXIT_FAILURE;
+    for (size_t i = 0; status == CLI_EXIT_OK && i < n_profiles; i++) {
+        size_t len = 0;
+        g->texts[i] = slurp(profiles[i], ARW_PROFILE_MAX_BYTES, &len, "", err);
+        if (!g->texts[i]) {
+            status = CLI_EXIT_USAGE;
+            break;
         }
+        /* a relative samples_csv is resolved against the profile's directory, by absolute path */
+        char *sl = strrchr(profiles[i], '/');
+        char *d = sl ? strndup(profiles[i], (size_t)(sl - profiles[i]) + (sl == profiles[i])) : strdup(".");
+        g->dirs[i] = d ? realpath(d, NULL) : NULL;
+        free(d);
+        g->p[i] = (arw_report_input){profiles[i], g->texts[i], len, g->dirs[i]};
     }
-    if (status == CLI_EXIT_OK)
-        status = write_dir(dir, force, text, od, err);
-    for (int i = 0; i < 4; i++)
-        free(text[i]);
-    built_free(&b);
-    free(pw);
+    const char *paths[2] = {requirements_path, cost_path};
+    arw_report_input *slots[2] = {&g->req, &g->cost};
+    static const char *const opts[2] = {"--requirements: ", "--cost: "};
+    for (int j = 0; status == CLI_EXIT_OK && j < 2; j++) {
+        if (!paths[j])
+            continue;
+        size_t len = 0;
+        g->texts[n + (size_t)j] = slurp(paths[j], ARW_PROFILE_MAX_BYTES, &len, opts[j], err);
+        if (!g->texts[n + (size_t)j]) {
+            status = CLI_EXIT_USAGE;
+            break;
+        }
+        *slots[j] = (arw_report_input){paths[j], g->texts[n + (size_t)j], len, NULL};
+    }
+    g->in = (arw_report_inputs){n, g->p, requirements_path ? &g->req : NULL,
+                                cost_path ? &g->cost : NULL};
     return status;
 }
 
@@ -296,63 +157,39 @@ cli_exit cli_report_from_files(const arw_json_allocation *al, const char *const 
                                const char *cost_path, const char *dir, bool force, cli_outdir *od,
                                cli_error *err)
 {
-    size_t n = n_profiles ? n_profiles : 1;
-    arw_json_input *p = calloc(n, sizeof *p);
-    char **texts = calloc(n + 2, sizeof *texts), **dirs = calloc(n, sizeof *dirs);
-    arw_json_input req = {0}, cost = {0};
-    cli_exit status = (p && texts && dirs) ? CLI_EXIT_OK : CLI_EXIT_FAILURE;
-    if (status != CLI_EXIT_OK)
-        cli_error_set(err, "out of memory");
-    if (status == CLI_EXIT_OK && n_profiles == 0) {
-        texts[0] = malloc(default_len + 1);
-        if (!texts[0]) {
-            cli_error_set(err, "out of memory");
-            status = CLI_EXIT_FAILURE;
-        } else {
-            memcpy(texts[0], default_mission, default_len);
-            texts[0][default_len] = '\0';
-            p[0] = (arw_json_input){"default mission", texts[0], default_len, NULL, NULL, NULL};
-        }
-    }
-    for (size_t i = 0; status == CLI_EXIT_OK && i < n_profiles; i++) {
-        size_t len = 0;
-        texts[i] = slurp(profiles[i], ARW_PROFILE_MAX_BYTES, &len, "", err);
-        if (!texts[i]) {
-            status = CLI_EXIT_USAGE;
-            break;
-        }
-        /* a relative samples_csv is resolved against the profile's directory, by absolute path */
-        char *sl = strrchr(profiles[i], '/');
-        char *d = sl ? strndup(profiles[i], (size_t)(sl - profiles[i]) + (sl == profiles[i])) : strdup(".");
-        dirs[i] = d ? realpath(d, NULL) : NULL;
-        free(d);
-        p[i] = (arw_json_input){profiles[i], texts[i], len, dirs[i], NULL, NULL};
-    }
-    const char *paths[2] = {requirements_path, cost_path};
-    arw_json_input *slots[2] = {&req, &cost};
-    static const char *const opts[2] = {"--requirements: ", "--cost: "};
-    for (int j = 0; status == CLI_EXIT_OK && j < 2; j++) {
-        if (!paths[j])
-            continue;
-        size_t len = 0;
-        texts[n + (size_t)j] = slurp(paths[j], ARW_PROFILE_MAX_BYTES, &len, opts[j], err);
-        if (!texts[n + (size_t)j]) {
-            status = CLI_EXIT_USAGE;
-            break;
-        }
-        *slots[j] = (arw_json_input){paths[j], texts[n + (size_t)j], len, NULL, NULL, NULL};
-    }
+    given_files g;
+    arw_report_files *f = NULL;
+    cli_exit status = given_read(&g, profiles, n_profiles, default_mission, default_len,
+                                 requirements_path, cost_path, err);
     if (status == CLI_EXIT_OK) {
-        arw_json_inputs in = {n, p, requirements_path ? &req : NULL, cost_path ? &cost : NULL, 0};
-        status = cli_report_write(al, &in, "result.json", dir, force, od, err);
+        arw_status st = arw__report_files_from_allocation(al, &g.in, "result.json", &f, err->msg,
+                                                          sizeof err->msg);
+        status = exit_of(st);
     }
-    for (size_t i = 0; texts && i < n + 2; i++)
-        free(texts[i]);
-    for (size_t i = 0; dirs && i < n; i++)
-        free(dirs[i]);
-    free(texts);
-    free(dirs);
-    free(p);
+    if (status == CLI_EXIT_OK)
+        status = write_dir(dir, force, f, od, err);
+    arw_report_files_destroy(f);
+    given_free(&g);
+    return status;
+}
+
+cli_exit cli_report_from_allocator(const arw_allocator *a, double margin_percent,
+                                   const char *const *profiles, size_t n_profiles,
+                                   const unsigned char *default_mission, size_t default_len,
+                                   const char *requirements_path, const char *cost_path,
+                                   const char *dir, bool force, cli_outdir *od, cli_error *err)
+{
+    given_files g;
+    arw_report_files *f = NULL;
+    cli_exit status = given_read(&g, profiles, n_profiles, default_mission, default_len,
+                                 requirements_path, cost_path, err);
+    if (status == CLI_EXIT_OK)
+        status = exit_of(arw_report_files_create(a, &g.in, margin_percent, &f, err->msg,
+                                                 sizeof err->msg));
+    if (status == CLI_EXIT_OK)
+        status = write_dir(dir, force, f, od, err);
+    arw_report_files_destroy(f);
+    given_free(&g);
     return status;
 }
 
@@ -375,7 +212,9 @@ static void print_usage(FILE *f)
     fputs("Usage: arwalloc report RESULT.json --output-dir DIR [--force]\n"
           "\n"
           "Rebuild a requirement report from the result.json of an earlier\n"
-          "'arwalloc allocate --output-dir DIR' (it embeds its inputs, whose SHA-256 is checked):\n"
+          "'arwalloc allocate --output-dir DIR' alone: it embeds its inputs (their SHA-256\n"
+          "is checked), the allocation is run again from them, and a file whose values are\n"
+          "not those they give is refused, naming the first that differs.  It writes\n"
           "DIR/report.html (plots, prints on A4), report.md, result.json, sigma.csv.\n"
           "\n"
           "Options (each also as --option=value):\n"
@@ -453,27 +292,29 @@ cli_exit cli_report(int argc, char **argv)
         status = cli_outdir_check(dir, force, &cli_report_dir_kind, &err);
     char *text = NULL;
     size_t len = 0;
-    arw_json_result *res = NULL;
+    arw_result *res = NULL;
+    arw_report_files *f = NULL;
     if (status == CLI_EXIT_OK) {
         text = slurp(input, MAX_BYTES, &len, "", &err);
         if (!text)
             status = CLI_EXIT_USAGE;
     }
     if (status == CLI_EXIT_OK) {
-        char msg[512];
-        arw_status st = arw_json_result_parse(text, len, input, &res, msg, sizeof msg);
-        if (st != ARW_OK) {
-            cli_error_set(&err, "%s", msg);
-            status = st == ARW_ERR_NO_MEMORY ? CLI_EXIT_FAILURE : CLI_EXIT_USAGE;
-        }
+        arw_status st = arw_result_parse(text, len, input, &res, err.msg, sizeof err.msg);
+        status = st == ARW_OK ? CLI_EXIT_OK : st == ARW_ERR_NO_MEMORY ? CLI_EXIT_FAILURE : CLI_EXIT_USAGE;
     }
+    /* rebuilt from the embedded inputs, allocating again: a file whose values
+     * are not those they give is refused */
+    if (status == CLI_EXIT_OK)
+        status = exit_of(arw_report_files_from_result(res, &f, err.msg, sizeof err.msg));
     cli_outdir od = {0};
     if (status == CLI_EXIT_OK)
-        status = cli_report_write(&res->alloc, &res->inputs, input, dir, force, &od, &err);
+        status = write_dir(dir, force, f, &od, &err);
     cli_outdir_done(&od);
     if (status != CLI_EXIT_OK)
         fprintf(stderr, PREFIX ": %s\n", err.msg);
-    arw_json_result_free(res);
+    arw_report_files_destroy(f);
+    arw_result_destroy(res);
     free(text);
     return status;
 }

@@ -30,12 +30,12 @@ static const char *const body_axis_keys[3] = {"x", "y", "z"};
 static const char *const navigation_axis_keys[3] = {"east", "north", "up"};
 static const char *const attitude_keys[3] = {"heading", "pitch", "roll"};
 
-const char *arw_json_quantity_key(arw_json_quantity q)
+const char *arw__json_quantity_key(arw_json_quantity q)
 {
     return ((unsigned)q < ARW_JSON_QUANTITY_COUNT) ? quantity_keys[q] : "";
 }
 
-void arw_json_free(char *text)
+void arw__json_free(char *text)
 {
     cJSON_free(text);
 }
@@ -135,7 +135,7 @@ static arw_status build(cJSON *root, const arw_json_prediction *pred)
     return add_per_axis(sens, pred, axis_keys, offsetof(arw_json_row, sensitivity));
 }
 
-arw_status arw_json_prediction_render(const arw_json_prediction *pred, char **text)
+arw_status arw__json_prediction_render(const arw_json_prediction *pred, char **text)
 {
     if (text == NULL)
         return ARW_ERR_INVALID_ARGUMENT;
@@ -298,7 +298,7 @@ static arw_status build_allocation(cJSON *root, const arw_json_allocation *al)
     return st == ARW_OK ? add_rows(root, al) : st;
 }
 
-arw_status arw_json_allocation_render(const arw_json_allocation *al, char **text)
+arw_status arw__json_allocation_render(const arw_json_allocation *al, char **text)
 {
     if (text == NULL)
         return ARW_ERR_INVALID_ARGUMENT;

@@ -2,8 +2,8 @@
  * out/json_out.h - a prediction report as a plain struct, and its JSON text.
  *
  * The JSON layer is the only code that includes <cjson/cJSON.h>.  It never
- * prints and keeps no state.  Memory: arw_json_prediction_render() returns a
- * string the caller releases with arw_json_free(); it keeps no pointer to its
+ * prints and keeps no state.  Memory: arw__json_prediction_render() returns a
+ * string the caller releases with arw__json_free(); it keeps no pointer to its
  * input.
  *
  * Numbers are written with the fewest of 15, 16 or 17 significant digits that
@@ -46,7 +46,7 @@ typedef enum arw_json_quantity {
 } arw_json_quantity;
 
 /* "position_east_m", ..., "tilt_north_deg"; "" for other values (never NULL). */
-const char *arw_json_quantity_key(arw_json_quantity q);
+const char *arw__json_quantity_key(arw_json_quantity q);
 
 /* The errors at one report time. */
 typedef struct arw_json_row {
@@ -73,12 +73,12 @@ typedef struct arw_json_prediction {
 } arw_json_prediction;
 
 /* Given pred; returned *text, a NUL-terminated JSON document (no trailing
- * newline) for the caller to release with arw_json_free().
+ * newline) for the caller to release with arw__json_free().
  * Status: ARW_ERR_INVALID_ARGUMENT for NULL pointers (or rows NULL with
  * row_count > 0), ARW_ERR_NOT_FINITE if any number is NaN or infinite (JSON
  * has no such numbers), ARW_ERR_NO_MEMORY when an allocation fails.  On error
  * *text is NULL (when text itself is not NULL) and nothing is leaked. */
-arw_status arw_json_prediction_render(const arw_json_prediction *pred, char **text);
+arw_status arw__json_prediction_render(const arw_json_prediction *pred, char **text);
 
 /* ---- allocation results ---- */
 
@@ -122,10 +122,17 @@ typedef struct arw_json_allocation {
     double kkt_residual, duality_gap, max_violation;
 } arw_json_allocation;
 
-/* As arw_json_prediction_render, for an allocation. */
-arw_status arw_json_allocation_render(const arw_json_allocation *al, char **text);
+/* As arw__json_prediction_render, for an allocation. */
+arw_status arw__json_allocation_render(const arw_json_allocation *al, char **text);
 
 /* Releases a string from this layer; NULL is a no-op. */
-void arw_json_free(char *text);
+void arw__json_free(char *text);
+
+/* The names the CLI's writers still call these by (internal names start
+ * with arw__; these go once no caller uses them). */
+#define arw_json_quantity_key arw__json_quantity_key
+#define arw_json_prediction_render arw__json_prediction_render
+#define arw_json_allocation_render arw__json_allocation_render
+#define arw_json_free arw__json_free
 
 #endif

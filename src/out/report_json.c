@@ -1,7 +1,7 @@
 /*
  * out/report_json.c - result.json of a requirement report (cJSON).
  *
- * The allocation part is arw_json_allocation_render()'s text unchanged; the
+ * The allocation part is arw__json_allocation_render()'s text unchanged; the
  * "inputs" and "report" members are rendered here and spliced in before its
  * closing brace, so the allocate keys are byte for byte what
  * 'arwalloc allocate --format json' writes.  Numbers go in as raw text that
@@ -113,8 +113,8 @@ static arw_status build_extra(cJSON *root, const arw_json_inputs *in, const arw_
     return st;
 }
 
-arw_status arw_json_result_render(const arw_json_allocation *al, const arw_json_inputs *in,
-                                  const arw_json_report *rep, char **text)
+arw_status arw__json_result_render(const arw_json_allocation *al, const arw_json_inputs *in,
+                                   const arw_json_report *rep, char **text)
 {
     if (!text)
         return ARW_ERR_INVALID_ARGUMENT;
@@ -122,7 +122,7 @@ arw_status arw_json_result_render(const arw_json_allocation *al, const arw_json_
     if (!al || !in || !rep || (!rep->rows && rep->row_count))
         return ARW_ERR_INVALID_ARGUMENT;
     char *head = NULL, *tail = NULL;
-    arw_status st = arw_json_allocation_render(al, &head);
+    arw_status st = arw__json_allocation_render(al, &head);
     if (st != ARW_OK)
         return st;
     cJSON *root = cJSON_CreateObject();
@@ -145,8 +145,8 @@ arw_status arw_json_result_render(const arw_json_allocation *al, const arw_json_
             *text = out;
         }
     }
-    arw_json_free(head);
-    arw_json_free(tail);
+    arw__json_free(head);
+    arw__json_free(tail);
     return st;
 }
 
@@ -346,8 +346,9 @@ static void parse_rows(pctx *c, const cJSON *root, arw_json_allocation *al)
         r->margin_percent = number_of(c, o, path, "margin_percent");
         r->binding = bool_of(c, o, path, "binding") != 0;
         r->worst_time_h = number_of(c, o, path, "worst_time_h");
-        if (!al->feasible)
-            r->best = number_of(c, o, path, "best_achievable");
+        /* an infeasible result's; whether it belongs is the rebuild's check */
+        r->best = cJSON_GetObjectItemCaseSensitive(o, "best_achievable")
+                      ? number_of(c, o, path, "best_achievable") : (double)NAN;
         if (c->status != ARW_OK)
             return;
     }
@@ -360,18 +361,16 @@ static void parse_rows(pctx *c, const cJSON *root, arw_json_allocation *al)
         double v = number_of(c, o, path, "cost_per_percent_tighter_limit");
         if (c->status != ARW_OK)
             return;
+        /* the binding row it names (whether there is one is the rebuild's check) */
         size_t k = 0;
         while (k < n && !(rows[k].binding && strcmp(rows[k].profile, p) == 0 && strcmp(rows[k].id, id) == 0))
             k++;
-        if (k == n) {
-            bad(c, path, "no binding requirement \"%s\" of profile \"%s\"", id, p);
-            return;
-        }
-        rows[k].cost_per_percent = v;
+        if (k < n)
+            rows[k].cost_per_percent = v;
     }
 }
 
-/* "specification" (a feasible result), one entry per row. */
+/* "specification" (a feasible result), one entry per row, in order. */
 static void parse_specification(pctx *c, const cJSON *root, arw_json_allocation *al)
 {
     al->design_margin_percent = -1.0;
@@ -383,7 +382,6 @@ static void parse_specification(pctx *c, const cJSON *root, arw_json_allocation 
         return;
     }
     const size_t n = al->row_count;
-    const arw_json_alloc_row *rows = al->rows;
     al->design_margin_percent = number_of(c, sp, "$.specification", "design_margin_percent");
     const cJSON *sa = member(c, sp, "$.specification", "arw_deg_per_sqrt_h", cJSON_IsObject, "an object");
     for (int ax = 0; sa && ax < 3; ax++)
@@ -406,16 +404,13 @@ static void parse_specification(pctx *c, const cJSON *root, arw_json_allocation 
         char path[96];
         if (!object_element(c, o, "$.specification.requirements", i, path))
             return;
-        const char *p = string_of(c, o, path, "profile"), *id = string_of(c, o, path, "id");
+        /* entry i is row i's: whether it names it is the rebuild's check */
+        string_of(c, o, path, "profile");
+        string_of(c, o, path, "id");
         sp_pred[i] = number_of(c, o, path, "predicted");
         sp_margin[i] = number_of(c, o, path, "margin_percent");
         if (c->status != ARW_OK)
             return;
-        if (strcmp(p, rows[i].profile) != 0 || strcmp(id, rows[i].id) != 0) {
-            bad(c, path, "is \"%s\" of \"%s\", not requirement %zu (\"%s\" of \"%s\")", id, p, i,
-                rows[i].id, rows[i].profile);
-            return;
-        }
         i++;
     }
     al->stated_predicted = sp_pred;
@@ -549,8 +544,8 @@ static void parse_inputs(pctx *c, const cJSON *root, arw_json_inputs *inputs)
     }
 }
 
-arw_status arw_json_result_parse(const char *text, size_t len, const char *label,
-                                 arw_json_result **out, char *err, size_t err_size)
+arw_status arw__json_result_parse(const char *text, size_t len, const char *label,
+                                  arw_json_result **out, char *err, size_t err_size)
 {
     if (!out)
         return ARW_ERR_INVALID_ARGUMENT;
@@ -607,7 +602,7 @@ done:
     return ARW_OK;
 }
 
-void arw_json_result_free(arw_json_result *r)
+void arw__json_result_free(arw_json_result *r)
 {
     if (!r)
         return;

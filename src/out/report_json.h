@@ -16,8 +16,8 @@
  *                  "worse_predicted": {...}, "worse_time_h": {...},
  *                  "worse_margin_percent": {...}, "worse_linear_margin_percent": {...}}]}}
  *
- * Memory: render returns a string for arw_json_free(); parse returns a result
- * for arw_json_result_free() that owns all its strings.
+ * Memory: render returns a string for arw__json_free(); parse returns a result
+ * for arw__json_result_free() that owns all its strings.
  */
 #ifndef ARW_JSON_REPORT_JSON_H
 #define ARW_JSON_REPORT_JSON_H
@@ -61,8 +61,8 @@ typedef struct arw_json_report {
     const arw_json_report_row *rows;
 } arw_json_report;
 
-arw_status arw_json_result_render(const arw_json_allocation *al, const arw_json_inputs *in,
-                                  const arw_json_report *rep, char **text);
+arw_status arw__json_result_render(const arw_json_allocation *al, const arw_json_inputs *in,
+                                   const arw_json_report *rep, char **text);
 
 /* A parsed result.json: the allocation and the inputs (everything owned). */
 typedef struct arw_json_result {
@@ -73,13 +73,17 @@ typedef struct arw_json_result {
 } arw_json_result;
 
 /* Parses and checks text[0..len) (text[len] must be NUL; label names it in
- * messages).  Every embedded
- * input's sha256 must match its text.  On error *out is NULL and err holds
+ * messages): the members present and typed, every embedded input's sha256
+ * that of its text, the ARW > 0, the optimality certified.  Whether the
+ * values agree with each other and with the inputs is the rebuild's check
+ * (result_check.h): a "best_achievable" is read where present, a
+ * "sensitivity" entry sets the cost_per_percent of the binding row it names
+ * (if any), and specification entry i holds row i's values.  On error *out is NULL and err holds
  * one line "LABEL: $.path: what is wrong (allowed: ...)", or
  * "LABEL:LINE:COLUMN: ..." for malformed JSON.  ARW_ERR_NO_MEMORY when out
  * of memory, ARW_ERR_INVALID_ARGUMENT for a bad document. */
-arw_status arw_json_result_parse(const char *text, size_t len, const char *label,
-                                 arw_json_result **out, char *err, size_t err_size);
-void arw_json_result_free(arw_json_result *r);
+arw_status arw__json_result_parse(const char *text, size_t len, const char *label,
+                                  arw_json_result **out, char *err, size_t err_size);
+void arw__json_result_free(arw_json_result *r);
 
 #endif

@@ -97,7 +97,7 @@ static arw_status add_case(cJSON *arr, const arw_json_sweep_case *c)
     return ARW_OK;
 }
 
-arw_status arw_json_sweep_render(const arw_json_sweep *s, char **text)
+arw_status arw__json_sweep_render(const arw_json_sweep *s, char **text)
 {
     if (!text)
         return ARW_ERR_INVALID_ARGUMENT;

@@ -1,8 +1,8 @@
 /*
  * out/sweep_out.h - a sweep's results as a plain struct, and its JSON text.
  *
- * Memory: arw_json_sweep_render() returns a string the caller releases with
- * arw_json_free() (json_out.h); it keeps no pointer to its input.  Numbers
+ * Memory: arw__json_sweep_render() returns a string the caller releases with
+ * arw__json_free() (json_out.h); it keeps no pointer to its input.  Numbers
  * read back exactly; NaN is written as null.  Key names are fixed (scripts
  * depend on them):
  *
@@ -66,6 +66,7 @@ typedef struct arw_json_sweep {
 
 /* ARW_ERR_INVALID_ARGUMENT for NULL pointers, ARW_ERR_NO_MEMORY; on error
  * *text is NULL. */
-arw_status arw_json_sweep_render(const arw_json_sweep *s, char **text);
+arw_status arw__json_sweep_render(const arw_json_sweep *s, char **text);
+#define arw_json_sweep_render arw__json_sweep_render /* the CLI's name for it */
 
 #endif

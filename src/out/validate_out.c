@@ -32,7 +32,7 @@ static bool add_sigma_set(cJSON *parent, const char *key, const arw_json_sigma_r
     if (!o)
         return false;
     for (int q = 0; q < ARW_JSON_QUANTITY_COUNT; q++) {
-        if (!add_array(o, arw_json_quantity_key((arw_json_quantity)q),
+        if (!add_array(o, arw__json_quantity_key((arw_json_quantity)q),
                        n ? &rows[0][q] : NULL, ARW_JSON_QUANTITY_COUNT, n))
             return false;
     }
@@ -94,8 +94,8 @@ static arw_status finish(cJSON *root, bool ok, char **text)
     return arw__json_finish(root, ok ? ARW_OK : ARW_ERR_NO_MEMORY, 0, text);
 }
 
-arw_status arw_json_validation_render(const arw_json_validation_head *head,
-                                      const arw_json_validation *v, char **text)
+arw_status arw__json_validation_render(const arw_json_validation_head *head,
+                                       const arw_json_validation *v, char **text)
 {
     if (!text)
         return ARW_ERR_INVALID_ARGUMENT;
@@ -109,8 +109,8 @@ arw_status arw_json_validation_render(const arw_json_validation_head *head,
     return finish(root, add_head(root, head, false) && add_case(root, v), text);
 }
 
-arw_status arw_json_validation_paper_render(const arw_json_validation_head *head,
-                                            const arw_json_validation cases[3], char **text)
+arw_status arw__json_validation_paper_render(const arw_json_validation_head *head,
+                                             const arw_json_validation cases[3], char **text)
 {
     static const char *const names[3] = {"east", "north", "up"};
     if (!text)

@@ -1,8 +1,8 @@
 /*
  * out/validate_out.h - the JSON text of a Monte Carlo validation report.
  *
- * Memory: arw_json_validation_render() returns a string the caller releases
- * with arw_json_free() (json_out.h); it keeps no pointer to its input.
+ * Memory: arw__json_validation_render() returns a string the caller releases
+ * with arw__json_free() (json_out.h); it keeps no pointer to its input.
  * Numbers read back exactly; NaN is written as null.  The report is in
  * output units (deg, h, m, m/s).  Keys (scripts depend on them):
  *
@@ -56,10 +56,13 @@ typedef struct arw_json_validation_head {
 } arw_json_validation_head;
 
 /* One validation. */
-arw_status arw_json_validation_render(const arw_json_validation_head *head,
-                                      const arw_json_validation *v, char **text);
+arw_status arw__json_validation_render(const arw_json_validation_head *head,
+                                       const arw_json_validation *v, char **text);
 /* The paper's three cases (east, north, up). */
-arw_status arw_json_validation_paper_render(const arw_json_validation_head *head,
-                                            const arw_json_validation cases[3], char **text);
+arw_status arw__json_validation_paper_render(const arw_json_validation_head *head,
+                                             const arw_json_validation cases[3], char **text);
+/* the CLI's names for them */
+#define arw_json_validation_render arw__json_validation_render
+#define arw_json_validation_paper_render arw__json_validation_paper_render
 
 #endif
