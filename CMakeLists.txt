@@ -170,6 +170,10 @@ target_sources(arwalloc_cli PRIVATE src/cli/validate_cmd.c)
 add_executable(example_predict examples/predict_example.c)
 target_compile_options(example_predict PRIVATE ${ARW_WARNINGS})
 target_link_libraries(example_predict PRIVATE arwalloc m)
+# a profile's requirement report through the library (tests/test_install.sh runs it)
+add_executable(example_report examples/report_example.c)
+target_compile_options(example_report PRIVATE ${ARW_WARNINGS})
+target_link_libraries(example_report PRIVATE arwalloc)
 
 # the generator of mission_profiles/ship_1hz_72h.csv
 add_executable(make_ship_attitude examples/make_ship_attitude.c)

@@ -19,6 +19,17 @@ grep -q "^prefix=\${pcfiledir}" "$pc"
 cc -std=c11 -Wall -Wextra -Werror "$src/examples/predict_example.c" \
    $(pkg-config --cflags --libs arwalloc) -lm -o "$tmp/ex_pc"
 LD_LIBRARY_PATH=$(dirname "$(find "$tmp/prefix" -name 'libarwalloc.so*' | head -n 1)") "$tmp/ex_pc" >/dev/null
+# the report of a profile through the library, as the installed CLI writes it
+mkdir -p "$tmp/rep_lib" "$tmp/rep_cli"
+cc -std=c11 -Wall -Wextra -Werror "$src/examples/report_example.c" \
+   $(pkg-config --cflags --libs arwalloc) -o "$tmp/report_pc"
+profile="$tmp/prefix/share/arwalloc/mission_profiles/default.json"
+(cd "$tmp/rep_lib" && LD_LIBRARY_PATH=$(dirname "$(find "$tmp/prefix" -name 'libarwalloc.so*' | head -n 1)") \
+    "$tmp/report_pc" "$profile" >/dev/null)
+(cd "$tmp/rep_cli" && "$tmp/prefix/bin/arwalloc" allocate "$profile" --output-dir out >/dev/null)
+for f in report.html report.md sigma.csv result.json; do
+    cmp "$tmp/rep_lib/$f" "$tmp/rep_cli/out/$f"
+done
 # CMake consumer
 mkdir -p "$tmp/consumer"
 cat > "$tmp/consumer/CMakeLists.txt" <<CM
