@@ -517,10 +517,11 @@ static void x_of_k(const ref_problem *p, const double k[3], double *x)
         x[v] = s[v] / n[v] - p->mid[v];
 }
 
-/* F = ln cost and its derivatives in x. */
-static double logcost(const ref_problem *p, const double *x, double *grad, double h[3][3])
+/* The exponents z_i = ln c_i(x) of the cost terms (-inf for an axis
+ * without one), and the largest. */
+static double cost_exponents(const ref_problem *p, const double *x, double z[3])
 {
-    double z[3], zmax = -INFINITY;
+    double zmax = -INFINITY;
     for (int i = 0; i < 3; i++) {
         z[i] = -INFINITY;
         if (p->has_term[i]) {
@@ -529,6 +530,13 @@ static double logcost(const ref_problem *p, const double *x, double *grad, doubl
             zmax = fmax(zmax, z[i]);
         }
     }
+    return zmax;
+}
+
+/* F = ln cost and its derivatives in x. */
+static double logcost(const ref_problem *p, const double *x, double *grad, double h[3][3])
+{
+    double z[3], zmax = cost_exponents(p, x, z);
     double w[3], sw = 0.0;
     for (int i = 0; i < 3; i++) {
         w[i] = p->has_term[i] ? exp(z[i] - zmax) : 0.0;
@@ -556,15 +564,7 @@ static double logcost(const ref_problem *p, const double *x, double *grad, doubl
 /* F(x + a d) - F(x), without cancellation. */
 static double logcost_delta(const ref_problem *p, const double *x, const double *d, double a)
 {
-    double z[3], zmax = -INFINITY;
-    for (int i = 0; i < 3; i++) {
-        z[i] = -INFINITY;
-        if (p->has_term[i]) {
-            int v = p->var_of_axis[i];
-            z[i] = p->lc[i] - 0.5 * p->pw[i] * (x[v] + p->mid[v]);
-            zmax = fmax(zmax, z[i]);
-        }
-    }
+    double z[3], zmax = cost_exponents(p, x, z);
     double num = 0.0, den = 0.0; /* num: sum w (e^dz - 1), for log1p */
     for (int i = 0; i < 3; i++)
         if (p->has_term[i]) {
@@ -614,17 +614,24 @@ static double cep_g(const ref_problem *p, const wcon *c, const double *x)
     return log(v / p->q[c->req].limit);
 }
 
+/* A linear constraint's exponents z_v = la_v + x_v, and the largest. */
+static double linear_exponents(const wcon *c, int n, const double *x, double z[3])
+{
+    double zmax = -INFINITY;
+    for (int v = 0; v < n; v++) {
+        z[v] = c->la[v] + x[v];
+        zmax = fmax(zmax, z[v]);
+    }
+    return zmax;
+}
+
 /* g = ln(value / limit) with its gradient and Hessian (may be NULL). */
 static double con_eval(const ref_problem *p, const wcon *c, const double *x, double *grad,
                        double h[3][3])
 {
     int n = p->nvar;
     if (!c->cep) {
-        double z[3], zmax = -INFINITY;
-        for (int v = 0; v < n; v++) {
-            z[v] = c->la[v] + x[v];
-            zmax = fmax(zmax, z[v]);
-        }
+        double z[3], zmax = linear_exponents(c, n, x, z);
         if (zmax == -INFINITY) {
             if (grad)
                 for (int v = 0; v < n; v++)
@@ -708,11 +715,7 @@ static double con_delta(const ref_problem *p, const wcon *c, const double *x, do
 {
     int n = p->nvar;
     if (!c->cep) {
-        double z[3], zmax = -INFINITY;
-        for (int v = 0; v < n; v++) {
-            z[v] = c->la[v] + x[v];
-            zmax = fmax(zmax, z[v]);
-        }
+        double z[3], zmax = linear_exponents(c, n, x, z);
         if (zmax == -INFINITY)
             return 0.0;
         double num = 0.0, den = 0.0;

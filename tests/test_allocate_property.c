@@ -1107,6 +1107,20 @@ static int axis_unique(problem *pb, const ref_solution *rs, extent *e, int i, do
     return (e->khi[i] - e->klo[i]) <= TOL_ARW * rs->k[i];
 }
 
+/* Is axis i's optimum unique (axis_unique)?  A failed extent counts as a
+ * failure of the reference, and an axis that is not unique (or not known to
+ * be) as a non-unique one. */
+static int unique_axis(gstats *g, problem *pb, const ref_solution *rs, extent *e, int i,
+                       double excess)
+{
+    int u = axis_unique(pb, rs, e, i, excess);
+    if (u < 0)
+        g->ref_failures++;
+    if (u <= 0)
+        g->nonunique_axes++;
+    return u > 0;
+}
+
 static void print_problem(const problem *pb)
 {
     printf("---- %s case %d seed 0x%016llx\n", pb->group, pb->index, (unsigned long long)pb->seed);
@@ -1219,13 +1233,8 @@ static void scale_check(gstats *g, problem *pb, rng *r, const alloc_out *o, cons
                 continue;
             }
             double ex = fmax(o->cost / rs->cost_lb - 1.0, o2.cost / f / rs->cost_lb - 1.0);
-            int u = axis_unique(pb, rs, e, i, ex);
-            if (u < 0)
-                g->ref_failures++;
-            if (u <= 0) {
-                g->nonunique_axes++;
+            if (!unique_axis(g, pb, rs, e, i, ex))
                 continue;
-            }
             check(g, P_SCALE, pb, 0, d,
                   "costs x 1e%d: axis %d ARW %.17g, unscaled %.17g deg/sqrt(h) (rel diff %.3g > %.0e; the "
                   "optimum is unique: near-optimal set %.17g..%.17g)",
@@ -1317,6 +1326,45 @@ static void cep_checks(gstats *g, problem *pb, rng *r, const alloc_out *o, const
     check(g, P_CEP_NEIGH, pb, !bad, worst, "%s", msg);
 }
 
+/* One limit below its value at k (the best gyros allowed): the requirement
+ * picked at random among those with a positive ratio there gets its factor
+ * times that ratio times a uniform draw from 0.3 to hi; then the limits for
+ * kd again. */
+static void make_one_limit_infeasible(rng *r, problem *pb, const double k[3], double hi,
+                                      const double kd[3])
+{
+    size_t nr = ref_requirement_count(pb->ref);
+    double *ratio = malloc(nr * sizeof *ratio);
+    assert_non_null(ratio);
+    ref_eval(pb->ref, k, 0, ratio, NULL);
+    size_t j = pick_positive(r, ratio, nr), jj = 0;
+    for (int i = 0; i < pb->nm; i++)
+        for (int q = 0; q < pb->m[i].nreq; q++, jj++)
+            if (jj == j)
+                pb->m[i].req[q].factor *= ratio[j] * unif(r, 0.3, hi);
+    free(ratio);
+    set_limits(pb, kd);
+}
+
+/* An infeasible answer: every requirement's best_si is its value at kb, the
+ * best ARW allowed (what names it in the message). */
+static void check_best_values(gstats *g, const problem *pb, const alloc_out *o, const double kb[3],
+                              const char *what)
+{
+    size_t nr = ref_requirement_count(pb->ref);
+    double *v = malloc(nr * sizeof *v);
+    assert_non_null(v);
+    ref_values(pb->ref, kb, v);
+    for (size_t j = 0; j < nr && j < o->nres; j++) {
+        double d = arw_rel_diff(o->res[j].best_si, v[j]);
+        check(g, P_BEST_SI, pb, d <= TOL_BEST, d,
+              "requirement %zu: best_si %.17g, value with %s %.17g (ARW %.17g %.17g %.17g "
+              "deg/sqrt(h))",
+              j, o->res[j].best_si, what, v[j], kb[0] / KU, kb[1] / KU, kb[2] / KU);
+    }
+    free(v);
+}
+
 static void power_problem(const power_group *pg, gstats *g, int index)
 {
     double tp0 = wall();
@@ -1341,17 +1389,7 @@ static void power_problem(const power_group *pg, gstats *g, int index)
     if (pg->infeasible) { /* one limit below its value with the best gyros allowed */
         double kmin[3], kmax[3];
         ref_bounds(pb->ref, kmin, kmax);
-        size_t nr = ref_requirement_count(pb->ref);
-        double *ratio = malloc(nr * sizeof *ratio);
-        assert_non_null(ratio);
-        ref_eval(pb->ref, kmin, 0, ratio, NULL);
-        size_t j = pick_positive(&r, ratio, nr), jj = 0;
-        for (int i = 0; i < pb->nm; i++)
-            for (int q = 0; q < pb->m[i].nreq; q++, jj++)
-                if (jj == j)
-                    pb->m[i].req[q].factor *= ratio[j] * unif(&r, 0.3, 0.9);
-        free(ratio);
-        set_limits(pb, pb->kd);
+        make_one_limit_infeasible(&r, pb, kmin, 0.9, pb->kd);
     }
     g->problems++;
     count_coverage(g, pb);
@@ -1391,18 +1429,7 @@ static void power_problem(const power_group *pg, gstats *g, int index)
         if (!o.feasible) {
             double kmin[3], kmax[3];
             ref_bounds(pb->ref, kmin, kmax);
-            size_t nr = ref_requirement_count(pb->ref);
-            double *v = malloc(nr * sizeof *v);
-            assert_non_null(v);
-            ref_values(pb->ref, kmin, v);
-            for (size_t j = 0; j < nr && j < o.nres; j++) {
-                double d = arw_rel_diff(o.res[j].best_si, v[j]);
-                check(g, P_BEST_SI, pb, d <= TOL_BEST, d,
-                      "requirement %zu: best_si %.17g, value with the best gyros allowed %.17g "
-                      "(ARW %.17g %.17g %.17g deg/sqrt(h))",
-                      j, o.res[j].best_si, v[j], kmin[0] / KU, kmin[1] / KU, kmin[2] / KU);
-            }
-            free(v);
+            check_best_values(g, pb, &o, kmin, "the best gyros allowed");
         }
         goto done;
     }
@@ -1446,13 +1473,8 @@ static void power_problem(const power_group *pg, gstats *g, int index)
             g->checks[P_ARW]++;
             continue;
         }
-        int u = axis_unique(pb, &rs, &e, i, o.cost / rs.cost_lb - 1.0);
-        if (u < 0)
-            g->ref_failures++;
-        if (u <= 0) {
-            g->nonunique_axes++;
+        if (!unique_axis(g, pb, &rs, &e, i, o.cost / rs.cost_lb - 1.0))
             continue;
-        }
         check(g, P_ARW, pb, 0, d,
               "axis %d: ARW %.17g, reference %.17g deg/sqrt(h) (rel %.3g; near-optimal set %.17g..%.17g); "
               "cost %.17g vs %.17g",
@@ -1490,40 +1512,20 @@ static void run_power_group(const power_group *pg)
                  "ARW_PROPERTY_CASE=n ARW_PROPERTY_VERBOSE=2)", pg->name, f, pg->name);
 }
 
-static void power_constant(void **state)
-{
-    (void)state;
-    const power_group pg = {"power_constant", 150, 0x1001, ATT_CONSTANT, 1, 2, 25, 0, 0, 0.5};
-    run_power_group(&pg);
-}
+ARW_TEST(power_constant, run_power_group(&(const power_group){"power_constant", 150, 0x1001,
+                                                              ATT_CONSTANT, 1, 2, 25, 0, 0, 0.5}))
 
-static void power_varying(void **state)
-{
-    (void)state;
-    const power_group pg = {"power_varying", 45, 0x2002, -1, 1, 2, 60, 0, 0, 0.3};
-    run_power_group(&pg);
-}
+ARW_TEST(power_varying, run_power_group(&(const power_group){"power_varying", 45, 0x2002,
+                                                             -1, 1, 2, 60, 0, 0, 0.3}))
 
-static void power_multi(void **state)
-{
-    (void)state;
-    const power_group pg = {"power_multi", 20, 0x3003, -2, 2, 8, 40, 0, 0, 0.3};
-    run_power_group(&pg);
-}
+ARW_TEST(power_multi, run_power_group(&(const power_group){"power_multi", 20, 0x3003,
+                                                           -2, 2, 8, 40, 0, 0, 0.3}))
 
-static void cep_local(void **state)
-{
-    (void)state;
-    const power_group pg = {"cep", 40, 0x4004, -2, 1, 2, 35, 1, 0, 0.0};
-    run_power_group(&pg);
-}
+ARW_TEST(cep_local, run_power_group(&(const power_group){"cep", 40, 0x4004,
+                                                         -2, 1, 2, 35, 1, 0, 0.0}))
 
-static void infeasible_power(void **state)
-{
-    (void)state;
-    const power_group pg = {"infeasible_power", 25, 0x5005, -2, 1, 3, 40, 0, 1, 0.0};
-    run_power_group(&pg);
-}
+ARW_TEST(infeasible_power, run_power_group(&(const power_group){"infeasible_power", 25, 0x5005,
+                                                                -2, 1, 3, 40, 0, 1, 0.0}))
 
 /* ---- catalog costs ---- */
 
@@ -1775,19 +1777,8 @@ static void catalog_problem(gstats *g, int index, int infeasible, uint64_t base)
     set_limits(pb, kd);
     double kb[3];
     best_allowed(pb->cost, kb);
-    if (infeasible) {
-        size_t nr = ref_requirement_count(pb->ref);
-        double *ratio = malloc(nr * sizeof *ratio);
-        assert_non_null(ratio);
-        ref_eval(pb->ref, kb, 0, ratio, NULL);
-        size_t j = pick_positive(&r, ratio, nr), jj = 0;
-        for (int i = 0; i < pb->nm; i++)
-            for (int q = 0; q < pb->m[i].nreq; q++, jj++)
-                if (jj == j)
-                    pb->m[i].req[q].factor *= ratio[j] * unif(&r, 0.3, 0.95);
-        free(ratio);
-        set_limits(pb, kd);
-    }
+    if (infeasible)
+        make_one_limit_infeasible(&r, pb, kb, 0.95, kd);
     g->problems++;
     count_coverage(g, pb);
     if (verbose >= 2)
@@ -1829,20 +1820,8 @@ static void catalog_problem(gstats *g, int index, int infeasible, uint64_t base)
     if (infeasible) {
         check(g, P_INFEAS, pb, !o.feasible, 1.0, "feasible %d for an infeasible problem", o.feasible);
         check_cert(g, pb, &o, ARW_ALLOC_INFEASIBLE);
-        if (!o.feasible) {
-            size_t nr = ref_requirement_count(pb->ref);
-            double *v = malloc(nr * sizeof *v);
-            assert_non_null(v);
-            ref_values(pb->ref, kb, v);
-            for (size_t j = 0; j < nr && j < o.nres; j++) {
-                double d = arw_rel_diff(o.res[j].best_si, v[j]);
-                check(g, P_BEST_SI, pb, d <= TOL_BEST, d,
-                      "requirement %zu: best_si %.17g, value with the best allowed grades %.17g "
-                      "(ARW %.17g %.17g %.17g deg/sqrt(h))",
-                      j, o.res[j].best_si, v[j], kb[0] / KU, kb[1] / KU, kb[2] / KU);
-            }
-            free(v);
-        }
+        if (!o.feasible)
+            check_best_values(g, pb, &o, kb, "the best allowed grades");
         goto done;
     }
     if (!o.feasible)

@@ -48,10 +48,7 @@ static arw_requirement_set *parsed_set(const char *json, double duration_s)
     arw_requirement_set *s = NULL;
     arw_status st = arw_requirements_parse(json, strlen(json), "r.json", duration_s, &s, err,
                                            sizeof err);
-    if (st != ARW_OK) {
-        print_error("%s\n", err);
-        fail();
-    }
+    assert_ok(st, "", err);
     return s;
 }
 
@@ -59,10 +56,8 @@ static arw_cost_model *parsed_cost(const char *json)
 {
     char err[512];
     arw_cost_model *m = NULL;
-    if (arw_cost_parse(json, strlen(json), "c.json", &m, err, sizeof err) != ARW_OK) {
-        print_error("%s\n", err);
-        fail();
-    }
+    arw_status st = arw_cost_parse(json, strlen(json), "c.json", &m, err, sizeof err);
+    assert_ok(st, "", err);
     return m;
 }
 
@@ -80,10 +75,7 @@ static void add_ok(arw_requirement_set *s, const arw_requirement *r)
 {
     char err[512] = "x";
     arw_status st = arw_requirements_add(s, r, err, sizeof err);
-    if (st != ARW_OK) {
-        print_error("%s\n", err);
-        fail();
-    }
+    assert_ok(st, "", err);
     assert_string_equal(err, "");
 }
 
@@ -175,12 +167,7 @@ static void add_error_d(const arw_requirement *r, double duration_s, arw_status 
     char err[512];
     arw_requirement_set *s = new_set(duration_s);
     arw_status st = arw_requirements_add(s, r, err, sizeof err);
-    if (st != want || strcmp(err, expected) != 0) {
-        print_error("status %d (%s), want %d\n  got:  %s\n  want: %s\n", (int)st,
-                    arw_status_to_string(st), (int)want, err, expected);
-        fail();
-    }
-    assert_null(strchr(err, '\n'));
+    assert_message(st, err, want, expected);
     assert_int_equal(arw_requirements_count(s), 0);
     arw_requirements_destroy(s);
 }
@@ -196,23 +183,16 @@ static void cost_error(const arw_axis_cost axis[3], const int same_for[3], arw_s
     char err[768];
     arw_cost_model *m = (arw_cost_model *)&m; /* must be set to NULL */
     arw_status st = arw_cost_create(axis, same_for, &m, err, sizeof err);
-    if (st != want || strcmp(err, expected) != 0) {
-        print_error("status %d (%s), want %d\n  got:  %s\n  want: %s\n", (int)st,
-                    arw_status_to_string(st), (int)want, err, expected);
-        fail();
-    }
+    assert_message(st, err, want, expected);
     assert_null(m);
-    assert_null(strchr(err, '\n'));
 }
 
 static arw_cost_model *cost_ok(const arw_axis_cost axis[3], const int same_for[3])
 {
     char err[512] = "x";
     arw_cost_model *m = NULL;
-    if (arw_cost_create(axis, same_for, &m, err, sizeof err) != ARW_OK) {
-        print_error("%s\n", err);
-        fail();
-    }
+    arw_status st = arw_cost_create(axis, same_for, &m, err, sizeof err);
+    assert_ok(st, "", err);
     assert_string_equal(err, "");
     return m;
 }
@@ -697,17 +677,6 @@ static void check_duration_names_built_requirements_in_s(void **state)
 
 /* ---- parse_mission: the profile's paths without wrapping its text ---- */
 
-static arw_mission *mission(const char *json)
-{
-    char err[512];
-    arw_mission *m = NULL;
-    if (arw_mission_parse(json, strlen(json), "p.json", NULL, &m, err, sizeof err) != ARW_OK) {
-        print_error("%s\n", err);
-        fail();
-    }
-    return m;
-}
-
 static void parse_mission_gives_the_profiles_paths(void **state)
 {
     (void)state;
@@ -719,7 +688,7 @@ static void parse_mission_gives_the_profiles_paths(void **state)
     snprintf(json, sizeof json, "{\"latitude_deg\": 40, \"duration_h\": 10, \"requirements\": %s}",
              reqs);
     snprintf(wrapped, sizeof wrapped, "{\"requirements\": %s}", reqs);
-    arw_mission *m = mission(json);
+    arw_mission *m = parse_mission_ok(json);
     arw_requirement_set *a = NULL, *b = parsed_set(wrapped, 10 * H);
     assert_int_equal(arw_requirements_parse_mission(m, "p.json", &a, err, sizeof err), ARW_OK);
     assert_string_equal(err, "");
@@ -733,7 +702,7 @@ static void parse_mission_gives_the_profiles_paths(void **state)
     arw_mission_destroy(m);
 
     /* the messages of the profile's text, as the CLI gives them */
-    m = mission("{\"latitude_deg\": 40, \"duration_h\": 10, \"requirements\": [{\"id\": \"a\", "
+    m = parse_mission_ok("{\"latitude_deg\": 40, \"duration_h\": 10, \"requirements\": [{\"id\": \"a\", "
                 "\"quantity\": \"heading\", \"limit_deg\": 1, \"at_h\": [11]}]}");
     a = (arw_requirement_set *)&a;
     assert_int_equal(arw_requirements_parse_mission(m, "p.json", &a, err, sizeof err),
@@ -742,7 +711,7 @@ static void parse_mission_gives_the_profiles_paths(void **state)
     assert_string_equal(err, "p.json: $.requirements[0].at_h[0]: 11 is beyond the mission's 10 h "
                              "(allowed: 0 to 10 h)");
     arw_mission_destroy(m);
-    m = mission("{\"latitude_deg\": 40, \"duration_h\": 10, \"requirements\": [{\"id\": \"a\", "
+    m = parse_mission_ok("{\"latitude_deg\": 40, \"duration_h\": 10, \"requirements\": [{\"id\": \"a\", "
                 "\"quantity\": \"heading\", \"limit_deg\": 1, \"at_h\": [1]}, {\"id\": \"a\", "
                 "\"quantity\": \"heading\", \"limit_deg\": 1, \"at_h\": [1]}]}");
     assert_int_equal(arw_requirements_parse_mission(m, NULL, &a, err, sizeof err),
@@ -750,7 +719,7 @@ static void parse_mission_gives_the_profiles_paths(void **state)
     assert_string_equal(err, "mission: $.requirements[1].id: 'a' is also the id of "
                              "$.requirements[0] (ids must be unique)");
     arw_mission_destroy(m);
-    m = mission("{\"latitude_deg\": 40, \"duration_h\": 10}");
+    m = parse_mission_ok("{\"latitude_deg\": 40, \"duration_h\": 10}");
     assert_int_equal(arw_requirements_parse_mission(m, "p.json", &a, err, sizeof err),
                      ARW_ERR_INVALID_ARGUMENT);
     assert_string_equal(err, "p.json: $.requirements: missing (the profile gives no requirements)");
@@ -1296,27 +1265,13 @@ static void out_of_memory_is_reported_without_leaks(void **state)
         arw_requirements_destroy(copy);
         arw_requirements_destroy(s);
         arw_cost_destroy(m);
-        if (st == ARW_OK) {
-            assert_int_equal(live, before);
+        if (oom_pass_done("", k, st, err, live - before))
             break;
-        }
-        if (st != ARW_ERR_NO_MEMORY || strstr(err, "out of memory") == NULL) {
-            print_error("allocation %ld fails: status %d: %s\n", k, (int)st, err);
-            fail();
-        }
-        if (live != before) {
-            print_error("allocation %ld fails: %ld blocks leaked\n", k, live - before);
-            fail();
-        }
     }
     assert_true(k > 10);
 }
 #else
-static void out_of_memory_is_reported_without_leaks(void **state)
-{
-    (void)state;
-    skip(); /* needs ARW_TEST_WRAP_MALLOC and the --wrap link options */
-}
+ARW_OOM_TEST_SKIPPED(out_of_memory_is_reported_without_leaks)
 #endif
 
 int main(void)

@@ -439,32 +439,39 @@ for i in range(1, len(a)):
         tol = 1e-9 * max(abs(x), abs(y)) + 1e-12 * scale[j]
         assert abs(x - y) <= tol, (a[0][j], a[i][0], x, y)
 '
-ok "x gyro at heading 90" predict --arw 0.003,0,0 --heading-deg 90 --format csv &&
-    cp "$T/out" "$T/x90.csv"
-ok "north-axis ARW" predict --arw-enu 0,0.003,0 --format csv && cp "$T/out" "$T/north.csv"
-if [ -f "$T/x90.csv" ] && [ -f "$T/north.csv" ]; then
-    py "$CSV_SAME" "$T/x90.csv" "$T/north.csv"
-    expect "x gyro at heading 90 deg == north-axis ARW (rel 1e-9)" $? "$(cat "$T/py")"
-fi
+
+# predict_csv FILE NAME ARGS...: 'arwalloc predict ARGS --format csv' (the
+# check NAME), its CSV saved in FILE.
+predict_csv() {
+    predict_csv_file=$1
+    predict_csv_name=$2
+    shift 2
+    ok "$predict_csv_name" predict "$@" --format csv && cp "$T/out" "$predict_csv_file"
+}
+
+# csv_same WHAT A B: the CSV files A and B (when both were made) agree, as
+# CSV_SAME says.
+csv_same() {
+    if [ -f "$2" ] && [ -f "$3" ]; then
+        py "$CSV_SAME" "$2" "$3"
+        expect "$1" $? "$(cat "$T/py")"
+    fi
+}
+predict_csv "$T/x90.csv" "x gyro at heading 90" --arw 0.003,0,0 --heading-deg 90
+predict_csv "$T/north.csv" "north-axis ARW" --arw-enu 0,0.003,0
+csv_same "x gyro at heading 90 deg == north-axis ARW (rel 1e-9)" "$T/x90.csv" "$T/north.csv"
 
 # And the y (forward) gyro at heading 90 deg is east-axis noise.
-ok "y gyro at heading 90" predict --arw 0,0.003,0 --heading-deg 90 --format csv &&
-    cp "$T/out" "$T/y90.csv"
-ok "east-axis ARW" predict --arw-enu 0.003,0,0 --format csv && cp "$T/out" "$T/east.csv"
-if [ -f "$T/y90.csv" ] && [ -f "$T/east.csv" ]; then
-    py "$CSV_SAME" "$T/y90.csv" "$T/east.csv"
-    expect "y gyro at heading 90 deg == east-axis ARW (rel 1e-9)" $? "$(cat "$T/py")"
-fi
+predict_csv "$T/y90.csv" "y gyro at heading 90" --arw 0,0.003,0 --heading-deg 90
+predict_csv "$T/east.csv" "east-axis ARW" --arw-enu 0.003,0,0
+csv_same "y gyro at heading 90 deg == east-axis ARW (rel 1e-9)" "$T/y90.csv" "$T/east.csv"
 
 # ---- mission profiles ----
 
 # The paper's profile gives the same numbers as the paper's default case.
-ok "paper profile" predict "$PROFILES/paper.json" --format csv && cp "$T/out" "$T/paper_profile.csv"
-ok "default case" predict --format csv && cp "$T/out" "$T/default.csv"
-if [ -f "$T/paper_profile.csv" ] && [ -f "$T/default.csv" ]; then
-    py "$CSV_SAME" "$T/paper_profile.csv" "$T/default.csv"
-    expect "paper.json == the default case (rel 1e-9)" $? "$(cat "$T/py")"
-fi
+predict_csv "$T/paper_profile.csv" "paper profile" "$PROFILES/paper.json"
+predict_csv "$T/default.csv" "default case"
+csv_same "paper.json == the default case (rel 1e-9)" "$T/paper_profile.csv" "$T/default.csv"
 
 # A profile's duration sets the grid, its gyros and history are used, and the
 # JSON says so; an attitude option replaces the history.
@@ -498,14 +505,11 @@ assert d["arw_deg_per_sqrt_h"]["x"] == 0.001
     expect "profile: options override latitude, ARW, times and attitude" $? "$(cat "$T/py")"
 fi
 # the overridden attitude equals the same run without a profile
-ok "override run" predict "$PROFILES/patrol_72h.json" --heading-deg 30 --latitude-deg 10 --times-h 1,2 \
-    --arw 0.001,0.001,0.001 --format csv && cp "$T/out" "$T/ov.csv"
-ok "plain run" predict --heading-deg 30 --latitude-deg 10 --times-h 1,2 --arw 0.001,0.001,0.001 \
-    --format csv && cp "$T/out" "$T/plain.csv"
-if [ -f "$T/ov.csv" ] && [ -f "$T/plain.csv" ]; then
-    py "$CSV_SAME" "$T/ov.csv" "$T/plain.csv"
-    expect "profile + constant attitude == no profile" $? "$(cat "$T/py")"
-fi
+predict_csv "$T/ov.csv" "override run" "$PROFILES/patrol_72h.json" --heading-deg 30 --latitude-deg 10 \
+    --times-h 1,2 --arw 0.001,0.001,0.001
+predict_csv "$T/plain.csv" "plain run" --heading-deg 30 --latitude-deg 10 --times-h 1,2 \
+    --arw 0.001,0.001,0.001
+csv_same "profile + constant attitude == no profile" "$T/ov.csv" "$T/plain.csv"
 ok "paper model on the paper profile" predict "$PROFILES/paper.json" --model paper --format csv
 for f in "$PROFILES"/*.json; do
     [ "$(basename "$f")" = schema.json ] && continue

@@ -84,6 +84,34 @@ static void run_vs_exact(const arw_attitude_history *h, double lat_deg, const do
     free(se);
 }
 
+/* run_vs_exact at 39.9121 deg, the test's worst reported (report, tol),
+ * and h destroyed. */
+static void expect_exact_chain(arw_attitude_history *h, const double *t, size_t n,
+                               const double k[3], double tol, const char *label,
+                               const char *report)
+{
+    run_vs_exact(h, 39.9121, t, n, k, tol, label);
+    arw_worst_report(&w_test, report, tol);
+    arw_history_destroy(h);
+}
+
+/* Model m (initialised) on history h against m at the one attitude heading
+ * 30, pitch 10, roll -5 deg that h holds, at times t[0..n) (n <= 8), the
+ * test's worst reported (report, tol). */
+static void expect_one_attitude(const arw_model *m, const arw_attitude_history *h,
+                                const double *t, size_t n, const double k[3], double tol,
+                                const char *label, const char *report)
+{
+    double sh[8][ARW_MOMENT_COUNT][3], s1[8][ARW_MOMENT_COUNT][3], c[3][3];
+    assert_true(n <= 8);
+    arw_attitude_dcm(30 * D2R, 10 * D2R, -5 * D2R, c);
+    assert_int_equal(arw_model_sensitivity_history(m, h, t, n, sh), ARW_OK);
+    assert_int_equal(arw_model_sensitivity(m, c, t, n, s1), ARW_OK);
+    for (size_t i = 0; i < n; i++)
+        compare_sens(sh[i], s1[i], k, tol, label, t[i]);
+    arw_worst_report(&w_test, report, tol);
+}
+
 static void segments_match_the_exact_chain(void **state)
 {
     (void)state;
@@ -139,9 +167,8 @@ static void held_samples_at_1hz_match_the_exact_chain(void **state)
     for (int i = 0; i <= 24; i++)
         t[i] = 300.0 * i;
     const double k[3] = {1.0, 0.5, 2.0};
-    run_vs_exact(h, 39.9121, t, 25, k, TOL_SAMPLES, "1 Hz samples");
-    arw_worst_report(&w_test, "closed vs exact chain, 2 h of 1 Hz samples", TOL_SAMPLES);
-    arw_history_destroy(h);
+    expect_exact_chain(h, t, 25, k, TOL_SAMPLES, "1 Hz samples",
+                       "closed vs exact chain, 2 h of 1 Hz samples");
 }
 
 static void constant_attitude_as_1000_segments_equals_one_attitude(void **state)
@@ -161,14 +188,9 @@ static void constant_attitude_as_1000_segments_equals_one_attitude(void **state)
     arw_model m;
     arw__model_init(&m, ARW_MODEL_CLOSED, NULL, 39.9121 * D2R);
     double t[5] = {100.0, 3600.0, 10 * 3600.0, 30 * 3600.0 + 17.0, dur};
-    double sh[5][ARW_MOMENT_COUNT][3], s1[5][ARW_MOMENT_COUNT][3], c[3][3];
-    arw_attitude_dcm(30 * D2R, 10 * D2R, -5 * D2R, c);
-    assert_int_equal(arw_model_sensitivity_history(&m, h, t, 5, sh), ARW_OK);
-    assert_int_equal(arw_model_sensitivity(&m, c, t, 5, s1), ARW_OK);
     const double k[3] = {1.0, 2.0, 3.0};
-    for (int i = 0; i < 5; i++)
-        compare_sens(sh[i], s1[i], k, TOL_1000_SEGMENTS, "1000 segments", t[i]);
-    arw_worst_report(&w_test, "1000 equal segments vs one attitude", TOL_1000_SEGMENTS);
+    expect_one_attitude(&m, h, t, 5, k, TOL_1000_SEGMENTS, "1000 segments",
+                        "1000 equal segments vs one attitude");
     arw_history_destroy(h);
     free(seg);
 }
@@ -213,11 +235,8 @@ static void fast_rotation_averages_the_horizontal_gyros(void **state)
     (void)state;
     /* continuous rotation about z at 6 deg/s, Kx != Ky: after 1 h the errors
      * equal those of a fixed IMU with Kx = Ky = sqrt((Kx^2 + Ky^2)/2) */
-    arw_rotation r = {0};
-    r.kind = ARW_ROTATION_CONTINUOUS;
-    r.axis_count = 1;
-    r.axes[0] = 2;
-    r.rate_rad_per_s[0] = 6 * D2R;
+    arw_rotation r = {.kind = ARW_ROTATION_CONTINUOUS, .axis_count = 1, .axes = {2},
+                      .rate_rad_per_s = {6 * D2R}};
     arw_attitude_history *h = NULL;
     assert_int_equal(arw_history_from_rotation(&r, 2 * 3600.0, &h, NULL, 0), ARW_OK);
     arw_model m;
@@ -250,37 +269,24 @@ static void fast_rotation_averages_the_horizontal_gyros(void **state)
 static void continuous_rotation_matches_a_finely_held_exact_chain(void **state)
 {
     (void)state;
-    arw_rotation r = {0};
-    r.kind = ARW_ROTATION_CONTINUOUS;
-    r.axis_count = 2;
-    r.axes[0] = 2;
-    r.axes[1] = 0;
-    r.rate_rad_per_s[0] = 6 * D2R;
-    r.rate_rad_per_s[1] = 1.5 * D2R;
-    r.base_heading_rad = 20 * D2R;
+    arw_rotation r = {.kind = ARW_ROTATION_CONTINUOUS, .axis_count = 2, .axes = {2, 0},
+                      .rate_rad_per_s = {6 * D2R, 1.5 * D2R}, .base_heading_rad = 20 * D2R};
     arw_attitude_history *h = NULL;
     assert_int_equal(arw_history_from_rotation(&r, 1800.0, &h, NULL, 0), ARW_OK);
     double t[4] = {60.0, 600.0, 1200.0, 1800.0};
     const double k[3] = {1.0, 3.0, 0.5};
     /* the exact chain holds the attitude over 0.002 rad steps: O(1e-7) */
-    run_vs_exact(h, 39.9121, t, 4, k, TOL_CONTINUOUS, "two-axis continuous rotation");
-    arw_worst_report(&w_test, "closed vs exact chain, continuous rotation", TOL_CONTINUOUS);
-    arw_history_destroy(h);
+    expect_exact_chain(h, t, 4, k, TOL_CONTINUOUS, "two-axis continuous rotation",
+                       "closed vs exact chain, continuous rotation");
 }
 
 static void indexed_rotation_matches_the_exact_chain(void **state)
 {
     (void)state;
     static const double pos[4][2] = {{0, 0}, {M_PI, 0}, {M_PI, M_PI}, {0, M_PI}};
-    arw_rotation r = {0};
-    r.kind = ARW_ROTATION_INDEXED;
-    r.axis_count = 2;
-    r.axes[0] = 2;
-    r.axes[1] = 1;
-    r.position_count = 4;
-    r.positions_rad = pos;
-    r.dwell_s = 300.0;
-    r.slew_rate_rad_per_s = 10 * D2R;
+    arw_rotation r = {.kind = ARW_ROTATION_INDEXED, .axis_count = 2, .axes = {2, 1},
+                      .position_count = 4, .positions_rad = pos, .dwell_s = 300.0,
+                      .slew_rate_rad_per_s = 10 * D2R};
     arw_attitude_history *h = NULL;
     assert_int_equal(arw_history_from_rotation(&r, 4 * 3600.0, &h, NULL, 0), ARW_OK);
     /* the attitude: dwell at position 0, then slew about z */
@@ -296,9 +302,8 @@ static void indexed_rotation_matches_the_exact_chain(void **state)
     for (int i = 0; i <= 8; i++)
         t[i] = 1800.0 * i;
     const double k[3] = {1.0, 3.0, 0.5};
-    run_vs_exact(h, 39.9121, t, 9, k, TOL_INDEXED, "indexed two-axis");
-    arw_worst_report(&w_test, "closed vs exact chain, indexed rotation", TOL_INDEXED);
-    arw_history_destroy(h);
+    expect_exact_chain(h, t, 9, k, TOL_INDEXED, "indexed two-axis",
+                       "closed vs exact chain, indexed rotation");
 }
 
 /* A constant attitude given as 1 Hz samples: the exact chain (which sums
@@ -321,15 +326,10 @@ static void exact_chain_over_equal_steps_equals_one_attitude(void **state)
     arw_model me;
     assert_int_equal(arw__model_init(&me, ARW_MODEL_EXACT, NULL, 39.9121 * D2R), ARW_OK);
     /* inside and at the ends of blocks of 64 steps, and off the 1 s grid */
-    double t[7] = {10.0, 64.0, 100.5, 2000.0, 4321.25, 9000.0, 10000.0}, c[3][3];
-    double sh[7][ARW_MOMENT_COUNT][3], s1[7][ARW_MOMENT_COUNT][3];
-    arw_attitude_dcm(30 * D2R, 10 * D2R, -5 * D2R, c);
-    assert_int_equal(arw_model_sensitivity_history(&me, h, t, 7, sh), ARW_OK);
-    assert_int_equal(arw_model_sensitivity(&me, c, t, 7, s1), ARW_OK);
+    double t[7] = {10.0, 64.0, 100.5, 2000.0, 4321.25, 9000.0, 10000.0};
     const double k[3] = {1.0, 2.0, 0.3};
-    for (int i = 0; i < 7; i++)
-        compare_sens(sh[i], s1[i], k, TOL_EXACT_CHAIN, "exact chain, 10000 equal steps", t[i]);
-    arw_worst_report(&w_test, "exact chain of 10000 steps vs one attitude", TOL_EXACT_CHAIN);
+    expect_one_attitude(&me, h, t, 7, k, TOL_EXACT_CHAIN, "exact chain, 10000 equal steps",
+                        "exact chain of 10000 steps vs one attitude");
     arw_history_destroy(h);
     free(s);
 }

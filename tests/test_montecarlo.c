@@ -165,6 +165,22 @@ static void closed_model_lies_inside_the_99_percent_band(void **state)
     case_free(&c);
 }
 
+/* The runs of mc over SMALL_HOURS (what names them in the message): the
+ * closed model (inside_fraction's lat, h, nav, k) lies inside the band, and
+ * with the ARW doubled it does not. */
+static void expect_inside_the_band(arw_montecarlo *mc, const char *what, double lat,
+                                   const arw_attitude_history *h, int nav, const double k[3])
+{
+    mc_case c;
+    run_mc(mc, SMALL_HOURS, &c);
+    double f = inside_fraction(&c, lat, h, nav, k, 1.0, ARW_MODEL_CLOSED);
+    double f2 = inside_fraction(&c, lat, h, nav, k, 2.0, ARW_MODEL_CLOSED);
+    print_message("%s: inside the band: closed %.4f, ARW x2 %.4f\n", what, f, f2);
+    assert_true(f >= SMALL_INSIDE);
+    assert_true(f2 < REQUIRED_INSIDE);
+    case_free(&c);
+}
+
 /* ---- continuous rotation modulation (the bundled single-axis profile) ---- */
 
 static void rotation_profile_lies_inside_the_band(void **state)
@@ -185,16 +201,9 @@ static void rotation_profile_lies_inside_the_band(void **state)
     assert_int_equal(arw_montecarlo_set_attitude_history(mc, h), ARW_OK);
     assert_int_equal(arw_montecarlo_set_gyros(mc, k), ARW_OK);
     assert_int_equal(arw_montecarlo_set_runs(mc, SMALL_RUNS, SEED + 1), ARW_OK);
-    mc_case c;
-    run_mc(mc, SMALL_HOURS, &c);
-    double f = inside_fraction(&c, lat, h, 0, k, 1.0, ARW_MODEL_CLOSED);
-    double f2 = inside_fraction(&c, lat, h, 0, k, 2.0, ARW_MODEL_CLOSED);
-    print_message("rotation: inside the band: closed %.4f, ARW x2 %.4f\n", f, f2);
-    assert_true(f >= SMALL_INSIDE);
-    assert_true(f2 < REQUIRED_INSIDE);
+    expect_inside_the_band(mc, "rotation", lat, h, 0, k);
     arw_montecarlo_destroy(mc);
     arw_mission_destroy(m);
-    case_free(&c);
 }
 
 /* ---- the paper's Eq. 17: noise in navigation directions ---- */
@@ -204,12 +213,8 @@ static void navigation_noise_matches_navigation_axis_model(void **state)
     (void)state;
     /* east and up sources only, on a turning vehicle: attitude plays no part */
     const double k[3] = {0.003 * KU, 0.0, 0.002 * KU};
-    arw_rotation rot = {0};
-    rot.kind = ARW_ROTATION_CONTINUOUS;
-    rot.axis_count = 1;
-    rot.axes[0] = 2;
-    rot.rate_rad_per_s[0] = 3 * D2R;
-    rot.base_pitch_rad = 15 * D2R;
+    arw_rotation rot = {.kind = ARW_ROTATION_CONTINUOUS, .axis_count = 1, .axes = {2},
+                        .rate_rad_per_s = {3 * D2R}, .base_pitch_rad = 15 * D2R};
     arw_attitude_history *h = NULL;
     assert_int_equal(arw_history_from_rotation(&rot, HOURS * 3600, &h, NULL, 0), ARW_OK);
     arw_montecarlo *mc = arw_montecarlo_create();
@@ -217,17 +222,9 @@ static void navigation_noise_matches_navigation_axis_model(void **state)
     assert_int_equal(arw_montecarlo_set_attitude_history(mc, h), ARW_OK);
     assert_int_equal(arw_montecarlo_set_navigation_noise(mc, k), ARW_OK);
     assert_int_equal(arw_montecarlo_set_runs(mc, SMALL_RUNS, SEED + 2), ARW_OK);
-    mc_case c;
-    run_mc(mc, SMALL_HOURS, &c);
-    double lat = ARW_PAPER_LATITUDE_DEG * D2R;
-    double f = inside_fraction(&c, lat, NULL, 1, k, 1.0, ARW_MODEL_CLOSED);
-    double f2 = inside_fraction(&c, lat, NULL, 1, k, 2.0, ARW_MODEL_CLOSED);
-    print_message("Eq. 17 noise: inside the band: closed %.4f, ARW x2 %.4f\n", f, f2);
-    assert_true(f >= SMALL_INSIDE);
-    assert_true(f2 < REQUIRED_INSIDE);
+    expect_inside_the_band(mc, "Eq. 17 noise", ARW_PAPER_LATITUDE_DEG * D2R, NULL, 1, k);
     arw_montecarlo_destroy(mc);
     arw_history_destroy(h);
-    case_free(&c);
 }
 
 /* ---- reproducibility ---- */

@@ -59,13 +59,8 @@ static void expand(char *out, size_t size, const char *expected)
 static void check_failed(arw_status st, const arw_mission *m, const char *err, arw_status want,
                          const char *expected)
 {
-    if (st != want || strcmp(err, expected) != 0) {
-        print_error("status %d (%s), want %d\n  got:  %s\n  want: %s\n", (int)st,
-                    arw_status_to_string(st), (int)want, err, expected);
-        fail();
-    }
+    assert_message(st, err, want, expected);
     assert_null(m);
-    assert_null(strchr(err, '\n'));
 }
 
 /* Loads tests/profile_cases/name; '@' in expected stands for that folder. */
@@ -102,27 +97,14 @@ static arw_mission *load_ok(const char *name)
     char path[1200], err[1024];
     case_path(path, sizeof path, name);
     arw_mission *m = NULL;
-    arw_status st = arw_mission_load(path, &m, err, sizeof err);
-    if (st != ARW_OK) {
-        print_error("%s: %s\n", name, err);
-        fail();
-    }
+    char what[128];
+    snprintf(what, sizeof what, "%s: ", name);
+    assert_ok(arw_mission_load(path, &m, err, sizeof err), what, err);
     assert_non_null(m);
     assert_string_equal(err, "");
     return m;
 }
 
-static arw_mission *parse_ok(const char *json)
-{
-    char err[1024];
-    arw_mission *m = NULL;
-    arw_status st = arw_mission_parse(json, strlen(json), "p.json", NULL, &m, err, sizeof err);
-    if (st != ARW_OK) {
-        print_error("%s\n", err);
-        fail();
-    }
-    return m;
-}
 
 static void check_dcm(const double got[3][3], const double want[3][3], const char *what)
 {
@@ -180,12 +162,7 @@ static void check_rotated(const arw_attitude_history *h, double t, double base_h
 
 /* ---- bad inputs, from fixture files ---- */
 
-#define BAD_FILE(test, file, status, message)                                                    \
-    static void test(void **state)                                                               \
-    {                                                                                            \
-        (void)state;                                                                             \
-        expect_load_error(file, status, message);                                                \
-    }
+#define BAD_FILE(test, file, status, message) ARW_TEST(test, expect_load_error(file, status, message))
 
 BAD_FILE(malformed_json_names_line_and_column, "bad_malformed.json", ARW_ERR_INVALID_ARGUMENT,
          "@/bad_malformed.json:3:17: malformed JSON: expected a value, got ','")
@@ -335,12 +312,7 @@ static void csv_over_the_size_limit(void **state)
 
 /* ---- bad inputs, inline ---- */
 
-#define BAD_TEXT(test, json, status, message)                                                    \
-    static void test(void **state)                                                               \
-    {                                                                                            \
-        (void)state;                                                                             \
-        expect_parse_error(json, status, message);                                               \
-    }
+#define BAD_TEXT(test, json, status, message) ARW_TEST(test, expect_parse_error(json, status, message))
 
 #define HEAD "{\"latitude_deg\": 10, \"duration_h\": 1, "
 
@@ -532,7 +504,7 @@ BAD_TEXT(pattern_too_many_segments,
 static void a_pattern_repeats_its_legs_to_the_end(void **state)
 {
     (void)state;
-    arw_mission *pat = parse_ok("{\"latitude_deg\": 40, \"duration_h\": 720, \"attitude\": {\"pattern\": "
+    arw_mission *pat = parse_mission_ok("{\"latitude_deg\": 40, \"duration_h\": 720, \"attitude\": {\"pattern\": "
                                 "{\"period_h\": 12, \"legs\": [{\"start_h\": 0, \"heading_deg\": 45, "
                                 "\"roll_deg\": 1}, {\"start_h\": 6, \"heading_deg\": 225, \"pitch_deg\": -0.5}]}}}");
     char text[16384];
@@ -544,15 +516,11 @@ static void a_pattern_repeats_its_legs_to_the_end(void **state)
                                 k ? ", " : "", 6 * k, k % 2 ? 225 : 45, k % 2 ? "-0.5" : "0",
                                 k % 2 ? "0" : "1");
     snprintf(text + len, sizeof text - len, "]}}");
-    arw_mission *seg = parse_ok(text);
-    for (double t = 0.0; t <= 720.0 * 3600.0; t += 1234.5) {
-        double a[3][3], b[3][3];
-        assert_int_equal(arw_history_dcm(arw_mission_history(pat), t, a), ARW_OK);
-        assert_int_equal(arw_history_dcm(arw_mission_history(seg), t, b), ARW_OK);
-        assert_memory_equal(a, b, sizeof a);
-    }
+    arw_mission *seg = parse_mission_ok(text);
+    assert_same_history(arw_mission_history(pat), arw_mission_history(seg), 720.0 * 3600.0,
+                        1234.5);
     /* a period that does not divide the mission: the last period is cut */
-    arw_mission *cut = parse_ok("{\"latitude_deg\": 40, \"duration_h\": 10, \"attitude\": {\"pattern\": "
+    arw_mission *cut = parse_mission_ok("{\"latitude_deg\": 40, \"duration_h\": 10, \"attitude\": {\"pattern\": "
                                 "{\"period_h\": 4, \"legs\": [{\"start_h\": 0}, {\"start_h\": 3, "
                                 "\"heading_deg\": 90}]}}}");
     double c9[3][3], c11[3][3], c36[3][3];
@@ -579,16 +547,11 @@ BAD_TEXT(sample_after_the_end,
 static void sample_at_the_end_holds_for_no_time(void **state)
 {
     (void)state;
-    arw_mission *with = parse_ok(HEAD "\"attitude\": {\"samples\": [[0, 0, 0, 0], [1800, 30, 0, 0], "
+    arw_mission *with = parse_mission_ok(HEAD "\"attitude\": {\"samples\": [[0, 0, 0, 0], [1800, 30, 0, 0], "
                                       "[3600, 90, 0, 0]]}}");
-    arw_mission *seg = parse_ok(HEAD "\"attitude\": {\"segments\": [{\"start_h\": 0}, "
+    arw_mission *seg = parse_mission_ok(HEAD "\"attitude\": {\"segments\": [{\"start_h\": 0}, "
                                      "{\"start_h\": 0.5, \"heading_deg\": 30}]}}");
-    for (double t = 0.0; t <= 3600.0; t += 450.0) {
-        double a[3][3], b[3][3];
-        assert_int_equal(arw_history_dcm(arw_mission_history(with), t, a), ARW_OK);
-        assert_int_equal(arw_history_dcm(arw_mission_history(seg), t, b), ARW_OK);
-        assert_memory_equal(a, b, sizeof a);
-    }
+    assert_same_history(arw_mission_history(with), arw_mission_history(seg), 3600.0, 450.0);
     arw_mission_destroy(with);
     arw_mission_destroy(seg);
 }
@@ -902,6 +865,15 @@ static void csv_numbers_ignore_the_locale(void **state)
 
 /* ---- good profiles ---- */
 
+/* The closed model accepts the mission's Earth and latitude. */
+static void check_model_accepts(const arw_mission *m)
+{
+    arw_earth e = arw_mission_earth(m);
+    arw_model model;
+    assert_int_equal(arw__model_init(&model, ARW_MODEL_CLOSED, &e, arw_mission_latitude_rad(m)),
+                     ARW_OK);
+}
+
 static void minimal_profile_gets_the_defaults(void **state)
 {
     (void)state;
@@ -923,9 +895,7 @@ static void minimal_profile_gets_the_defaults(void **state)
     check_held(h, 0, 0, 0, 0);
     check_held(h, 36 * 3600.0, 0, 0, 0);
     check_held(h, 72 * 3600.0, 0, 0, 0);
-    arw_model model;
-    assert_int_equal(arw__model_init(&model, ARW_MODEL_CLOSED, &e, arw_mission_latitude_rad(m)),
-                     ARW_OK);
+    check_model_accepts(m);
     arw_mission_destroy(m);
 }
 
@@ -957,72 +927,57 @@ static void check_sample_history(const arw_mission *m)
     check_held(h, 1800, 30, -1, 0.5);
 }
 
-static void samples_hold_until_the_next_sample(void **state)
+/* Profile name: the latitude, and the sample history above. */
+static void expect_sample_history(const char *name, double latitude_deg)
 {
-    (void)state;
-    arw_mission *m = load_ok("good_samples.json");
-    assert_close(arw_mission_latitude_rad(m), -33.5 * ARW_DEG_TO_RAD, 1e-15, 0, "latitude");
+    arw_mission *m = load_ok(name);
+    assert_close(arw_mission_latitude_rad(m), latitude_deg * ARW_DEG_TO_RAD, 1e-15, 0,
+                 "latitude");
     check_sample_history(m);
     arw_mission_destroy(m);
 }
 
-static void samples_csv_with_crlf_and_no_final_newline(void **state)
-{
-    (void)state;
-    arw_mission *m = load_ok("good_samples_csv.json");
-    assert_close(arw_mission_latitude_rad(m), 60 * ARW_DEG_TO_RAD, 1e-15, 0, "latitude");
-    check_sample_history(m);
-    arw_mission_destroy(m);
-}
+ARW_TEST(samples_hold_until_the_next_sample, expect_sample_history("good_samples.json", -33.5))
+ARW_TEST(samples_csv_with_crlf_and_no_final_newline,
+         expect_sample_history("good_samples_csv.json", 60))
 
-static void continuous_rotation_about_z(void **state)
+/* A rotation's attitude at time t: check_rotated's arguments. */
+typedef struct rotated_at {
+    double t, base_heading_deg;
+    char a0;
+    double theta0_deg;
+    char a1;
+    double theta1_deg;
+} rotated_at;
+
+/* Profile name's history at each time of want[0..n). */
+static void expect_rotation(const char *name, const rotated_at *want, size_t n)
 {
-    (void)state;
-    arw_mission *m = load_ok("good_rotation_continuous.json");
+    arw_mission *m = load_ok(name);
     const arw_attitude_history *h = arw_mission_history(m);
-    check_rotated(h, 0, 45, 'z', 0, 0, 0);
-    check_rotated(h, 10, 45, 'z', 60, 0, 0);
-    check_rotated(h, 75, 45, 'z', 450, 0, 0);
+    for (size_t i = 0; i < n; i++)
+        check_rotated(h, want[i].t, want[i].base_heading_deg, want[i].a0, want[i].theta0_deg,
+                      want[i].a1, want[i].theta1_deg);
     arw_mission_destroy(m);
 }
 
-static void continuous_rotation_about_two_axes(void **state)
-{
-    (void)state;
-    arw_mission *m = load_ok("good_rotation_two_axes.json");
-    const arw_attitude_history *h = arw_mission_history(m);
-    check_rotated(h, 20, 0, 'z', 120, 'x', 10);
-    arw_mission_destroy(m);
-}
+#define ROTATION_TEST(test, file, ...)                                                          \
+    ARW_TEST(test, static const rotated_at want[] = {__VA_ARGS__};                              \
+             expect_rotation(file, want, sizeof want / sizeof want[0]))
 
+ROTATION_TEST(continuous_rotation_about_z, "good_rotation_continuous.json",
+              {0, 45, 'z', 0, 0, 0}, {10, 45, 'z', 60, 0, 0}, {75, 45, 'z', 450, 0, 0})
+ROTATION_TEST(continuous_rotation_about_two_axes, "good_rotation_two_axes.json",
+              {20, 0, 'z', 120, 'x', 10})
 /* positions 0 and 180 deg, dwell 300 s, slew 10 deg/s (18 s): a 636 s cycle */
-static void indexed_rotation_dwells_and_slews(void **state)
-{
-    (void)state;
-    arw_mission *m = load_ok("good_rotation_indexed.json");
-    const arw_attitude_history *h = arw_mission_history(m);
-    check_rotated(h, 100, 0, 'z', 0, 0, 0);
-    check_rotated(h, 309, 0, 'z', 90, 0, 0);
-    check_rotated(h, 400, 0, 'z', 180, 0, 0);
-    check_rotated(h, 627, 0, 'z', 90, 0, 0);
-    check_rotated(h, 636 + 100, 0, 'z', 0, 0, 0);
-    arw_mission_destroy(m);
-}
-
+ROTATION_TEST(indexed_rotation_dwells_and_slews, "good_rotation_indexed.json",
+              {100, 0, 'z', 0, 0, 0}, {309, 0, 'z', 90, 0, 0}, {400, 0, 'z', 180, 0, 0},
+              {627, 0, 'z', 90, 0, 0}, {636 + 100, 0, 'z', 0, 0, 0})
 /* [[0,0],[90,0],[90,90]], dwell 60 s, 9 deg/s: slews of 10, 10 and 10 s */
-static void indexed_rotation_about_two_axes(void **state)
-{
-    (void)state;
-    arw_mission *m = load_ok("good_rotation_indexed_two_axes.json");
-    const arw_attitude_history *h = arw_mission_history(m);
-    check_rotated(h, 30, 0, 'z', 0, 'x', 0);
-    check_rotated(h, 65, 0, 'z', 45, 'x', 0);
-    check_rotated(h, 100, 0, 'z', 90, 'x', 0);
-    check_rotated(h, 135, 0, 'z', 90, 'x', 45);
-    check_rotated(h, 170, 0, 'z', 90, 'x', 90);
-    check_rotated(h, 205, 0, 'z', 45, 'x', 45); /* back to the first: both axes move */
-    arw_mission_destroy(m);
-}
+ROTATION_TEST(indexed_rotation_about_two_axes, "good_rotation_indexed_two_axes.json",
+              {30, 0, 'z', 0, 'x', 0}, {65, 0, 'z', 45, 'x', 0}, {100, 0, 'z', 90, 'x', 0},
+              {135, 0, 'z', 90, 'x', 45}, {170, 0, 'z', 90, 'x', 90},
+              {205, 0, 'z', 45, 'x', 45}) /* back to the first: both axes move */
 
 static void full_profile_round_trips(void **state)
 {
@@ -1068,9 +1023,7 @@ static void full_profile_round_trips(void **state)
     assert_int_equal(cJSON_GetArraySize(cJSON_GetObjectItemCaseSensitive(cost, "empty")), 0);
     cJSON_Delete(cost);
 
-    arw_model model;
-    assert_int_equal(arw__model_init(&model, ARW_MODEL_CLOSED, &e, arw_mission_latitude_rad(m)),
-                     ARW_OK);
+    check_model_accepts(m);
     arw_mission_destroy(m);
 }
 
@@ -1086,13 +1039,10 @@ static void limits_match_the_model(void **state)
              "{\"latitude_deg\": -89, \"duration_h\": 100000, \"earth\": {\"rate_rad_per_s\": "
              "%.17g}}",
              max_rate);
-    arw_mission *m = parse_ok(json);
-    arw_earth e = arw_mission_earth(m);
-    arw_model model;
-    assert_int_equal(arw__model_init(&model, ARW_MODEL_CLOSED, &e, arw_mission_latitude_rad(m)),
-                     ARW_OK);
+    arw_mission *m = parse_mission_ok(json);
+    check_model_accepts(m);
     arw_mission_destroy(m);
-    m = parse_ok(HEAD "\"attitude\": {\"segments\": [{\"start_h\": 0, \"pitch_deg\": 90}, "
+    m = parse_mission_ok(HEAD "\"attitude\": {\"segments\": [{\"start_h\": 0, \"pitch_deg\": 90}, "
                       "{\"start_h\": 0.5, \"pitch_deg\": -90}]}}");
     check_held(arw_mission_history(m), 2000, 0, -90, 0);
     arw_mission_destroy(m);
@@ -1101,7 +1051,7 @@ static void limits_match_the_model(void **state)
 static void bom_whitespace_and_odd_keys_are_fine(void **state)
 {
     (void)state;
-    arw_mission *m = parse_ok("\xEF\xBB\xBF \r\n\t{\"latitude_deg\": 1e1, \"duration_h\": 1, "
+    arw_mission *m = parse_mission_ok("\xEF\xBB\xBF \r\n\t{\"latitude_deg\": 1e1, \"duration_h\": 1, "
                               "\"name\": \"\\u00e9\\ud83d\\ude00\", \"cost\": {\"\": 1, \"a b\": "
                               "[], \"x\": 1e-400}}\n");
     assert_string_equal(arw_mission_name(m), "\xC3\xA9\xF0\x9F\x98\x80");
@@ -1154,26 +1104,19 @@ static void oom_one(const char *name)
     cJSON_Hooks hooks = {__wrap_malloc, __wrap_free};
     cJSON_InitHooks(&hooks);
     long k;
+    char what[128];
+    snprintf(what, sizeof what, "%s, ", name);
     for (k = 0; k < 100000; k++) {
         long before = live;
         arw_mission *m = NULL;
         countdown = k;
         arw_status st = arw_mission_load(path, &m, err, sizeof err);
         countdown = -1;
-        if (st == ARW_OK) {
-            arw_mission_destroy(m);
-            assert_int_equal(live, before);
+        if (st != ARW_OK)
+            assert_null(m);
+        arw_mission_destroy(m);
+        if (oom_pass_done(what, k, st, err, live - before))
             break;
-        }
-        if (st != ARW_ERR_NO_MEMORY || strstr(err, "out of memory") == NULL) {
-            print_error("%s, allocation %ld fails: status %d: %s\n", name, k, (int)st, err);
-            fail();
-        }
-        assert_null(m);
-        if (live != before) {
-            print_error("%s, allocation %ld fails: %ld blocks leaked\n", name, k, live - before);
-            fail();
-        }
     }
     cJSON_InitHooks(NULL);
     print_message("%s: each of %ld allocations failed once\n", name, k);
@@ -1191,11 +1134,7 @@ static void out_of_memory_everywhere_is_reported_without_leaks(void **state)
         oom_one(names[i]);
 }
 #else
-static void out_of_memory_everywhere_is_reported_without_leaks(void **state)
-{
-    (void)state;
-    skip(); /* needs ARW_TEST_WRAP_MALLOC and the --wrap link options */
-}
+ARW_OOM_TEST_SKIPPED(out_of_memory_everywhere_is_reported_without_leaks)
 #endif
 
 int main(int argc, char **argv)

@@ -26,13 +26,8 @@
 static void check_failed(arw_status st, const void *out, const char *err, arw_status want,
                          const char *expected)
 {
-    if (st != want || strcmp(err, expected) != 0) {
-        print_error("status %d (%s), want %d\n  got:  %s\n  want: %s\n", (int)st,
-                    arw_status_to_string(st), (int)want, err, expected);
-        fail();
-    }
+    assert_message(st, err, want, expected);
     assert_null(out);
-    assert_null(strchr(err, '\n'));
 }
 
 /* Parses json as "r.json" with a 72 h mission. */
@@ -59,10 +54,7 @@ static arw_requirement_set *req_ok_d(const char *json, double duration_h)
     arw_status st =
         arw_requirements_parse(json, strlen(json), "r.json", duration_h * 3600.0, &s, err,
                                sizeof err);
-    if (st != ARW_OK) {
-        print_error("%s\n", err);
-        fail();
-    }
+    assert_ok(st, "", err);
     assert_non_null(s);
     assert_string_equal(err, "");
     return s;
@@ -86,10 +78,7 @@ static arw_cost_model *cost_ok(const char *json)
     char err[1024];
     arw_cost_model *m = NULL;
     arw_status st = arw_cost_parse(json, strlen(json), "c.json", &m, err, sizeof err);
-    if (st != ARW_OK) {
-        print_error("%s\n", err);
-        fail();
-    }
+    assert_ok(st, "", err);
     assert_non_null(m);
     assert_string_equal(err, "");
     return m;
@@ -1102,22 +1091,14 @@ static void oom_one(const char *json, int cost)
                              : arw_requirements_parse(json, strlen(json), "r.json", 72 * 3600.0,
                                                       &s, err, sizeof err);
         countdown = -1;
-        if (st == ARW_OK) {
-            arw_requirements_destroy(s);
-            arw_cost_destroy(m);
-            assert_int_equal(live, before);
+        if (st != ARW_OK) {
+            assert_null(s);
+            assert_null(m);
+        }
+        arw_requirements_destroy(s);
+        arw_cost_destroy(m);
+        if (oom_pass_done("", k, st, err, live - before))
             break;
-        }
-        if (st != ARW_ERR_NO_MEMORY || strstr(err, "out of memory") == NULL) {
-            print_error("allocation %ld fails: status %d: %s\n", k, (int)st, err);
-            fail();
-        }
-        assert_null(s);
-        assert_null(m);
-        if (live != before) {
-            print_error("allocation %ld fails: %ld blocks leaked\n", k, live - before);
-            fail();
-        }
     }
     cJSON_InitHooks(NULL);
     assert_true(k > 3);
@@ -1136,11 +1117,7 @@ static void out_of_memory_is_reported_without_leaks(void **state)
             1);
 }
 #else
-static void out_of_memory_is_reported_without_leaks(void **state)
-{
-    (void)state;
-    skip(); /* needs ARW_TEST_WRAP_MALLOC and the --wrap link options */
-}
+ARW_OOM_TEST_SKIPPED(out_of_memory_is_reported_without_leaks)
 #endif
 
 int main(void)

@@ -38,6 +38,31 @@ check_status() {
 # py NAME SCRIPT ARGS...: a python check; prints why on failure.
 py() { py_check "$@"; }
 
+# py_cases NAME SCRIPT FILE ARGS...: a python check of the sweep JSON in FILE
+# (sys.argv[1]): json and sys imported, its cases in the list c.
+py_cases() {
+    py_cases_name=$1
+    py_cases_script=$2
+    shift 2
+    py "$py_cases_name" "import json, sys
+c = json.load(open(sys.argv[1]))[\"cases\"]$py_cases_script" "$@"
+}
+
+# check_err NAME MESSAGE: the last run's stderr is exactly MESSAGE.
+check_err() {
+    if [ "$(cat "$T/err")" = "$2" ]; then pass; else fail "$1" "got:  $(cat "$T/err")" "want: $2"; fi
+}
+
+# refused_as NAME STATUS MESSAGE: the last run exited with STATUS, wrote
+# nothing on stdout and MESSAGE on stderr.
+refused_as() {
+    if [ "$status" -eq "$2" ] && [ ! -s "$T/out" ] && [ "$(cat "$T/err")" = "$3" ]; then
+        pass
+    else
+        fail "$1" "status $status" "$(cat "$T/err")"
+    fi
+}
+
 mkdir -p "$T/in"
 DEFAULT=$SRC/mission_profiles/default.json
 
@@ -151,9 +176,7 @@ run sweep --latitude-deg 0,30,60,80 --duration-h 5,10 --heading-deg 0,30 --forma
 unset OMP_NUM_THREADS
 check_status "sweep with OMP_NUM_THREADS=100000" 0 &&
     if cmp -s "$T/out" "$T/threads_1.json"; then pass; else fail "OMP_NUM_THREADS=100000 changes the output"; fi
-py "grid order and keys" '
-import json, sys
-c = json.load(open(sys.argv[1]))["cases"]
+py_cases "grid order and keys" '
 assert len(c) == 16
 want = [(l, d, h) for l in (0, 30, 60, 80) for d in (5, 10) for h in (0, 30)]
 assert [(x["latitude_deg"], x["duration_h"], x["heading_deg"]) for x in c] == want
@@ -167,11 +190,8 @@ JSON
 fresh_dir
 run sweep --requirements "$T/in/at8.json" --duration-h 6,12 --format json
 if check_status "a case that fails: exit 1" 1; then
-    want="arwalloc sweep: 1 of 2 cases failed (the first, case 1: requirements: requirement 'hdg8': at_h 8 h is beyond the case's 6 h (allowed: times up to the duration; a time equal to the base duration 10 h moves to the case's end))"
-    if [ "$(cat "$T/err")" = "$want" ]; then pass; else fail "failing case message" "got:  $(cat "$T/err")" "want: $want"; fi
-    py "the failing case is in its row, the other one ran" '
-import json, sys
-c = json.load(open(sys.argv[1]))["cases"]
+    check_err "failing case message" "arwalloc sweep: 1 of 2 cases failed (the first, case 1: requirements: requirement 'hdg8': at_h 8 h is beyond the case's 6 h (allowed: times up to the duration; a time equal to the base duration 10 h moves to the case's end))"
+    py_cases "the failing case is in its row, the other one ran" '
 assert [x["duration_h"] for x in c] == [6, 12]
 assert c[0]["status"] == "error" and c[0]["feasible"] is False, c[0]
 assert "at_h 8 h is beyond the case" in c[0]["error"], c[0]["error"]
@@ -196,11 +216,8 @@ cat >"$T/in/bounded.json" <<'JSON'
 JSON
 run sweep --cost "$T/in/bounded.json" --latitude-deg 20,80 --format json
 if check_status "an infeasible case: exit 3" 3; then
-    want="arwalloc sweep: 1 of 2 cases infeasible (no allowed gyros meet every requirement)"
-    if [ "$(cat "$T/err")" = "$want" ]; then pass; else fail "infeasible message" "got:  $(cat "$T/err")" "want: $want"; fi
-    py "infeasible row" '
-import json, sys
-c = json.load(open(sys.argv[1]))["cases"]
+    check_err "infeasible message" "arwalloc sweep: 1 of 2 cases infeasible (no allowed gyros meet every requirement)"
+    py_cases "infeasible row" '
 assert c[0]["status"] == "ok" and c[1]["status"] == "infeasible" and c[1]["feasible"] is False
 assert c[1]["error"] is None
 assert any(q["margin_percent"] < 0 for q in c[1]["requirements"])
@@ -216,9 +233,7 @@ if check_status "sweep --arw" 3; then
         (cd "$W" && "$BIN" predict --latitude-deg $lat --arw 0.002,0.003,0.004 --times-h 10 --format json) \
             >"$T/in/pred_$lat.json" || ok=0
     done
-    [ $ok = 1 ] && py "sweep --arw heading == predict" '
-import json, sys
-c = json.load(open(sys.argv[1]))["cases"]
+    [ $ok = 1 ] && py_cases "sweep --arw heading == predict" '
 for x, lat in zip(c, ("20", "60")):
     p = json.load(open(sys.argv[2] + "/pred_" + lat + ".json"))
     h = {q["id"]: q for q in x["requirements"]}["heading"]
@@ -233,9 +248,7 @@ fi
 # rotation on a varying profile: an error row, the other one ran
 run sweep "$SRC/mission_profiles/patrol_72h.json" --requirements "$T/in/at8.json" \
     --cost "$T/in/bounded.json" --rotation off,on --duration-h 10 --format json
-check_status "rotation on a varying attitude: exit 1" 1 && py "rotation error row" '
-import json, sys
-c = json.load(open(sys.argv[1]))["cases"]
+check_status "rotation on a varying attitude: exit 1" 1 && py_cases "rotation error row" '
 assert [x["rotation"] for x in c] == [False, True]
 assert c[0]["status"] != "error" and c[1]["status"] == "error"
 assert c[1]["error"].startswith("rotation on: the base attitude varies"), c[1]["error"]
@@ -249,9 +262,7 @@ cp "$T/out" "$T/range.csv"
 run sweep --latitude-deg 0,20,40,60 --duration-h 1,4,6,8 --arw 0.003,0.003,0.003 --format csv
 if cmp -s "$T/out" "$T/range.csv"; then pass; else fail "a range equals its list" "$(diff "$T/out" "$T/range.csv" | head -3)"; fi
 run sweep --latitude-deg 0:0.1:0.3 --arw 0.003,0.003,0.003 --format json
-py "range values are exact multiples, ending at the end" '
-import json, sys
-c = json.load(open(sys.argv[1]))["cases"]
+py_cases "range values are exact multiples, ending at the end" '
 assert [x["latitude_deg"] for x in c] == [0, 0.1, 0.2, 0.3], [x["latitude_deg"] for x in c]
 ' "$T/out"
 
@@ -356,12 +367,8 @@ fi
 # an existing directory: refused without --force, nothing written
 listing "$W" >"$T/before"
 run sweep --latitude-deg 10,20,30 --output-dir res
-if [ "$status" -eq 2 ] && [ ! -s "$T/out" ] &&
-    [ "$(cat "$T/err")" = "arwalloc sweep: --output-dir: 'res' already exists (use --force to overwrite it)" ]; then
-    pass
-else
-    fail "--output-dir existing" "status $status" "$(cat "$T/err")"
-fi
+refused_as "--output-dir existing" 2 \
+    "arwalloc sweep: --output-dir: 'res' already exists (use --force to overwrite it)"
 unchanged "--output-dir existing" "$W" "$T/before"
 # with --force the whole directory is replaced: a chart of the old shape goes
 run sweep --latitude-deg 10,20 --duration-h 5,10 --output-dir res --force
@@ -377,12 +384,8 @@ fi
 echo keep >"$W/res/notes.txt"
 listing "$W" >"$T/before"
 run sweep --latitude-deg 10,20 --output-dir res --force
-if [ "$status" -eq 2 ] && [ ! -s "$T/out" ] &&
-    [ "$(cat "$T/err")" = "arwalloc sweep: --output-dir: 'res' is not a sweep directory: it holds 'notes.txt' (--force replaces only sweep.csv, sweep.json and the sweep's SVG charts)" ]; then
-    pass
-else
-    fail "--output-dir --force on a foreign directory" "status $status" "$(cat "$T/err")"
-fi
+refused_as "--output-dir --force on a foreign directory" 2 \
+    "arwalloc sweep: --output-dir: 'res' is not a sweep directory: it holds 'notes.txt' (--force replaces only sweep.csv, sweep.json and the sweep's SVG charts)"
 unchanged "--output-dir --force on a foreign directory" "$W" "$T/before"
 # a bad input, a case count too high, or a failing -o output: nothing left behind
 rm "$W/res/notes.txt"

@@ -7,31 +7,30 @@
 #include "cli/alloc_inputs.h"
 #include "default_mission.h"
 
-cli_exit alloc_inputs_add_profile(const char **profiles, size_t *n_profiles, const char *path,
-                                  cli_error *err)
+cli_exit alloc_inputs_take_profile(void *ctx, const char *path, cli_error *err)
 {
-    if (*n_profiles == ALLOC_MAX_PROFILES) {
+    alloc_sources *s = ctx;
+    if (s->n_profiles == ALLOC_MAX_PROFILES) {
         char q[CLI_QUOTE_SIZE];
         cli_error_set(err, "'%s': too many profiles (allowed: at most %d)",
                       cli_quote(q, path, strlen(path)), ALLOC_MAX_PROFILES);
         return CLI_EXIT_USAGE;
     }
-    profiles[(*n_profiles)++] = path;
+    s->profiles[s->n_profiles++] = path;
     return CLI_EXIT_OK;
 }
 
-cli_exit alloc_inputs_load(const char *const *profiles, size_t n_profiles,
-                           const char *requirements_path, const char *cost_path, bool with_cost,
-                           arw_inputs **out, cli_error *err)
+cli_exit alloc_inputs_load(const alloc_sources *s, bool with_cost, arw_inputs **out,
+                           cli_error *err)
 {
     const arw_inputs_spec spec = {
-        .profiles = profiles,
-        .n_profiles = n_profiles,
+        .profiles = s->profiles,
+        .n_profiles = s->n_profiles,
         .default_json = (const char *)arw_default_mission,
         .default_len = sizeof arw_default_mission,
         .default_label = "default mission",
-        .requirements_path = requirements_path,
-        .cost_path = cost_path,
+        .requirements_path = s->requirements_path,
+        .cost_path = s->cost_path,
         .without_cost = !with_cost,
         .requirements_name = "--requirements",
         .cost_name = "--cost",

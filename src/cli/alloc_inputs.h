@@ -21,19 +21,30 @@
 /* The most profiles one command line may name. */
 #define ALLOC_MAX_PROFILES 64
 
-/* A positional argument: one more profile path in profiles[*n_profiles]
- * (room for ALLOC_MAX_PROFILES), or CLI_EXIT_USAGE with "'PATH': too many
- * profiles (allowed: at most 64)". */
-cli_exit alloc_inputs_add_profile(const char **profiles, size_t *n_profiles, const char *path,
-                                  cli_error *err);
+/* What an allocating command line names: the profiles (its positional
+ * arguments, borrowed from argv), --requirements FILE and --cost FILE. */
+typedef struct alloc_sources {
+    const char *profiles[ALLOC_MAX_PROFILES];
+    size_t n_profiles;
+    const char *requirements_path; /* or NULL: each profile's own */
+    const char *cost_path;         /* or NULL: the first profile's */
+} alloc_sources;
 
-/* Loads n_profiles profiles (none: the built-in default mission, label
- * "default mission"), the requirements (requirements_path, or each
- * profile's) and, with with_cost, the cost model (cost_path, or the first
- * profile's) into *out (the caller releases it with arw_inputs_destroy).
- * CLI_EXIT_USAGE for bad input, CLI_EXIT_FAILURE when out of memory. */
-cli_exit alloc_inputs_load(const char *const *profiles, size_t n_profiles,
-                           const char *requirements_path, const char *cost_path, bool with_cost,
-                           arw_inputs **out, cli_error *err);
+/* The entries of --requirements and --cost in an option table. */
+#define ALLOC_REQUIREMENTS_SPEC {"--requirements", NULL, true, "a requirements JSON file"}
+#define ALLOC_COST_SPEC {"--cost", NULL, true, "a cost model JSON file"}
+
+/* A cli_parser positional callback, ctx an alloc_sources: one more profile
+ * (CLI_EXIT_USAGE with "'PATH': too many profiles (allowed: at most 64)"
+ * past ALLOC_MAX_PROFILES). */
+cli_exit alloc_inputs_take_profile(void *ctx, const char *path, cli_error *err);
+
+/* Loads s's profiles (none: the built-in default mission, label "default
+ * mission"), the requirements (s->requirements_path, or each profile's) and,
+ * with with_cost, the cost model (s->cost_path, or the first profile's) into
+ * *out (the caller releases it with arw_inputs_destroy).  CLI_EXIT_USAGE for
+ * bad input, CLI_EXIT_FAILURE when out of memory. */
+cli_exit alloc_inputs_load(const alloc_sources *s, bool with_cost, arw_inputs **out,
+                           cli_error *err);
 
 #endif

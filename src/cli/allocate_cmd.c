@@ -21,6 +21,7 @@
 #include "cli/outdir.h"
 #include "cli/report_out.h"
 #include "default_mission.h"
+#include "out/alloc_view.h"
 #include "out/json_out.h"
 
 #define PREFIX CLI_PROGRAM " allocate"
@@ -29,307 +30,109 @@
 /* --report: the old spelling of --output-dir */
 enum { OPT_REQUIREMENTS, OPT_COST, OPT_FORMAT, OPT_OUTPUT, OPT_FORCE, OPT_HELP, OPT_OUTPUT_DIR,
        OPT_MARGIN, OPT_OLD_REPORT, OPT_COUNT };
+_Static_assert(OPT_COUNT <= CLI_MAX_OPTIONS, "cli_common.given holds every option");
 
 /* the design margin of the stated specification, percent of the ARW */
 #define DEFAULT_MARGIN_PERCENT 10.0
 #define MAX_MARGIN_PERCENT 90.0
 
 static const cli_option_spec specs[OPT_COUNT] = {
-    [OPT_REQUIREMENTS] = {"--requirements", NULL, true, "a requirements JSON file"},
-    [OPT_COST] = {"--cost", NULL, true, "a cost model JSON file"},
+    [OPT_REQUIREMENTS] = ALLOC_REQUIREMENTS_SPEC,
+    [OPT_COST] = ALLOC_COST_SPEC,
     [OPT_FORMAT] = {"--format", NULL, true, "table, json"},
-    [OPT_OUTPUT] = {"-o", "--output", true, "a file name"},
-    [OPT_FORCE] = {"--force", NULL, false, NULL},
-    [OPT_HELP] = {"--help", "-h", false, NULL},
-    [OPT_OUTPUT_DIR] = {CLI_OUTDIR_OPTION, NULL, true, CLI_OUTDIR_ALLOWED},
+    [OPT_OUTPUT] = CLI_OUTPUT_SPEC,
+    [OPT_FORCE] = CLI_FORCE_SPEC,
+    [OPT_HELP] = CLI_HELP_SPEC,
+    [OPT_OUTPUT_DIR] = CLI_OUTDIR_SPEC,
     [OPT_MARGIN] = {"--margin-percent", NULL, true, "0 to 90 % of the ARW"},
-    [OPT_OLD_REPORT] = {"--report", NULL, true, CLI_OUTDIR_ALLOWED},
+    [OPT_OLD_REPORT] = CLI_OUTDIR_OLD_SPEC("--report"),
 };
 
 typedef struct {
-    bool help, json, force, given[OPT_COUNT];
-    const char *profiles[MAX_PROFILES];
-    size_t n_profiles;
-    const char *requirements_path, *cost_path, *output_path;
-    const char *output_dir; /* --output-dir DIR: the report */
-    const char *old;        /* the old spelling used for it, or NULL */
-    double margin_percent;  /* --margin-percent P */
+    cli_common c;          /* --help, --format, -o, --force, --output-dir DIR (the report) */
+    alloc_sources src;     /* the profiles, --requirements, --cost */
+    double margin_percent; /* --margin-percent P */
     arw_inputs *in; /* loaded: the missions, their requirements, the cost model */
     cli_outdir od; /* the report being written */
 } alloc_options;
 
-static void print_usage(FILE *f)
-{
-    fputs("Usage: arwalloc allocate [PROFILE.json ...] [options]\n"
-          "\n"
-          "Choose the ARW of the x, y and z gyros that meets every requirement of every\n"
-          "profile at the least cost (power-law or catalog cost models).  With no profile: the\n"
-          "built-in default mission (the paper's case, 10 h) with its requirements\n"
-          "(CEP <= 0.5 nmi and velocity DRMS <= 1 m/s over the 10 h, heading <= 0.01 deg\n"
-          "at 10 h) and cost (0.01 deg/sqrt(h) costs 1, cost ~ 1/ARW).\n"
-          "\n"
-          "Options (each also as --option=value):\n"
-          "  --requirements FILE   requirements for every profile (instead of theirs)\n"
-          "  --cost FILE           the cost model (instead of the first profile's)\n"
-          "  --format F            table (default) or json\n"
-          "  -o, --output FILE     write to FILE (atomically) instead of stdout\n"
-          "  --output-dir DIR      also write a requirement report into DIR (new, in an\n"
-          "                        existing directory; it appears whole or not at all):\n"
-          "                        report.html, report.md, result.json (rebuild with\n"
-          "                        'arwalloc report'), sigma.csv\n"
-          "  --force               allow replacing an existing FILE, or an existing DIR\n"
-          "                        that holds only a report\n"
-          "  --margin-percent P    the design margin of the stated specification: each\n"
-          "                        ARW times (1 - P/100), rounded down to 2 significant\n"
-          "                        digits, is the 'shall not exceed' value (default 10)\n"
-          "  -h, --help            show this help\n"
-          "\n"
-          "Exit status: 0 success, 1 runtime failure, 2 bad command line or input,\n"
-          "3 infeasible (no allowed gyros meet the requirements).\n",
-          f);
-}
+static const char usage[] =
+    "Usage: arwalloc allocate [PROFILE.json ...] [options]\n"
+    "\n"
+    "Choose the ARW of the x, y and z gyros that meets every requirement of every\n"
+    "profile at the least cost (power-law or catalog cost models).  With no profile: the\n"
+    "built-in default mission (the paper's case, 10 h) with its requirements\n"
+    "(CEP <= 0.5 nmi and velocity DRMS <= 1 m/s over the 10 h, heading <= 0.01 deg\n"
+    "at 10 h) and cost (0.01 deg/sqrt(h) costs 1, cost ~ 1/ARW).\n"
+    "\n"
+    "Options (each also as --option=value):\n"
+    "  --requirements FILE   requirements for every profile (instead of theirs)\n"
+    "  --cost FILE           the cost model (instead of the first profile's)\n"
+    "  --format F            table (default) or json\n"
+    "  -o, --output FILE     write to FILE (atomically) instead of stdout\n"
+    "  --output-dir DIR      also write a requirement report into DIR (new, in an\n"
+    "                        existing directory; it appears whole or not at all):\n"
+    "                        report.html, report.md, result.json (rebuild with\n"
+    "                        'arwalloc report'), sigma.csv\n"
+    "  --force               allow replacing an existing FILE, or an existing DIR\n"
+    "                        that holds only a report\n"
+    "  --margin-percent P    the design margin of the stated specification: each\n"
+    "                        ARW times (1 - P/100), rounded down to 2 significant\n"
+    "                        digits, is the 'shall not exceed' value (default 10)\n"
+    "  -h, --help            show this help\n"
+    "\n"
+    "Exit status: 0 success, 1 runtime failure, 2 bad command line or input,\n"
+    "3 infeasible (no allowed gyros meet the requirements).\n";
 
 static cli_exit take_option(void *ctx, int opt, const char *value, cli_error *err)
 {
     alloc_options *o = ctx;
-    if (opt == OPT_OLD_REPORT) {
-        if (!o->old)
-            o->old = specs[opt].name;
-        opt = OPT_OUTPUT_DIR;
-    }
-    cli_exit once = cli_set_once(o->given, specs, opt, err);
-    if (once != CLI_EXIT_OK)
-        return once;
-    switch (opt) {
-    case OPT_REQUIREMENTS: o->requirements_path = value; break;
-    case OPT_COST: o->cost_path = value; break;
-    case OPT_OUTPUT: o->output_path = value; break;
-    case OPT_OUTPUT_DIR: o->output_dir = value; break;
-    case OPT_FORCE: o->force = true; break;
-    case OPT_MARGIN: {
-        static const cli_range margin = {0.0, MAX_MARGIN_PERCENT, false};
+    static const cli_range margin = {0.0, MAX_MARGIN_PERCENT, false};
+    if (opt == OPT_REQUIREMENTS)
+        o->src.requirements_path = value;
+    else if (opt == OPT_COST)
+        o->src.cost_path = value;
+    else if (opt == OPT_MARGIN)
         return cli_parse_number(&specs[opt], value, margin, &o->margin_percent, err);
-    }
-    case OPT_FORMAT: {
-        cli_format f;
-        cli_exit st = cli_parse_format(&specs[opt], value, false, &f, err);
-        if (st != CLI_EXIT_OK)
-            return st;
-        o->json = f == CLI_FORMAT_JSON;
-        break;
-    }
-    default: break;
-    }
     return CLI_EXIT_OK;
 }
 
-static cli_exit take_profile(void *ctx, const char *value, cli_error *err)
-{
-    alloc_options *o = ctx;
-    return alloc_inputs_add_profile(o->profiles, &o->n_profiles, value, err);
-}
-
-static const cli_parser parser = {specs, OPT_COUNT, OPT_HELP, PREFIX " --help", take_option,
-                                  take_profile};
-
-static cli_exit parse_options(int argc, char **argv, alloc_options *o, cli_error *err)
-{
-    memset(o, 0, sizeof *o);
-    o->margin_percent = DEFAULT_MARGIN_PERCENT;
-    cli_exit st = cli_args_parse(&parser, argc, argv, o, &o->help, err);
-    if (o->old)
-        cli_outdir_note_old(PREFIX, o->old);
-    return st;
-}
-
-static cli_exit load_inputs(alloc_options *o, cli_error *err)
-{
-    return alloc_inputs_load(o->profiles, o->n_profiles, o->requirements_path, o->cost_path, true,
-                             &o->in, err);
-}
+static const cli_parser parser = {
+    .specs = specs, .count = OPT_COUNT, .prefix = PREFIX, .help_hint = PREFIX " --help", .usage = usage, .help_opt = OPT_HELP,
+    .format_opt = OPT_FORMAT, .csv_ok = false, .output_opt = OPT_OUTPUT, .force_opt = OPT_FORCE,
+    .dir_opt = OPT_OUTPUT_DIR, .old_dir_opt = OPT_OLD_REPORT, .take = take_option,
+    .positional = alloc_inputs_take_profile};
 
 static const char *mission_label(const alloc_options *o, size_t i)
 {
     const char *n = arw_mission_name(arw_inputs_mission(o->in, i));
-    return n[0] ? n : (o->n_profiles ? o->profiles[i] : "default");
+    return n[0] ? n : (o->src.n_profiles ? o->src.profiles[i] : "default");
 }
 
-/* What the outputs of an allocation show, in output units.  al points into
- * the struct: it is never copied. */
-typedef struct alloc_view {
-    size_t n;                 /* requirement rows */
-    arw_json_alloc_row *rows;
-    char (*ids)[72];          /* each row's id, "#N" when it has none */
-    double *stated_pred;      /* per row: the value and margin at the stated ARW */
-    double *stated_margin;
-    double k[3];              /* the ARW, rad/sqrt(s) */
-    const char *grade[3];     /* catalog costs: each axis's grade; NULL for power laws */
-    const char *alt_grade[ARW_ALLOC_MAX_ALTERNATIVES][3];
-    double alt_cost[ARW_ALLOC_MAX_ALTERNATIVES];
-    size_t n_alt;
-    arw_alloc_optimality opt;
-    arw_json_allocation al;
-} alloc_view;
-
-static void view_free(alloc_view *v)
-{
-    free(v->rows);
-    free(v->ids);
-    free(v->stated_pred);
-    free(v->stated_margin);
-}
-
-/* The rows: each requirement in its own unit. */
-static cli_exit view_rows(const alloc_options *o, const arw_allocator *a, alloc_view *v,
-                          cli_error *err)
-{
-    size_t n = v->n = arw_allocator_requirement_count(a);
-    v->rows = calloc(n ? n : 1, sizeof *v->rows);
-    v->ids = calloc(n ? n : 1, sizeof *v->ids);
-    v->stated_pred = calloc(n ? n : 1, sizeof *v->stated_pred);
-    v->stated_margin = calloc(n ? n : 1, sizeof *v->stated_margin);
-    if (!v->rows || !v->ids || !v->stated_pred || !v->stated_margin) {
-        cli_error_set(err, "out of memory");
-        return CLI_EXIT_FAILURE;
-    }
-    for (size_t i = 0; i < n; i++) {
-        arw_alloc_requirement r;
-        arw_allocator_requirement(a, i, &r);
-        const arw_requirement_set *rs = arw_inputs_requirements(o->in, r.mission);
-        const arw_requirement *q = arw_requirements_get(rs, r.requirement);
-        double to_unit = q->limit_value / q->limit_si;
-        if (q->id[0])
-            snprintf(v->ids[i], sizeof v->ids[i], "%s", q->id);
-        else
-            snprintf(v->ids[i], sizeof v->ids[i], "#%zu", r.requirement + 1);
-        v->rows[i] = (arw_json_alloc_row){
-            .profile = mission_label(o, r.mission), .id = v->ids[i],
-            .quantity = arw_quantity_name(q->quantity), .statistic = q->statistic.name,
-            .limit = q->limit_value, .predicted = r.predicted_si * to_unit, .best = r.best_si * to_unit,
-            .unit = q->limit_unit, .margin_percent = r.margin_percent, .binding = r.binding != 0,
-            .worst_time_h = r.worst_time_s / ARW_HOUR_S, .cost_per_percent = r.cost_per_percent};
-    }
-    return CLI_EXIT_OK;
-}
-
-/* Catalog costs: the grade names of the answer and of the next-best
- * combinations. */
-static void view_grades(const alloc_options *o, const arw_allocator *a, alloc_view *v)
-{
-    const arw_cost_model *cost = arw_inputs_cost(o->in);
-    size_t gi[3];
-    v->n_alt = arw_allocator_alternative_count(a);
-    if (arw_allocator_grades(a, gi) == ARW_OK)
-        for (int i = 0; i < 3; i++)
-            v->grade[i] = arw_cost_axis(cost, i)->grades[gi[i]].name;
-    for (size_t q = 0; q < v->n_alt; q++) {
-        arw_allocator_alternative(a, q, gi, &v->alt_cost[q]);
-        for (int i = 0; i < 3; i++)
-            v->alt_grade[q][i] = arw_cost_axis(cost, i)->grades[gi[i]].name;
-    }
-}
-
-/* The stated specification: a feasible power-law answer with the design
- * margin, each ARW rounded down to 2 significant digits (a catalog's grades
- * are what suppliers quote: stated as they are), and every requirement's
- * value at it. */
-static cli_exit view_stated(const alloc_options *o, const arw_allocator *a, alloc_view *v,
-                            cli_error *err)
-{
-    arw_json_allocation *al = &v->al;
-    al->design_margin_percent = -1.0;
-    if (!al->feasible)
-        return CLI_EXIT_OK;
-    double ks[3];
-    for (int i = 0; i < 3; i++) {
-        double kd = v->k[i] / ARW_DEG_PER_SQRT_H_TO_RAD_PER_SQRT_S;
-        double s = v->grade[0] ? kd : kd * (1.0 - o->margin_percent / 100.0);
-        if (!v->grade[0] && s > 0.0) {
-            double unit = pow(10.0, floor(log10(s)) - 1.0); /* 2 significant digits */
-            double d = floor(s / unit);
-            s = d * unit;
-            if (s > kd * (1.0 - o->margin_percent / 100.0)) /* round-off in the division */
-                s = (d - 1.0) * unit;
-        }
-        al->stated_arw_deg_per_sqrt_h[i] = s;
-        ks[i] = s * ARW_DEG_PER_SQRT_H_TO_RAD_PER_SQRT_S;
-    }
-    arw_status se = ARW_OK;
-    for (size_t i = 0; se == ARW_OK && i < v->n; i++) {
-        double val, t;
-        se = arw_allocator_evaluate(a, ks, i, &val, &t);
-        arw_alloc_requirement r;
-        arw_allocator_requirement(a, i, &r);
-        if (se == ARW_OK) {
-            v->stated_pred[i] = v->rows[i].limit * val / r.limit_si;
-            v->stated_margin[i] = 100.0 * (r.limit_si - val) / r.limit_si;
-        }
-    }
-    if (se != ARW_OK) {
-        cli_error_set(err, "evaluating the stated specification: %s", arw_status_to_string(se));
-        return CLI_EXIT_FAILURE;
-    }
-    al->design_margin_percent = v->grade[0] ? 0.0 : o->margin_percent;
-    al->stated_predicted = v->stated_pred;
-    al->stated_margin_percent = v->stated_margin;
-    return CLI_EXIT_OK;
-}
-
-/* Everything the outputs show, into *v (view_free releases it, also on
+/* What the outputs show (arw__alloc_view_free releases it, also on
  * failure). */
-static cli_exit make_view(const alloc_options *o, const arw_allocator *a, alloc_view *v,
+static cli_exit make_view(const alloc_options *o, const arw_allocator *a, arw__alloc_view *v,
                           cli_error *err)
 {
-    memset(v, 0, sizeof *v);
-    cli_exit st = view_rows(o, a, v, err);
-    if (st != CLI_EXIT_OK)
-        return st;
-    arw_allocator_arw(a, v->k);
-    view_grades(o, a, v);
-    v->al = (arw_json_allocation){
-        .feasible = arw_allocator_feasible(a) != 0, .model = "closed",
-        .arw_deg_per_sqrt_h = {v->k[0] / ARW_DEG_PER_SQRT_H_TO_RAD_PER_SQRT_S,
-                               v->k[1] / ARW_DEG_PER_SQRT_H_TO_RAD_PER_SQRT_S,
-                               v->k[2] / ARW_DEG_PER_SQRT_H_TO_RAD_PER_SQRT_S},
-        .cost = arw_allocator_cost(a), .row_count = v->n, .rows = v->rows,
-        .grade = {v->grade[0], v->grade[1], v->grade[2]}, .alternative_count = v->n_alt,
-        .alternative_grade = v->alt_grade, .alternative_cost = v->alt_cost,
-        .design_margin_percent = -1.0, .certified = false,
-        .kkt_residual = NAN, .duality_gap = NAN, .max_violation = NAN};
-    st = view_stated(o, a, v, err);
-    if (st != CLI_EXIT_OK)
-        return st;
-    if (arw_allocator_optimality(a, &v->opt) == ARW_OK) {
-        v->al.certified = v->opt.certified != 0;
-        v->al.guarantee = arw_alloc_guarantee_name(v->opt.guarantee);
-        v->al.method = v->opt.method;
-        v->al.kkt_residual = v->opt.kkt_residual;
-        v->al.duality_gap = v->opt.duality_gap;
-        v->al.max_violation = v->opt.max_violation;
+    const char *labels[ALLOC_MAX_PROFILES];
+    const arw_requirement_set *reqs[ALLOC_MAX_PROFILES];
+    for (size_t i = 0; i < arw_inputs_mission_count(o->in); i++) {
+        labels[i] = mission_label(o, i);
+        reqs[i] = arw_inputs_requirements(o->in, i);
     }
-    return CLI_EXIT_OK;
-}
-
-static cli_exit write_json(FILE *f, const arw_json_allocation *al, cli_error *err)
-{
-    char *text = NULL;
-    arw_status st = arw_json_allocation_render(al, &text);
-    cli_exit status = CLI_EXIT_OK;
-    if (st != ARW_OK) {
-        cli_error_set(err, "cannot write JSON: %s", arw_status_to_string(st));
-        status = CLI_EXIT_FAILURE;
-    } else {
-        fputs(text, f);
-        fputc('\n', f);
-    }
-    arw_json_free(text);
-    return status;
+    char msg[sizeof err->msg];
+    arw_status st = arw__alloc_view_make(a, labels, reqs, arw_inputs_cost(o->in),
+                                         o->margin_percent, v, msg, sizeof msg);
+    if (st == ARW_OK)
+        return CLI_EXIT_OK;
+    cli_error_set(err, "%s", msg);
+    return CLI_EXIT_FAILURE;
 }
 
 /* The table's head: the missions, the result and its certificate, the
  * gyros, the cost and the stated specification. */
 static void write_table_head(FILE *f, const alloc_options *o, const arw_allocator *a,
-                             const alloc_view *v)
+                             const arw__alloc_view *v)
 {
     const arw_json_allocation *al = &v->al;
     const arw_alloc_optimality *opt = &v->opt;
@@ -378,7 +181,7 @@ static void write_table_head(FILE *f, const alloc_options *o, const arw_allocato
 }
 
 /* The table's rows: every requirement, then its value at the stated ARW. */
-static void write_table_rows(FILE *f, const alloc_view *v)
+static void write_table_rows(FILE *f, const arw__alloc_view *v)
 {
     bool feasible = v->al.feasible;
     char t1[80], t2[80], t3[80], t4[80], t5[80];
@@ -412,7 +215,7 @@ static void write_table_rows(FILE *f, const alloc_view *v)
 
 /* An infeasible answer: the message naming the requirements that even the
  * best gyros allowed miss. */
-static cli_exit infeasible(const alloc_options *o, const alloc_view *v, cli_error *err)
+static cli_exit infeasible(const alloc_options *o, const arw__alloc_view *v, cli_error *err)
 {
     size_t bad = 0;
     bool several = arw_inputs_mission_count(o->in) > 1;
@@ -437,42 +240,43 @@ static cli_exit infeasible(const alloc_options *o, const alloc_view *v, cli_erro
 
 static cli_exit write_result(FILE *f, alloc_options *o, const arw_allocator *a, cli_error *err)
 {
-    alloc_view v;
+    arw__alloc_view v;
     cli_exit status = make_view(o, a, &v, err);
     /* the report first: if it fails, nothing is written */
-    if (status == CLI_EXIT_OK && o->output_dir)
-        status = cli_report_from_files(&v.al, o->profiles, o->n_profiles, arw_default_mission,
-                                       sizeof arw_default_mission, o->requirements_path,
-                                       o->cost_path, o->output_dir, o->force, &o->od, err);
-    if (status == CLI_EXIT_OK && o->json) {
-        status = write_json(f, &v.al, err);
+    if (status == CLI_EXIT_OK && o->c.output_dir)
+        status = cli_report_from_files(&v.al, o->src.profiles, o->src.n_profiles,
+                                       arw_default_mission, sizeof arw_default_mission,
+                                       o->src.requirements_path, o->src.cost_path,
+                                       o->c.output_dir, o->c.force, &o->od, err);
+    if (status == CLI_EXIT_OK && o->c.format == CLI_FORMAT_JSON) {
+        char *text = NULL;
+        arw_status st = arw__json_allocation_render(&v.al, &text);
+        status = cli_write_json(f, st, text, err);
     } else if (status == CLI_EXIT_OK) {
         write_table_head(f, o, a, &v);
         write_table_rows(f, &v);
     }
     if (status == CLI_EXIT_OK && !v.al.feasible)
         status = infeasible(o, &v, err);
-    view_free(&v);
+    arw__alloc_view_free(&v);
     return status;
 }
 
 cli_exit cli_allocate(int argc, char **argv)
 {
-    alloc_options opt;
+    alloc_options opt = {.margin_percent = DEFAULT_MARGIN_PERCENT};
     cli_error err = {{0}};
     cli_output out = {0};
     arw_allocator *a = NULL;
-    cli_exit status = parse_options(argc, argv, &opt, &err);
-    if (status == CLI_EXIT_OK && opt.help) {
-        print_usage(stdout);
+    cli_exit status = cli_args_parse(&parser, argc, argv, &opt, &opt.src, &opt.c, &err);
+    if (status == CLI_EXIT_OK && opt.c.help)
         goto cleanup;
-    }
     if (status == CLI_EXIT_OK)
-        status = load_inputs(&opt, &err);
-    if (status == CLI_EXIT_OK && opt.output_dir)
-        status = cli_outdir_check(opt.output_dir, opt.force, &cli_report_dir_kind, &err);
+        status = alloc_inputs_load(&opt.src, true, &opt.in, &err);
+    if (status == CLI_EXIT_OK && opt.c.output_dir)
+        status = cli_outdir_check(opt.c.output_dir, opt.c.force, &cli_report_dir_kind, &err);
     if (status == CLI_EXIT_OK)
-        status = cli_output_open(&out, opt.output_path, opt.force, &err);
+        status = cli_output_open(&out, opt.c.output_path, opt.c.force, &err);
     if (status == CLI_EXIT_OK) {
         a = arw_allocator_create();
         if (!a) {

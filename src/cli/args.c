@@ -20,6 +20,9 @@
 #include <sys/types.h>
 #include <unistd.h>
 
+#include "cli/outdir.h"
+#include "out/json_out.h"
+
 /* ---- error messages ---- */
 
 void cli_error_set(cli_error *err, const char *fmt, ...)
@@ -123,12 +126,40 @@ int cli_args_next(cli_args *it, const cli_option_spec *specs, size_t count,
     return (int)i;
 }
 
-cli_exit cli_args_parse(const cli_parser *p, int argc, char **argv, void *ctx, bool *help,
-                        cli_error *err)
+/* Option opt, once: a common one into *c, any other to p->take. */
+static cli_exit take_option(const cli_parser *p, void *ctx, cli_common *c, int opt,
+                            const char *value, cli_error *err)
+{
+    if (opt == p->old_dir_opt) {
+        if (c->old == NULL) {
+            c->old = p->specs[opt].name;
+        }
+        opt = p->dir_opt;
+    }
+    cli_exit st = cli_set_once(c->given, p->specs, opt, err);
+    if (st != CLI_EXIT_OK) {
+        return st;
+    }
+    if (opt == p->format_opt) {
+        return cli_parse_format(&p->specs[opt], value, p->csv_ok, &c->format, err);
+    }
+    if (opt == p->output_opt) {
+        c->output_path = value;
+    } else if (opt == p->dir_opt) {
+        c->output_dir = value;
+    } else if (opt == p->force_opt) {
+        c->force = true;
+    } else if (p->take != NULL) {
+        return p->take(ctx, opt, value, err);
+    }
+    return CLI_EXIT_OK;
+}
+
+static cli_exit parse_all(const cli_parser *p, int argc, char **argv, void *ctx,
+                          void *positional_ctx, cli_common *c, cli_error *err)
 {
     cli_args it;
     cli_args_init(&it, argc, argv, p->help_hint);
-    *help = false;
     for (;;) {
         const char *value = NULL;
         int opt = cli_args_next(&it, p->specs, p->count, &value, err);
@@ -139,15 +170,30 @@ cli_exit cli_args_parse(const cli_parser *p, int argc, char **argv, void *ctx, b
             return CLI_EXIT_USAGE;
         }
         if (opt == p->help_opt) {
-            *help = true;
+            c->help = true;
             return CLI_EXIT_OK;
         }
-        cli_exit st = opt == CLI_ARGS_POSITIONAL ? p->positional(ctx, value, err)
-                                                 : p->take(ctx, opt, value, err);
+        cli_exit st = opt == CLI_ARGS_POSITIONAL ? p->positional(positional_ctx, value, err)
+                                                 : take_option(p, ctx, c, opt, value, err);
         if (st != CLI_EXIT_OK) {
             return st;
         }
     }
+}
+
+cli_exit cli_args_parse(const cli_parser *p, int argc, char **argv, void *ctx,
+                        void *positional_ctx, cli_common *c, cli_error *err)
+{
+    memset(c, 0, sizeof *c);
+    c->format = CLI_FORMAT_TABLE;
+    cli_exit st = parse_all(p, argc, argv, ctx, positional_ctx, c, err);
+    if (c->old != NULL) {
+        cli_outdir_note_old(p->prefix, c->old);
+    }
+    if (st == CLI_EXIT_OK && c->help) {
+        fputs(p->usage, stdout);
+    }
+    return st;
 }
 
 cli_exit cli_set_once(bool *given, const cli_option_spec *specs, int opt, cli_error *err)
@@ -158,6 +204,13 @@ cli_exit cli_set_once(bool *given, const cli_option_spec *specs, int opt, cli_er
     }
     given[opt] = true;
     return CLI_EXIT_OK;
+}
+
+cli_exit cli_conflict(const cli_option_spec *specs, int a, int b, const char *why,
+                      cli_error *err)
+{
+    cli_error_set(err, "%s conflicts with %s (%s)", specs[a].name, specs[b].name, why);
+    return CLI_EXIT_USAGE;
 }
 
 /* ---- numbers ---- */
@@ -445,6 +498,26 @@ cli_exit cli_parse_format(const cli_option_spec *spec, const char *text, bool cs
         return CLI_EXIT_USAGE;
     }
     return CLI_EXIT_OK;
+}
+
+cli_exit cli_json_rendered(arw_status st, cli_error *err)
+{
+    if (st == ARW_OK) {
+        return CLI_EXIT_OK;
+    }
+    cli_error_set(err, "cannot write JSON: %s", arw_status_to_string(st));
+    return CLI_EXIT_FAILURE;
+}
+
+cli_exit cli_write_json(FILE *f, arw_status st, char *text, cli_error *err)
+{
+    cli_exit status = cli_json_rendered(st, err);
+    if (status == CLI_EXIT_OK) {
+        fputs(text, f);
+        fputc('\n', f);
+    }
+    arw__json_free(text);
+    return status;
 }
 
 /* ---- output target ---- */

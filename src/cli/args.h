@@ -3,8 +3,9 @@
  * parsing with one-line error messages, and the output target (stdout, or a
  * file written atomically).
  *
- * Nothing here prints: failures are described in a cli_error that the
- * subcommand prints once, prefixed with its name.  No global state.
+ * Nothing here prints but cli_args_parse (a command's usage for --help, and
+ * the note for an old spelling): failures are described in a cli_error that
+ * the subcommand prints once, prefixed with its name.  No global state.
  */
 #ifndef ARW_CLI_ARGS_H
 #define ARW_CLI_ARGS_H
@@ -12,6 +13,8 @@
 #include <stdbool.h>
 #include <stddef.h>
 #include <stdio.h>
+
+#include <arwalloc/common.h>
 
 #include "cli/cli.h"
 
@@ -39,6 +42,9 @@ const char *cli_quote(char buf[CLI_QUOTE_SIZE], const char *text, size_t len);
 
 /* ---- options ---- */
 
+/* A report's format (--format). */
+typedef enum cli_format { CLI_FORMAT_TABLE, CLI_FORMAT_CSV, CLI_FORMAT_JSON } cli_format;
+
 /* One option.  Spelled "--name value" or "--name=value" ("-x value" for an
  * alias); flags take no value.  allowed says, with units, what the value may
  * be ("-89 to 89 deg"); it ends every message about that option. */
@@ -48,6 +54,11 @@ typedef struct cli_option_spec {
     bool takes_value;
     const char *allowed; /* NULL for flags */
 } cli_option_spec;
+
+/* The entries of the options every command spells alike. */
+#define CLI_HELP_SPEC {"--help", "-h", false, NULL}
+#define CLI_OUTPUT_SPEC {"-o", "--output", true, "a file name"}
+#define CLI_FORCE_SPEC {"--force", NULL, false, NULL}
 
 /* Walks argv[1..argc-1]. */
 typedef struct cli_args {
@@ -70,28 +81,65 @@ enum { CLI_ARGS_DONE = -1, CLI_ARGS_ERROR = -2, CLI_ARGS_POSITIONAL = -3 };
 int cli_args_next(cli_args *it, const cli_option_spec *specs, size_t count,
                   const char **value, cli_error *err);
 
-/* A command's whole command line, walked by cli_args_parse. */
+/* The most options a command's table may hold (cli_common.given). */
+#define CLI_MAX_OPTIONS 32
+
+/* What cli_args_parse keeps of a command line: which options were given,
+ * --help, and the options that every command spells alike. */
+typedef struct cli_common {
+    bool given[CLI_MAX_OPTIONS]; /* by index in the table (an old spelling as the new one) */
+    bool help;                   /* --help: the rest was not looked at */
+    bool force;                  /* --force */
+    cli_format format;           /* --format; CLI_FORMAT_TABLE when not given */
+    const char *output_path;     /* -o FILE, or NULL for stdout */
+    const char *output_dir;      /* --output-dir DIR, or NULL */
+    const char *old;             /* the old spelling used for --output-dir, or NULL */
+} cli_common;
+
+/* A command's whole command line, walked by cli_args_parse.  The options
+ * every command spells alike are named by their index in specs (-1 for one
+ * the command does not take); cli_args_parse takes them itself. */
 typedef struct cli_parser {
     const cli_option_spec *specs;
-    size_t count;
-    int help_opt;          /* the index of --help in specs */
+    size_t count;          /* at most CLI_MAX_OPTIONS */
+    const char *prefix;    /* "arwalloc predict", for the note about an old spelling */
     const char *help_hint; /* as in cli_args */
-    /* an option (its index in specs) with its value (NULL for a flag) */
+    const char *usage;     /* the command's --help text */
+    int help_opt;          /* --help */
+    int format_opt;        /* --format: table, json and, with csv_ok, csv */
+    bool csv_ok;
+    int output_opt;        /* -o FILE */
+    int force_opt;         /* --force */
+    int dir_opt;           /* --output-dir DIR */
+    int old_dir_opt;       /* an old spelling of it, taken as dir_opt */
+    /* any other option (its index in specs) with its value (NULL for a
+     * flag); NULL when there is none */
     cli_exit (*take)(void *ctx, int opt, const char *value, cli_error *err);
-    /* a word that is not an option */
+    /* a word that is not an option, with the positional context */
     cli_exit (*positional)(void *ctx, const char *value, cli_error *err);
 } cli_parser;
 
-/* Hands each option and each positional word of argv[1..argc-1] to the
- * parser's callbacks, in order, until the end (*help false) or help_opt
- * (*help true, the rest not looked at).  The first failure is returned:
- * CLI_EXIT_USAGE from cli_args_next, or what a callback returned. */
-cli_exit cli_args_parse(const cli_parser *p, int argc, char **argv, void *ctx, bool *help,
-                        cli_error *err);
+/* Zeroes *c, then hands each option and each positional word of
+ * argv[1..argc-1] to the parser, in order, until the end (c->help false) or
+ * --help (c->help true, the rest not looked at, p->usage written to stdout).
+ * An option given a second time is refused before its value is looked at
+ * ("<opt>: given more than once"); the common ones go into *c, the others to
+ * p->take with ctx, the words to p->positional with positional_ctx.  When
+ * the old spelling of --output-dir was used, its note goes to stderr
+ * (cli_outdir_note_old), failure or not.  The first failure is returned:
+ * CLI_EXIT_USAGE from cli_args_next, from the common options or from a
+ * repeat, or what a callback returned. */
+cli_exit cli_args_parse(const cli_parser *p, int argc, char **argv, void *ctx,
+                        void *positional_ctx, cli_common *c, cli_error *err);
 
 /* Marks option opt as given; CLI_EXIT_USAGE ("<opt>: given more than once")
  * when given[opt] already is. */
 cli_exit cli_set_once(bool *given, const cli_option_spec *specs, int opt, cli_error *err);
+
+/* Options a and b given together: CLI_EXIT_USAGE with "<a> conflicts with
+ * <b> (<why>)". */
+cli_exit cli_conflict(const cli_option_spec *specs, int a, int b, const char *why,
+                      cli_error *err);
 
 /* ---- numbers ---- */
 
@@ -150,12 +198,17 @@ cli_exit cli_parse_grid_list(const cli_option_spec *spec, const char *text, cli_
 
 /* ---- report format ---- */
 
-typedef enum cli_format { CLI_FORMAT_TABLE, CLI_FORMAT_CSV, CLI_FORMAT_JSON } cli_format;
-
 /* "table", "csv" (when csv_ok) or "json" -> *out; anything else is
  * CLI_EXIT_USAGE with "<opt>: unknown format 'xml' (allowed: <spec->allowed>)". */
 cli_exit cli_parse_format(const cli_option_spec *spec, const char *text, bool csv_ok,
                           cli_format *out, cli_error *err);
+
+/* A JSON report as rendered (an arw__json_*_render returned st and text):
+ * CLI_EXIT_FAILURE with "cannot write JSON: <status>" when the render
+ * failed.  cli_write_json then writes text and a newline to f and releases
+ * text (either way). */
+cli_exit cli_json_rendered(arw_status st, cli_error *err);
+cli_exit cli_write_json(FILE *f, arw_status st, char *text, cli_error *err);
 
 /* ---- output target ---- */
 

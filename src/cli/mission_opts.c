@@ -23,11 +23,12 @@ static const cli_range RANGE_DURATION = {0.0, MAX_TIME_H, true};
 static const cli_range RANGE_STEP = {0.0, HUGE_VAL, true};
 
 void cli_mission_init(cli_mission_opts *m, const cli_option_spec *specs,
-                      const cli_mission_rules *rules)
+                      const cli_mission_rules *rules, const bool *given)
 {
     memset(m, 0, sizeof *m);
     m->specs = specs;
     m->rules = rules;
+    m->given = given;
     m->latitude_deg = ARW_PAPER_LATITUDE_DEG;
     for (size_t i = 0; i < 3; i++) {
         m->arw_deg_per_sqrt_h[i] = ARW_PAPER_ARW_DEG_PER_SQRT_H;
@@ -37,12 +38,9 @@ void cli_mission_init(cli_mission_opts *m, const cli_option_spec *specs,
     m->step_min = CLI_MISSION_DEFAULT_STEP_MIN;
 }
 
-cli_exit cli_mission_take(cli_mission_opts *m, int opt, const char *value, cli_error *err)
+cli_exit cli_mission_take(void *ctx, int opt, const char *value, cli_error *err)
 {
-    cli_exit st = cli_set_once(m->given, m->specs, opt, err);
-    if (st != CLI_EXIT_OK) {
-        return st;
-    }
+    cli_mission_opts *m = ctx;
     char q[CLI_QUOTE_SIZE];
     const cli_option_spec *spec = &m->specs[opt];
     size_t n = 0;
@@ -81,42 +79,35 @@ cli_exit cli_mission_take(cli_mission_opts *m, int opt, const char *value, cli_e
     }
 }
 
-cli_exit cli_mission_take_profile(cli_mission_opts *m, const char *value, const char *help_hint,
-                                  cli_error *err)
+cli_exit cli_mission_take_profile(void *ctx, const char *value, cli_error *err)
 {
+    cli_mission_opts *m = ctx;
     if (m->profile_path != NULL) {
         char q[CLI_QUOTE_SIZE];
         cli_error_set(err, "unexpected argument '%s' (one profile at most; see '%s')",
-                      cli_quote(q, value, strlen(value)), help_hint);
+                      cli_quote(q, value, strlen(value)), m->rules->help_hint);
         return CLI_EXIT_USAGE;
     }
     m->profile_path = value;
     return CLI_EXIT_OK;
 }
 
-static cli_exit conflict(const cli_mission_opts *m, int a, int b, const char *why,
-                         cli_error *err)
-{
-    cli_error_set(err, "%s conflicts with %s (%s)", m->specs[a].name, m->specs[b].name, why);
-    return CLI_EXIT_USAGE;
-}
-
 cli_exit cli_mission_check_conflicts(const cli_mission_opts *m, cli_error *err)
 {
     const bool *g = m->given;
     if (g[CLI_MOPT_ARW_ENU] && g[CLI_MOPT_ARW]) {
-        return conflict(m, CLI_MOPT_ARW_ENU, CLI_MOPT_ARW,
+        return cli_conflict(m->specs, CLI_MOPT_ARW_ENU, CLI_MOPT_ARW,
                         "give body-axis or navigation-axis ARW, not both", err);
     }
     static const int attitude_opts[3] = {CLI_MOPT_HEADING, CLI_MOPT_PITCH, CLI_MOPT_ROLL};
     for (size_t i = 0; m->rules->enu_excludes_attitude && i < 3; i++) {
         if (g[CLI_MOPT_ARW_ENU] && g[attitude_opts[i]]) {
-            return conflict(m, CLI_MOPT_ARW_ENU, attitude_opts[i],
+            return cli_conflict(m->specs, CLI_MOPT_ARW_ENU, attitude_opts[i],
                             "navigation-axis ARW does not depend on attitude", err);
         }
     }
     if (g[CLI_MOPT_TIMES] && (g[CLI_MOPT_DURATION] || g[CLI_MOPT_STEP])) {
-        return conflict(m, CLI_MOPT_TIMES, g[CLI_MOPT_DURATION] ? CLI_MOPT_DURATION : CLI_MOPT_STEP,
+        return cli_conflict(m->specs, CLI_MOPT_TIMES, g[CLI_MOPT_DURATION] ? CLI_MOPT_DURATION : CLI_MOPT_STEP,
                         "give report times or a grid, not both", err);
     }
     for (size_t k = 1; m->rules->times_non_decreasing && g[CLI_MOPT_TIMES] && k < m->time_count;

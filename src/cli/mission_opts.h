@@ -6,15 +6,18 @@
  * and --model.
  *
  * A command numbers its own options after CLI_MISSION_OPT_COUNT and starts
- * its option table with CLI_MISSION_SPECS, so that one cli_args_next loop
- * sees them all; it hands each mission option (opt < CLI_MISSION_OPT_COUNT)
- * to cli_mission_take and the positional argument to cli_mission_take_profile,
- * then calls cli_mission_check_conflicts and, after any settings of its own,
+ * its option table with CLI_MISSION_SPECS, so that one cli_args_parse walk
+ * sees them all.  Its parser's take callback hands each mission option to
+ * cli_mission_take (predict's take is cli_mission_take itself) and its
+ * positional callback is cli_mission_take_profile, both with the
+ * cli_mission_opts as context.  The command then calls
+ * cli_mission_check_conflicts and, after any settings of its own,
  * cli_mission_finish.
  *
  * Memory: cli_mission_opts owns times_h and mission; cli_mission_free
- * releases them (safe on a zeroed or initialised struct).  profile_path and
- * specs are borrowed (argv, the command's static table).  Nothing here prints.
+ * releases them (safe on a zeroed or initialised struct).  profile_path,
+ * specs and given are borrowed (argv, the command's static table, its
+ * cli_common).  Nothing here prints.
  */
 #ifndef ARW_CLI_MISSION_OPTS_H
 #define ARW_CLI_MISSION_OPTS_H
@@ -66,12 +69,13 @@ typedef struct cli_mission_rules {
     int max_grid_steps;          /* --duration-h / --step-min at most this */
     bool enu_excludes_attitude;  /* --arw-enu conflicts with the attitude options */
     bool times_non_decreasing;   /* --times-h must not go back */
+    const char *help_hint;       /* "arwalloc predict --help", for a second profile */
 } cli_mission_rules;
 
 typedef struct cli_mission_opts {
     const cli_option_spec *specs;   /* the command's table (CLI_MISSION_SPECS first) */
     const cli_mission_rules *rules;
-    bool given[CLI_MISSION_OPT_COUNT];
+    const bool *given;              /* by option: the command's cli_common.given */
     double latitude_deg;
     double arw_deg_per_sqrt_h[3];   /* x, y, z; or east, north, up */
     bool navigation_axes;           /* --arw-enu */
@@ -85,19 +89,19 @@ typedef struct cli_mission_opts {
     bool attitude_from_profile;     /* a profile is loaded and no attitude option given */
 } cli_mission_opts;
 
-/* Zeroes m and sets the defaults. */
+/* Zeroes m and sets the defaults; given is the command's cli_common.given
+ * (filled in by cli_args_parse). */
 void cli_mission_init(cli_mission_opts *m, const cli_option_spec *specs,
-                      const cli_mission_rules *rules);
+                      const cli_mission_rules *rules, const bool *given);
 
-/* Mission option opt (< CLI_MISSION_OPT_COUNT) with its value: refused when
- * given before ("<opt>: given more than once"), else parsed and checked on its
- * own. */
-cli_exit cli_mission_take(cli_mission_opts *m, int opt, const char *value, cli_error *err);
+/* A cli_parser take callback, ctx a cli_mission_opts: mission option opt
+ * (< CLI_MISSION_OPT_COUNT) with its value, parsed and checked on its own. */
+cli_exit cli_mission_take(void *ctx, int opt, const char *value, cli_error *err);
 
-/* The positional argument: the profile, one at most (help_hint, e.g.
- * "arwalloc predict --help", is named in the message about a second one). */
-cli_exit cli_mission_take_profile(cli_mission_opts *m, const char *value, const char *help_hint,
-                                  cli_error *err);
+/* A cli_parser positional callback, ctx a cli_mission_opts: the profile, one
+ * at most ("unexpected argument 'X' (one profile at most; see '<rules'
+ * help_hint>')"). */
+cli_exit cli_mission_take_profile(void *ctx, const char *value, cli_error *err);
 
 /* Mission options that exclude each other, and (rules) the order of --times-h. */
 cli_exit cli_mission_check_conflicts(const cli_mission_opts *m, cli_error *err);

@@ -27,6 +27,9 @@
 #define CLI_OUTDIR_OPTION "--output-dir"
 /* what the option takes, in messages and in the option tables */
 #define CLI_OUTDIR_ALLOWED "a new directory in an existing one"
+/* its entry in an option table, and that of an old spelling of it */
+#define CLI_OUTDIR_SPEC {CLI_OUTDIR_OPTION, NULL, true, CLI_OUTDIR_ALLOWED}
+#define CLI_OUTDIR_OLD_SPEC(old) {old, NULL, true, CLI_OUTDIR_ALLOWED}
 
 /* What a command writes into its directory: what may be replaced. */
 typedef struct cli_outdir_kind {

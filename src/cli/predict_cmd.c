@@ -30,6 +30,7 @@ enum predict_option {
     OPT_HELP,
     OPT_COUNT
 };
+_Static_assert(OPT_COUNT <= CLI_MAX_OPTIONS, "cli_common.given holds every option");
 
 /* Defaults: the paper's Section 3 case. */
 #define DEFAULT_LATITUDE_DEG ARW_PAPER_LATITUDE_DEG
@@ -42,115 +43,79 @@ enum predict_option {
 static const cli_option_spec predict_specs[OPT_COUNT] = {
     CLI_MISSION_SPECS("0 <= time <= 100000 h"),
     [OPT_FORMAT] = {"--format", NULL, true, "table, csv, json"},
-    [OPT_OUTPUT] = {"-o", "--output", true, "a file name"},
-    [OPT_FORCE] = {"--force", NULL, false, NULL},
-    [OPT_HELP] = {"--help", "-h", false, NULL},
+    [OPT_OUTPUT] = CLI_OUTPUT_SPEC,
+    [OPT_FORCE] = CLI_FORCE_SPEC,
+    [OPT_HELP] = CLI_HELP_SPEC,
 };
 
 static const cli_mission_rules predict_rules = {
     .max_grid_steps = 1000000, /* --duration-h / --step-min */
     .enu_excludes_attitude = true,
     .times_non_decreasing = false,
+    .help_hint = PREFIX " --help",
 };
 
 typedef struct predict_options {
-    bool help;
-    bool given[OPT_COUNT];        /* the command's own options (the mission's: m.given) */
+    cli_common c;                 /* --help, -o, --force, --format; the options given */
     cli_mission_opts m;           /* profile, latitude, times, gyros, attitude, model */
-    cli_format format;
-    const char *output_path;      /* NULL: stdout */
-    bool force;
     double *times_s;              /* malloc'd, as given to the library */
 } predict_options;
 
-static void print_usage(FILE *f)
-{
-    fputs("Usage: arwalloc predict [PROFILE.json] [options]\n"
-          "\n"
-          "Predict the 1-sigma navigation errors (position, velocity, heading, tilt)\n"
-          "that gyro angle random walk causes in a free-inertial INS.  A mission\n"
-          "profile (docs/profiles.md) gives the latitude, duration, attitude history\n"
-          "and gyros; options override its values (an attitude option replaces its\n"
-          "attitude history with a constant attitude).  With no profile and no\n"
-          "options: the paper's case (latitude " STR(DEFAULT_LATITUDE_DEG) " deg, "
-          STR(DEFAULT_ARW_DEG_PER_SQRT_H) " deg/sqrt(h)\n"
-          "on every axis, level, heading 0, 0 to " STR(DEFAULT_DURATION_H) " h every "
-          STR(DEFAULT_STEP_MIN) " min, closed model).\n"
-          "The model is a vehicle at rest at the profile's latitude that follows its\n"
-          "attitude history (a patrol's course changes, not its track).\n"
-          "\n"
-          "Options (each also as --option=value):\n"
-          "  --latitude-deg L        latitude, -89 to 89 deg (default " STR(DEFAULT_LATITUDE_DEG) ")\n"
-          "  --times-h T1,T2,...     report times in h (>= 0)\n"
-          "  --duration-h T          report grid 0, S, 2S, ... up to T h (default "
-          STR(DEFAULT_DURATION_H) ")\n"
-          "  --step-min S            grid step in min (default " STR(DEFAULT_STEP_MIN)
-          "; T/S at most 1e6)\n"
-          "  --arw KX,KY,KZ          body-axis gyro ARW in deg/sqrt(h), >= 0\n"
-          "                          (default " STR(DEFAULT_ARW_DEG_PER_SQRT_H) " on each axis)\n"
-          "  --arw-enu KE,KN,KU      independent east, north, up ARW in deg/sqrt(h)\n"
-          "                          instead of body gyros (the paper's view; no\n"
-          "                          attitude)\n"
-          "  --heading-deg H         heading, clockwise from north, deg (default 0)\n"
-          "  --pitch-deg P           pitch, nose up, -90 to 90 deg (default 0)\n"
-          "  --roll-deg R            roll, right wing down, deg (default 0)\n"
-          "  --model M               closed (default), exact or paper\n"
-          "  --format F              table (default), csv or json\n"
-          "  -o, --output FILE       write to FILE (atomically) instead of stdout\n"
-          "  --force                 allow replacing an existing FILE\n"
-          "  -h, --help              show this help\n"
-          "\n"
-          "Body axes: x right, y forward, z up; C_b^n = Rz(-heading) Rx(pitch) Ry(roll).\n"
-          "--times-h excludes --duration-h/--step-min; --arw-enu excludes --arw and\n"
-          "the attitude options.\n"
-          "\n"
-          "Exit status: 0 success, 1 runtime failure, 2 bad command line.\n",
-          f);
-}
+static const char usage[] =
+    "Usage: arwalloc predict [PROFILE.json] [options]\n"
+    "\n"
+    "Predict the 1-sigma navigation errors (position, velocity, heading, tilt)\n"
+    "that gyro angle random walk causes in a free-inertial INS.  A mission\n"
+    "profile (docs/profiles.md) gives the latitude, duration, attitude history\n"
+    "and gyros; options override its values (an attitude option replaces its\n"
+    "attitude history with a constant attitude).  With no profile and no\n"
+    "options: the paper's case (latitude " STR(DEFAULT_LATITUDE_DEG) " deg, "
+    STR(DEFAULT_ARW_DEG_PER_SQRT_H) " deg/sqrt(h)\n"
+    "on every axis, level, heading 0, 0 to " STR(DEFAULT_DURATION_H) " h every "
+    STR(DEFAULT_STEP_MIN) " min, closed model).\n"
+    "The model is a vehicle at rest at the profile's latitude that follows its\n"
+    "attitude history (a patrol's course changes, not its track).\n"
+    "\n"
+    "Options (each also as --option=value):\n"
+    "  --latitude-deg L        latitude, -89 to 89 deg (default " STR(DEFAULT_LATITUDE_DEG) ")\n"
+    "  --times-h T1,T2,...     report times in h (>= 0)\n"
+    "  --duration-h T          report grid 0, S, 2S, ... up to T h (default "
+    STR(DEFAULT_DURATION_H) ")\n"
+    "  --step-min S            grid step in min (default " STR(DEFAULT_STEP_MIN)
+    "; T/S at most 1e6)\n"
+    "  --arw KX,KY,KZ          body-axis gyro ARW in deg/sqrt(h), >= 0\n"
+    "                          (default " STR(DEFAULT_ARW_DEG_PER_SQRT_H) " on each axis)\n"
+    "  --arw-enu KE,KN,KU      independent east, north, up ARW in deg/sqrt(h)\n"
+    "                          instead of body gyros (the paper's view; no\n"
+    "                          attitude)\n"
+    "  --heading-deg H         heading, clockwise from north, deg (default 0)\n"
+    "  --pitch-deg P           pitch, nose up, -90 to 90 deg (default 0)\n"
+    "  --roll-deg R            roll, right wing down, deg (default 0)\n"
+    "  --model M               closed (default), exact or paper\n"
+    "  --format F              table (default), csv or json\n"
+    "  -o, --output FILE       write to FILE (atomically) instead of stdout\n"
+    "  --force                 allow replacing an existing FILE\n"
+    "  -h, --help              show this help\n"
+    "\n"
+    "Body axes: x right, y forward, z up; C_b^n = Rz(-heading) Rx(pitch) Ry(roll).\n"
+    "--times-h excludes --duration-h/--step-min; --arw-enu excludes --arw and\n"
+    "the attitude options.\n"
+    "\n"
+    "Exit status: 0 success, 1 runtime failure, 2 bad command line.\n";
 
-/* Option value -> o (a predict_options), checked on its own. */
-static cli_exit take_option(void *ctx, int opt, const char *value, cli_error *err)
-{
-    predict_options *o = ctx;
-    if (opt < CLI_MISSION_OPT_COUNT) {
-        return cli_mission_take(&o->m, opt, value, err);
-    }
-    cli_exit st = cli_set_once(o->given, predict_specs, opt, err);
-    if (st != CLI_EXIT_OK) {
-        return st;
-    }
-    const cli_option_spec *spec = &predict_specs[opt];
-    switch (opt) {
-    case OPT_FORMAT:
-        return cli_parse_format(spec, value, true, &o->format, err);
-    case OPT_OUTPUT:
-        o->output_path = value;
-        return CLI_EXIT_OK;
-    case OPT_FORCE:
-        o->force = true;
-        return CLI_EXIT_OK;
-    default:
-        return CLI_EXIT_OK;
-    }
-}
-
-static cli_exit take_profile(void *ctx, const char *value, cli_error *err)
-{
-    predict_options *o = ctx;
-    return cli_mission_take_profile(&o->m, value, PREFIX " --help", err);
-}
-
-static const cli_parser parser = {predict_specs, OPT_COUNT, OPT_HELP, PREFIX " --help",
-                                  take_option, take_profile};
+/* Every option is a mission option or a common one. */
+static const cli_parser parser = {
+    .specs = predict_specs, .count = OPT_COUNT, .prefix = PREFIX, .help_hint = PREFIX " --help", .usage = usage,
+    .help_opt = OPT_HELP, .format_opt = OPT_FORMAT, .csv_ok = true, .output_opt = OPT_OUTPUT,
+    .force_opt = OPT_FORCE, .dir_opt = -1, .old_dir_opt = -1, .take = cli_mission_take,
+    .positional = cli_mission_take_profile};
 
 static cli_exit parse_options(int argc, char **argv, predict_options *o, cli_error *err)
 {
     memset(o, 0, sizeof *o);
-    cli_mission_init(&o->m, predict_specs, &predict_rules);
-    o->format = CLI_FORMAT_TABLE;
-
-    cli_exit st = cli_args_parse(&parser, argc, argv, o, &o->help, err);
-    if (st != CLI_EXIT_OK || o->help) {
+    cli_mission_init(&o->m, predict_specs, &predict_rules, o->c.given);
+    cli_exit st = cli_args_parse(&parser, argc, argv, &o->m, &o->m, &o->c, err);
+    if (st != CLI_EXIT_OK || o->c.help) {
         return st;
     }
     st = cli_mission_check_conflicts(&o->m, err);
@@ -385,7 +350,7 @@ static void write_csv_head(FILE *f)
 {
     fputs("time_h", f);
     for (size_t q = 0; q < ARW_JSON_QUANTITY_COUNT; q++) {
-        fprintf(f, ",%s", arw_json_quantity_key((arw_json_quantity)q));
+        fprintf(f, ",%s", arw__json_quantity_key((arw_json_quantity)q));
     }
     fputc('\n', f);
 }
@@ -405,28 +370,25 @@ static void write_csv_row(FILE *f, const arw_json_row *row)
 static cli_exit write_rows(FILE *f, const predict_options *o, const arw_predictor *p,
                            cli_error *err)
 {
-    for (size_t k = 0; k < o->m.time_count; k++) {
-        arw_json_row row;
-        cli_exit st = make_row(p, o, k, &row, err);
-        if (st != CLI_EXIT_OK) {
-            return st;
+    bool table = o->c.format == CLI_FORMAT_TABLE;
+    for (int pass = 0; pass < 2; pass++) {
+        bool writing = pass == 1;
+        if (writing && table) {
+            write_table_head(f, o);
+        } else if (writing) {
+            write_csv_head(f);
         }
-    }
-    if (o->format == CLI_FORMAT_TABLE) {
-        write_table_head(f, o);
-    } else {
-        write_csv_head(f);
-    }
-    for (size_t k = 0; k < o->m.time_count; k++) {
-        arw_json_row row;
-        cli_exit st = make_row(p, o, k, &row, err);
-        if (st != CLI_EXIT_OK) {
-            return st;
-        }
-        if (o->format == CLI_FORMAT_TABLE) {
-            write_table_row(f, &row);
-        } else {
-            write_csv_row(f, &row);
+        for (size_t k = 0; k < o->m.time_count; k++) {
+            arw_json_row row;
+            cli_exit st = make_row(p, o, k, &row, err);
+            if (st != CLI_EXIT_OK) {
+                return st;
+            }
+            if (writing && table) {
+                write_table_row(f, &row);
+            } else if (writing) {
+                write_csv_row(f, &row);
+            }
         }
     }
     return CLI_EXIT_OK;
@@ -436,7 +398,6 @@ static cli_exit write_json(FILE *f, const predict_options *o, const arw_predicto
                            cli_error *err)
 {
     cli_exit status = CLI_EXIT_OK;
-    char *text = NULL;
     arw_json_row *rows = calloc(o->m.time_count, sizeof *rows);
     if (rows == NULL) {
         cli_error_set(err, "out of memory (%zu report times)", o->m.time_count);
@@ -459,16 +420,10 @@ static cli_exit write_json(FILE *f, const predict_options *o, const arw_predicto
             .row_count = o->m.time_count,
             .rows = rows,
         };
-        arw_status st = arw_json_prediction_render(&pred, &text);
-        if (st != ARW_OK) {
-            cli_error_set(err, "cannot write JSON: %s", arw_status_to_string(st));
-            status = CLI_EXIT_FAILURE;
-        } else {
-            fputs(text, f);
-            fputc('\n', f);
-        }
+        char *text = NULL;
+        arw_status st = arw__json_prediction_render(&pred, &text);
+        status = cli_write_json(f, st, text, err);
     }
-    arw_json_free(text);
     free(rows);
     return status;
 }
@@ -483,18 +438,17 @@ cli_exit cli_predict(int argc, char **argv)
     arw_predictor *p = NULL;
 
     cli_exit status = parse_options(argc, argv, &opt, &err);
-    if (status == CLI_EXIT_OK && opt.help) {
-        print_usage(stdout);
+    if (status == CLI_EXIT_OK && opt.c.help) {
         goto cleanup;
     }
     if (status == CLI_EXIT_OK) {
-        status = cli_output_open(&out, opt.output_path, opt.force, &err);
+        status = cli_output_open(&out, opt.c.output_path, opt.c.force, &err);
     }
     if (status == CLI_EXIT_OK) {
         status = run_prediction(&opt, &p, &err);
     }
     if (status == CLI_EXIT_OK) {
-        status = opt.format == CLI_FORMAT_JSON ? write_json(out.stream, &opt, p, &err)
+        status = opt.c.format == CLI_FORMAT_JSON ? write_json(out.stream, &opt, p, &err)
                                            : write_rows(out.stream, &opt, p, &err);
     }
     if (status == CLI_EXIT_OK) {

@@ -27,17 +27,15 @@ enum {
     OPT_COST, OPT_ARW, OPT_THREADS, OPT_FORMAT, OPT_OUTPUT, OPT_OUTPUT_DIR, OPT_FORCE, OPT_HELP,
     OPT_OLD_OUT, OPT_COUNT
 };
+_Static_assert(OPT_COUNT <= CLI_MAX_OPTIONS, "cli_common.given holds every option");
 
 /* The grid parameters in case order. */
 enum { G_LATITUDE, G_DURATION, G_HEADING, G_ROTATION, G_COUNT };
 
 typedef struct sweep_options {
-    bool help, force, given[OPT_COUNT], predict;
-    cli_format format;
-    const char *profiles[SWEEP_MAX_PROFILES];
-    size_t n_profiles;
-    const char *requirements_path, *cost_path, *output_path, *output_dir;
-    const char *old; /* the old spelling used for --output-dir, or NULL */
+    cli_common c;      /* --help, --format, -o, --force, --output-dir DIR; the options given */
+    alloc_sources src; /* the profiles (the base missions), --requirements, --cost */
+    bool predict;      /* --arw */
     double *grid[G_COUNT]; /* user units: deg, h, deg, 0/1 */
     size_t n_grid[G_COUNT];
     double rotation_rate_deg_per_s;

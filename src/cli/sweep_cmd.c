@@ -37,16 +37,16 @@ static const cli_option_spec specs[OPT_COUNT] = {
     [OPT_HEADING] = {"--heading-deg", NULL, true, "distinct finite headings in deg"},
     [OPT_ROTATION] = {"--rotation", NULL, true, "on, off or on,off"},
     [OPT_RATE] = {"--rotation-rate-deg-per-s", NULL, true, "nonzero, -1000 to 1000 deg/s"},
-    [OPT_REQUIREMENTS] = {"--requirements", NULL, true, "a requirements JSON file"},
-    [OPT_COST] = {"--cost", NULL, true, "a cost model JSON file"},
+    [OPT_REQUIREMENTS] = ALLOC_REQUIREMENTS_SPEC,
+    [OPT_COST] = ALLOC_COST_SPEC,
     [OPT_ARW] = {"--arw", NULL, true, "ARW >= 0 deg/sqrt(h)"},
     [OPT_THREADS] = CLI_THREADS_SPEC,
     [OPT_FORMAT] = {"--format", NULL, true, "table, csv, json"},
-    [OPT_OUTPUT] = {"-o", "--output", true, "a file name"},
-    [OPT_OUTPUT_DIR] = {CLI_OUTDIR_OPTION, NULL, true, CLI_OUTDIR_ALLOWED},
-    [OPT_FORCE] = {"--force", NULL, false, NULL},
-    [OPT_HELP] = {"--help", "-h", false, NULL},
-    [OPT_OLD_OUT] = {"--out", NULL, true, CLI_OUTDIR_ALLOWED},
+    [OPT_OUTPUT] = CLI_OUTPUT_SPEC,
+    [OPT_OUTPUT_DIR] = CLI_OUTDIR_SPEC,
+    [OPT_FORCE] = CLI_FORCE_SPEC,
+    [OPT_HELP] = CLI_HELP_SPEC,
+    [OPT_OLD_OUT] = CLI_OUTDIR_OLD_SPEC("--out"),
 };
 
 /* The grid parameters' options and sweep parameters, in case order. */
@@ -54,57 +54,54 @@ static const int grid_opt[G_COUNT] = {OPT_LATITUDE, OPT_DURATION, OPT_HEADING, O
 static const unsigned grid_bit[G_COUNT] = {ARW_SWEEP_LATITUDE, ARW_SWEEP_DURATION,
                                            ARW_SWEEP_HEADING, ARW_SWEEP_ROTATION};
 
-static void print_usage(FILE *f)
-{
-    fputs("Usage: arwalloc sweep [PROFILE.json ...] [grid options] [options]\n"
-          "\n"
-          "What-if studies: every profile (none: the built-in default mission) is a base\n"
-          "mission; the grid options vary it, and every combination is a case.  Each case\n"
-          "is allocated (least-cost ARW, as 'arwalloc allocate') or, with --arw, predicted\n"
-          "with the given gyros.  Cases run in parallel; the output does not depend on\n"
-          "the number of threads.\n"
-          "\n"
-          "Grid (comma-separated, distinct values, or ranges START:STEP:END such as\n"
-          "0:10:80, mixed with values as in 0,5:5:20; each replaces the base's value):\n"
-          "  --latitude-deg L1,L2,...     latitudes, -89 to 89 deg\n"
-          "  --duration-h D1,D2,...       durations, h.  A held attitude is cut at the new\n"
-          "                               end, or its last attitude holds on.  Requirement\n"
-          "                               times equal to the base duration move to the new\n"
-          "                               end; other times stay; windows are cut at the new\n"
-          "                               end; an at_h time beyond it, or a window starting\n"
-          "                               at or after it, makes that case an error\n"
-          "  --heading-deg H1,H2,...      the vehicle's heading at time 0, deg (the history\n"
-          "                               turns with it; a rotation's base heading)\n"
-          "  --rotation on,off            on: the base's rotation, or continuous rotation\n"
-          "                               about body z from a constant base attitude; off:\n"
-          "                               a rotating base stays at its base attitude\n"
-          "  --rotation-rate-deg-per-s R  the rate of that default rotation (default 6)\n"
-          "\n"
-          "Options (each also as --option=value):\n"
-          "  --requirements FILE   requirements for every profile (instead of theirs)\n"
-          "  --cost FILE           the cost model (instead of the first profile's)\n"
-          "  --arw KX,KY,KZ        predict with these gyros (deg/sqrt(h)) instead of\n"
-          "                        allocating: each requirement's value and margin\n"
-          "  --threads N           worker threads: 0 (the default) for automatic\n"
-          "                        (OMP_NUM_THREADS, or the cores), or 1 to 64\n"
-          "  --format F            table (default), csv or json, on stdout or -o\n"
-          "  -o, --output FILE     write that to FILE (atomically) instead of stdout\n"
-          "  --output-dir DIR      also write DIR/sweep.csv, DIR/sweep.json and SVG charts\n"
-          "                        (new, in an existing directory; it appears whole or not\n"
-          "                        at all)\n"
-          "  --force               allow replacing an existing FILE, or an existing DIR\n"
-          "                        that holds only a sweep's files\n"
-          "  -h, --help            show this help\n"
-          "\n"
-          "JSON: {\"cases\": [{\"latitude_deg\", \"duration_h\", \"heading_deg\", \"rotation\",\n"
-          "\"profile\" (the swept ones), \"status\", \"feasible\", \"error\",\n"
-          "\"arw_deg_per_sqrt_h\": {\"x\", \"y\", \"z\"}, \"cost\", \"requirements\": [...]}]}.\n"
-          "\n"
-          "Exit status: 0 every case ok, 1 a case failed (its row says why) or a runtime\n"
-          "failure, 2 bad command line or input (nothing written), 3 some case infeasible\n"
-          "(or, with --arw, missing a limit) and none failed.\n",
-          f);
-}
+static const char usage[] =
+    "Usage: arwalloc sweep [PROFILE.json ...] [grid options] [options]\n"
+    "\n"
+    "What-if studies: every profile (none: the built-in default mission) is a base\n"
+    "mission; the grid options vary it, and every combination is a case.  Each case\n"
+    "is allocated (least-cost ARW, as 'arwalloc allocate') or, with --arw, predicted\n"
+    "with the given gyros.  Cases run in parallel; the output does not depend on\n"
+    "the number of threads.\n"
+    "\n"
+    "Grid (comma-separated, distinct values, or ranges START:STEP:END such as\n"
+    "0:10:80, mixed with values as in 0,5:5:20; each replaces the base's value):\n"
+    "  --latitude-deg L1,L2,...     latitudes, -89 to 89 deg\n"
+    "  --duration-h D1,D2,...       durations, h.  A held attitude is cut at the new\n"
+    "                               end, or its last attitude holds on.  Requirement\n"
+    "                               times equal to the base duration move to the new\n"
+    "                               end; other times stay; windows are cut at the new\n"
+    "                               end; an at_h time beyond it, or a window starting\n"
+    "                               at or after it, makes that case an error\n"
+    "  --heading-deg H1,H2,...      the vehicle's heading at time 0, deg (the history\n"
+    "                               turns with it; a rotation's base heading)\n"
+    "  --rotation on,off            on: the base's rotation, or continuous rotation\n"
+    "                               about body z from a constant base attitude; off:\n"
+    "                               a rotating base stays at its base attitude\n"
+    "  --rotation-rate-deg-per-s R  the rate of that default rotation (default 6)\n"
+    "\n"
+    "Options (each also as --option=value):\n"
+    "  --requirements FILE   requirements for every profile (instead of theirs)\n"
+    "  --cost FILE           the cost model (instead of the first profile's)\n"
+    "  --arw KX,KY,KZ        predict with these gyros (deg/sqrt(h)) instead of\n"
+    "                        allocating: each requirement's value and margin\n"
+    "  --threads N           worker threads: 0 (the default) for automatic\n"
+    "                        (OMP_NUM_THREADS, or the cores), or 1 to 64\n"
+    "  --format F            table (default), csv or json, on stdout or -o\n"
+    "  -o, --output FILE     write that to FILE (atomically) instead of stdout\n"
+    "  --output-dir DIR      also write DIR/sweep.csv, DIR/sweep.json and SVG charts\n"
+    "                        (new, in an existing directory; it appears whole or not\n"
+    "                        at all)\n"
+    "  --force               allow replacing an existing FILE, or an existing DIR\n"
+    "                        that holds only a sweep's files\n"
+    "  -h, --help            show this help\n"
+    "\n"
+    "JSON: {\"cases\": [{\"latitude_deg\", \"duration_h\", \"heading_deg\", \"rotation\",\n"
+    "\"profile\" (the swept ones), \"status\", \"feasible\", \"error\",\n"
+    "\"arw_deg_per_sqrt_h\": {\"x\", \"y\", \"z\"}, \"cost\", \"requirements\": [...]}]}.\n"
+    "\n"
+    "Exit status: 0 every case ok, 1 a case failed (its row says why) or a runtime\n"
+    "failure, 2 bad command line or input (nothing written), 3 some case infeasible\n"
+    "(or, with --arw, missing a limit) and none failed.\n";
 
 static cli_exit check_distinct(const cli_option_spec *spec, const double *v, size_t n,
                                cli_error *err)
@@ -164,14 +161,6 @@ static cli_exit parse_rotation(sweep_options *o, const char *value, cli_error *e
 static cli_exit take_option(void *ctx, int opt, const char *value, cli_error *err)
 {
     sweep_options *o = ctx;
-    if (opt == OPT_OLD_OUT) {
-        if (!o->old)
-            o->old = specs[opt].name;
-        opt = OPT_OUTPUT_DIR;
-    }
-    cli_exit once = cli_set_once(o->given, specs, opt, err);
-    if (once != CLI_EXIT_OK)
-        return once;
     const cli_option_spec *spec = &specs[opt];
     static const cli_range rate = {-ARW_ROTATION_MAX_RATE_DEG_PER_S,
                                    ARW_ROTATION_MAX_RATE_DEG_PER_S, false};
@@ -202,52 +191,36 @@ static cli_exit take_option(void *ctx, int opt, const char *value, cli_error *er
             st = CLI_EXIT_USAGE;
         }
         return st;
-    case OPT_REQUIREMENTS: o->requirements_path = value; return CLI_EXIT_OK;
-    case OPT_COST: o->cost_path = value; return CLI_EXIT_OK;
+    case OPT_REQUIREMENTS: o->src.requirements_path = value; return CLI_EXIT_OK;
+    case OPT_COST: o->src.cost_path = value; return CLI_EXIT_OK;
     case OPT_ARW:
         o->predict = true;
         return cli_parse_number_list(spec, value, arw, 3, "KX,KY,KZ in deg/sqrt(h)",
                                      o->arw_deg_per_sqrt_h, NULL, &n, err);
     case OPT_THREADS:
         return cli_parse_threads(spec, value, &o->threads, err);
-    case OPT_FORMAT:
-        return cli_parse_format(spec, value, true, &o->format, err);
-    case OPT_OUTPUT: o->output_path = value; return CLI_EXIT_OK;
-    case OPT_OUTPUT_DIR: o->output_dir = value; return CLI_EXIT_OK;
-    case OPT_FORCE: o->force = true; return CLI_EXIT_OK;
     default: return CLI_EXIT_OK;
     }
 }
 
-static cli_exit take_profile(void *ctx, const char *value, cli_error *err)
-{
-    sweep_options *o = ctx;
-    return alloc_inputs_add_profile(o->profiles, &o->n_profiles, value, err);
-}
+static const cli_parser parser = {
+    .specs = specs, .count = OPT_COUNT, .prefix = PREFIX, .help_hint = PREFIX " --help", .usage = usage, .help_opt = OPT_HELP,
+    .format_opt = OPT_FORMAT, .csv_ok = true, .output_opt = OPT_OUTPUT, .force_opt = OPT_FORCE,
+    .dir_opt = OPT_OUTPUT_DIR, .old_dir_opt = OPT_OLD_OUT, .take = take_option,
+    .positional = alloc_inputs_take_profile};
 
-static const cli_parser parser = {specs, OPT_COUNT, OPT_HELP, PREFIX " --help", take_option,
-                                  take_profile};
-
-static cli_exit parse_options(int argc, char **argv, sweep_options *o, cli_error *err)
+/* The options together: what excludes what, and the number of cases. */
+static cli_exit check_options(const sweep_options *o, cli_error *err)
 {
-    memset(o, 0, sizeof *o);
-    o->rotation_rate_deg_per_s = ARW_SWEEP_DEFAULT_ROTATION_RATE_DEG_PER_S;
-    cli_exit st = cli_args_parse(&parser, argc, argv, o, &o->help, err);
-    if (o->old)
-        cli_outdir_note_old(PREFIX, o->old);
-    if (st != CLI_EXIT_OK || o->help)
-        return st;
-    if (o->given[OPT_ARW] && o->given[OPT_COST]) {
-        cli_error_set(err, "--arw conflicts with --cost (--arw predicts with the given gyros, "
-                      "--cost allocates)");
-        return CLI_EXIT_USAGE;
-    }
-    if (o->given[OPT_RATE] && !o->given[OPT_ROTATION]) {
+    if (o->c.given[OPT_ARW] && o->c.given[OPT_COST])
+        return cli_conflict(specs, OPT_ARW, OPT_COST,
+                            "--arw predicts with the given gyros, --cost allocates", err);
+    if (o->c.given[OPT_RATE] && !o->c.given[OPT_ROTATION]) {
         cli_error_set(err, "--rotation-rate-deg-per-s needs --rotation (it sets the rotation "
                       "that 'on' gives a base with a constant attitude)");
         return CLI_EXIT_USAGE;
     }
-    size_t n = o->n_profiles ? o->n_profiles : 1;
+    size_t n = o->src.n_profiles ? o->src.n_profiles : 1;
     for (int g = 0; g < G_COUNT; g++) {
         size_t k = o->grid[g] ? o->n_grid[g] : 1;
         if (k > ARW_SWEEP_MAX_CASES / n) {
@@ -318,26 +291,24 @@ static cli_exit run_sweep(sweep_options *o, arw_sweep **out, cli_error *err)
 
 cli_exit cli_sweep(int argc, char **argv)
 {
-    sweep_options opt;
+    sweep_options opt = {.rotation_rate_deg_per_s = ARW_SWEEP_DEFAULT_ROTATION_RATE_DEG_PER_S};
     cli_error err = {{0}};
     cli_output out = {0};
     cli_outdir od = {0};
     arw_sweep *sw = NULL;
-    sweep_results res;
-    memset(&res, 0, sizeof res);
+    sweep_results res = {0};
     char *json = NULL;
-    cli_exit status = parse_options(argc, argv, &opt, &err);
-    if (status == CLI_EXIT_OK && opt.help) {
-        print_usage(stdout);
+    cli_exit status = cli_args_parse(&parser, argc, argv, &opt, &opt.src, &opt.c, &err);
+    if (status == CLI_EXIT_OK && opt.c.help)
         goto cleanup;
-    }
-    if (status == CLI_EXIT_OK && opt.output_dir)
-        status = cli_outdir_check(opt.output_dir, opt.force, &sweep_dir_kind, &err);
     if (status == CLI_EXIT_OK)
-        status = alloc_inputs_load(opt.profiles, opt.n_profiles, opt.requirements_path,
-                                   opt.cost_path, !opt.predict, &opt.in, &err);
+        status = check_options(&opt, &err);
+    if (status == CLI_EXIT_OK && opt.c.output_dir)
+        status = cli_outdir_check(opt.c.output_dir, opt.c.force, &sweep_dir_kind, &err);
     if (status == CLI_EXIT_OK)
-        status = cli_output_open(&out, opt.output_path, opt.force, &err);
+        status = alloc_inputs_load(&opt.src, !opt.predict, &opt.in, &err);
+    if (status == CLI_EXIT_OK)
+        status = cli_output_open(&out, opt.c.output_path, opt.c.force, &err);
     if (status == CLI_EXIT_OK)
         status = run_sweep(&opt, &sw, &err);
     if (status == CLI_EXIT_OK)
@@ -347,27 +318,22 @@ cli_exit cli_sweep(int argc, char **argv)
     for (size_t b = 0; b < n_bases; b++) {
         const arw_mission *m = sweep_base(&opt, b);
         bases[b] = (arw_json_sweep_base){
-            .profile = opt.n_profiles ? opt.profiles[b] : NULL,
+            .profile = opt.src.n_profiles ? opt.src.profiles[b] : NULL,
             .name = arw_mission_name(m),
             .latitude_deg = arw_mission_latitude_rad(m) / ARW_DEG_TO_RAD,
             .duration_h = arw_mission_duration_s(m) / ARW_HOUR_S};
     }
     arw_json_sweep js = {opt.predict ? "predict" : "allocate", n_bases, bases,
                          res.n_parameters, res.parameters, res.n, res.cases};
-    if (status == CLI_EXIT_OK && (opt.format == CLI_FORMAT_JSON || opt.output_dir)) {
-        arw_status st = arw_json_sweep_render(&js, &json);
-        if (st != ARW_OK) {
-            cli_error_set(&err, "cannot write JSON: %s", arw_status_to_string(st));
-            status = CLI_EXIT_FAILURE;
-        }
-    }
-    if (status == CLI_EXIT_OK && opt.output_dir)
+    if (status == CLI_EXIT_OK && (opt.c.format == CLI_FORMAT_JSON || opt.c.output_dir))
+        status = cli_json_rendered(arw__json_sweep_render(&js, &json), &err);
+    if (status == CLI_EXIT_OK && opt.c.output_dir)
         status = sweep_write_dir(&opt, &res, json, &od, &err);
     if (status == CLI_EXIT_OK) {
-        if (opt.format == CLI_FORMAT_JSON) {
+        if (opt.c.format == CLI_FORMAT_JSON) {
             fputs(json, out.stream);
             fputc('\n', out.stream);
-        } else if (opt.format == CLI_FORMAT_CSV) {
+        } else if (opt.c.format == CLI_FORMAT_CSV) {
             sweep_write_csv(out.stream, &res);
         } else {
             sweep_write_table(out.stream, &opt, &res);
@@ -394,7 +360,7 @@ cli_exit cli_sweep(int argc, char **argv)
 cleanup:
     cli_outdir_discard(&od);
     cli_output_discard(&out);
-    arw_json_free(json);
+    arw__json_free(json);
     sweep_free_results(&res);
     arw_sweep_destroy(sw);
     for (int g = 0; g < G_COUNT; g++)

@@ -99,7 +99,7 @@ cli_exit sweep_collect(const sweep_options *o, const arw_sweep *sw, sweep_result
                 snprintf(r->ids[id], sizeof r->ids[id], "#%zu", j + 1);
         }
     }
-    if (o->n_profiles > 1)
+    if (o->src.n_profiles > 1)
         r->parameters[r->n_parameters++] = "profile";
     for (int g = 0; g < G_COUNT; g++)
         if (o->grid[g])
@@ -110,7 +110,7 @@ cli_exit sweep_collect(const sweep_options *o, const arw_sweep *sw, sweep_result
         arw_sweep_case c;
         arw_sweep_get_case(sw, k, &c);
         arw_json_sweep_case *jc = &r->cases[k];
-        jc->profile = o->n_profiles > 1 ? o->profiles[c.base] : NULL;
+        jc->profile = o->src.n_profiles > 1 ? o->src.profiles[c.base] : NULL;
         jc->has_latitude = (c.point.set & ARW_SWEEP_LATITUDE) != 0;
         jc->has_duration = (c.point.set & ARW_SWEEP_DURATION) != 0;
         jc->has_heading = (c.point.set & ARW_SWEEP_HEADING) != 0;
@@ -200,6 +200,25 @@ static void csv_number(FILE *f, double v)
         fprintf(f, "%.17g", v);
 }
 
+/* Case c's profile (when several are swept) and grid values: CSV fields,
+ * or the table's columns. */
+static void write_grid_columns(FILE *f, const arw_json_sweep_case *c, bool csv)
+{
+    const bool has[3] = {c->has_latitude, c->has_duration, c->has_heading};
+    const double value[3] = {c->latitude_deg, c->duration_h, c->heading_deg};
+    if (c->profile && csv) {
+        csv_field(f, c->profile);
+        fputc(',', f);
+    } else if (c->profile) {
+        fprintf(f, "%-24s ", c->profile);
+    }
+    for (int g = G_LATITUDE; g <= G_HEADING; g++)
+        if (has[g])
+            fprintf(f, csv ? "%.17g," : "%10.6g ", value[g]);
+    if (c->has_rotation)
+        fprintf(f, csv ? "%s," : "%10s ", c->rotation ? "on" : "off");
+}
+
 void sweep_write_csv(FILE *f, const sweep_results *r)
 {
     for (size_t i = 0; i < r->n_parameters; i++)
@@ -208,18 +227,7 @@ void sweep_write_csv(FILE *f, const sweep_results *r)
           "min_margin_percent,worst_requirement,error\n", f);
     for (size_t k = 0; k < r->n; k++) {
         const arw_json_sweep_case *c = &r->cases[k];
-        if (c->profile) {
-            csv_field(f, c->profile);
-            fputc(',', f);
-        }
-        if (c->has_latitude)
-            fprintf(f, "%.17g,", c->latitude_deg);
-        if (c->has_duration)
-            fprintf(f, "%.17g,", c->duration_h);
-        if (c->has_heading)
-            fprintf(f, "%.17g,", c->heading_deg);
-        if (c->has_rotation)
-            fprintf(f, "%s,", c->rotation ? "on" : "off");
+        write_grid_columns(f, c, true);
         fprintf(f, "%s,%s,", c->status, c->feasible ? "true" : "false");
         for (int i = 0; i < 3; i++) {
             csv_number(f, c->arw_deg_per_sqrt_h[i]);
@@ -254,7 +262,7 @@ void sweep_write_table(FILE *f, const sweep_options *o, const sweep_results *r)
                 o->arw_deg_per_sqrt_h[1], o->arw_deg_per_sqrt_h[2]);
     fprintf(f, "# result:    %zu ok, %zu infeasible, %zu failed\n#\n", r->n_ok, r->n_infeasible,
             r->n_error);
-    if (o->n_profiles > 1)
+    if (o->src.n_profiles > 1)
         fprintf(f, "%-24s ", "profile");
     static const char *const head[G_COUNT] = {"lat[deg]", "dur[h]", "hdg[deg]", "rotation"};
     for (int g = 0; g < G_COUNT; g++)
@@ -264,16 +272,7 @@ void sweep_write_table(FILE *f, const sweep_options *o, const sweep_results *r)
             "cost", "margin[%]", "worst requirement / error");
     for (size_t k = 0; k < r->n; k++) {
         const arw_json_sweep_case *c = &r->cases[k];
-        if (c->profile)
-            fprintf(f, "%-24s ", c->profile);
-        if (c->has_latitude)
-            fprintf(f, "%10.6g ", c->latitude_deg);
-        if (c->has_duration)
-            fprintf(f, "%10.6g ", c->duration_h);
-        if (c->has_heading)
-            fprintf(f, "%10.6g ", c->heading_deg);
-        if (c->has_rotation)
-            fprintf(f, "%10s ", c->rotation ? "on" : "off");
+        write_grid_columns(f, c, false);
         fprintf(f, "%-10s", c->status);
         if (c->error) {
             fprintf(f, " %12s %12s %12s %12s %10s  %s\n", "-", "-", "-", "-", "-", c->error);
@@ -353,10 +352,10 @@ static size_t case_index(const sweep_options *o, size_t base, const size_t idx[G
 
 /* One line chart against the one numeric parameter p swept: per group (a
  * base, and a rotation state when rotation is swept) the three axes' ARW,
- * or (predict) the margin of each requirement. */
+ * or (predict) the margin of each requirement.  CLI_EXIT_FAILURE when out of
+ * memory. */
 static cli_exit line_chart(const sweep_options *o, const sweep_results *r, int p,
-                           size_t n_series_per_group, chart *out, size_t *n_charts,
-                           cli_error *err)
+                           size_t n_series_per_group, chart *out, size_t *n_charts)
 {
     size_t n_rot = o->grid[G_ROTATION] ? o->n_grid[G_ROTATION] : 1;
     size_t n_bases = sweep_base_count(o);
@@ -419,8 +418,6 @@ done:
     free(ys);
     free(series);
     free(labels);
-    if (st != CLI_EXIT_OK)
-        cli_error_set(err, "out of memory (charts)");
     return st;
 }
 
@@ -477,8 +474,9 @@ static void heat_text(const sweep_options *o, const sweep_results *r, size_t s, 
                  grid_key[py]);
 }
 
+/* The maps against px and py, as line_chart. */
 static cli_exit heatmaps(const sweep_options *o, const sweep_results *r, int px, int py,
-                         chart *charts, size_t *n_charts, cli_error *err)
+                         chart *charts, size_t *n_charts)
 {
     size_t nx = o->n_grid[px], ny = o->n_grid[py];
     size_t *ox = malloc(nx * sizeof *ox), *oy = malloc(ny * sizeof *oy);
@@ -530,8 +528,6 @@ done:
     free(xs);
     free(ys);
     free(z);
-    if (st != CLI_EXIT_OK)
-        cli_error_set(err, "out of memory (charts)");
     return st;
 }
 
@@ -554,11 +550,14 @@ static cli_exit make_charts(const sweep_options *o, const sweep_results *r, char
     }
     size_t n_rot = o->grid[G_ROTATION] ? o->n_grid[G_ROTATION] : 1;
     size_t groups = sweep_base_count(o) * n_rot;
+    cli_exit st = CLI_EXIT_OK;
     if (np == 1)
-        return line_chart(o, r, g[0], n_series_per_group, &charts[0], n_charts, err);
-    if (np == 2 && groups == 1)
-        return heatmaps(o, r, g[0], g[1], charts, n_charts, err);
-    return CLI_EXIT_OK;
+        st = line_chart(o, r, g[0], n_series_per_group, &charts[0], n_charts);
+    else if (np == 2 && groups == 1)
+        st = heatmaps(o, r, g[0], g[1], charts, n_charts);
+    if (st != CLI_EXIT_OK)
+        cli_error_set(err, "out of memory (charts)");
+    return st;
 }
 
 /* ---- the output directory ---- */
@@ -598,7 +597,7 @@ cli_exit sweep_write_dir(const sweep_options *o, const sweep_results *r, const c
     memset(charts, 0, sizeof charts);
     cli_exit st = make_charts(o, r, charts, &n_charts, err);
     if (st == CLI_EXIT_OK)
-        st = cli_outdir_open(od, o->output_dir, o->force, &sweep_dir_kind, err);
+        st = cli_outdir_open(od, o->c.output_dir, o->c.force, &sweep_dir_kind, err);
     FILE *f = NULL;
     if (st == CLI_EXIT_OK)
         st = cli_outdir_file(od, "sweep.csv", &f, err);

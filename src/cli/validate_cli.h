@@ -38,18 +38,14 @@ enum validate_option {
     OPT_OLD_PLOT_DIR,
     OPT_COUNT
 };
+_Static_assert(OPT_COUNT <= CLI_MAX_OPTIONS, "cli_common.given holds every option");
 
 typedef struct validate_options {
-    bool help, paper;
-    bool given[OPT_COUNT]; /* the command's own options (the mission's: m.given) */
+    cli_common c;          /* --help, --format, -o, --force, --output-dir DIR (the plots) */
+    bool paper;
     cli_mission_opts m;    /* profile, latitude, times, gyros, attitude, model */
     double runs, seed, imu_rate_hz;
     int threads;
-    cli_format format;
-    const char *output_path;
-    const char *output_dir; /* --output-dir DIR: the plots */
-    const char *old;        /* the old spelling used for it, or NULL */
-    bool force;
 } validate_options;
 
 /* The mission the runs and the model see, in SI units. */

@@ -40,90 +40,81 @@ static const cli_option_spec specs[OPT_COUNT] = {
     [OPT_THREADS] = CLI_THREADS_SPEC,
     [OPT_IMU_RATE] = {"--imu-rate-hz", NULL, true, "1 to 10000 Hz"},
     [OPT_PAPER] = {"--paper", NULL, false, NULL},
-    [OPT_OUTPUT_DIR] = {CLI_OUTDIR_OPTION, NULL, true, CLI_OUTDIR_ALLOWED},
+    [OPT_OUTPUT_DIR] = CLI_OUTDIR_SPEC,
     [OPT_FORMAT] = {"--format", NULL, true, "table, csv, json"},
-    [OPT_OUTPUT] = {"-o", "--output", true, "a file name"},
-    [OPT_FORCE] = {"--force", NULL, false, NULL},
-    [OPT_HELP] = {"--help", "-h", false, NULL},
-    [OPT_OLD_PLOT_DIR] = {"--plot-dir", NULL, true, CLI_OUTDIR_ALLOWED},
+    [OPT_OUTPUT] = CLI_OUTPUT_SPEC,
+    [OPT_FORCE] = CLI_FORCE_SPEC,
+    [OPT_HELP] = CLI_HELP_SPEC,
+    [OPT_OLD_PLOT_DIR] = CLI_OUTDIR_OLD_SPEC("--plot-dir"),
 };
 
 static const cli_mission_rules rules = {
     .max_grid_steps = 100000,
     .enu_excludes_attitude = false,
     .times_non_decreasing = true,
+    .help_hint = PREFIX " --help",
 };
 
 static const cli_range RANGE_RUNS = {1.0, ARW_MC_MAX_RUNS, false};
 static const cli_range RANGE_SEED = {0.0, MAX_SEED, false};
 static const cli_range RANGE_RATE = {1.0, 10000.0, false};
 
-static void print_usage(FILE *f)
-{
-    fputs("Usage: arwalloc validate [PROFILE.json] [options]\n"
-          "       arwalloc validate --paper [--output-dir DIR] [options]\n"
-          "\n"
-          "Check the fast model on a mission by Monte Carlo: N runs of a strapdown\n"
-          "mechanisation (ENU, vertical channel held, perfect alignment) on the ideal\n"
-          "IMU of a vehicle at rest that follows the mission's attitude history, with\n"
-          "gyro angle random walk added.  Reports the 1-sigma errors estimated from\n"
-          "the runs with their 99 % chi-square band, the model's sigma, and the\n"
-          "fraction of (time, output) points where the model lies inside the band.\n"
-          "Profiles and the mission options are as for 'arwalloc predict'.\n"
-          "\n"
-          "Options (each also as --option=value):\n"
-          "  --latitude-deg L        latitude, -89 to 89 deg (default " STR(ARW_PAPER_LATITUDE_DEG) ")\n"
-          "  --times-h T1,T2,...     report times in h (>= 0, non-decreasing)\n"
-          "  --duration-h T          report grid 0, S, 2S, ... up to T h (default "
-          STR(DEFAULT_DURATION_H) ")\n"
-          "  --step-min S            grid step in min (default " STR(DEFAULT_STEP_MIN) ")\n"
-          "  --arw KX,KY,KZ          body-axis gyro ARW, deg/sqrt(h) (default "
-          STR(ARW_PAPER_ARW_DEG_PER_SQRT_H) " each)\n"
-          "  --arw-enu KE,KN,KU      noise in the east, north, up directions instead\n"
-          "                          (the paper's Eq. 17), deg/sqrt(h)\n"
-          "  --heading-deg H, --pitch-deg P, --roll-deg R   constant attitude, deg\n"
-          "  --model M               the model compared: closed (default), exact, paper\n"
-          "  --runs N                Monte Carlo runs (default " STR(DEFAULT_RUNS) ")\n"
-          "  --seed S                seed of the random streams (default " STR(DEFAULT_SEED) ")\n"
-          "  --threads N             worker threads: 0 (the default) for automatic\n"
-          "                          (OMP_NUM_THREADS, or the cores), or 1 to 64; the\n"
-          "                          numbers do not depend on it\n"
-          "  --imu-rate-hz F         IMU rate (default " STR(DEFAULT_IMU_RATE_HZ) " Hz)\n"
-          "  --paper                 the paper's Fig. 1-3: east, north and up equivalent\n"
-          "                          ARW of 0.003 deg/sqrt(h), " STR(PAPER_RUNS) " runs, "
-          STR(PAPER_HOURS) " h, L = 39.9121 deg,\n"
-          "                          against the complete (closed) and the paper's model\n"
-          "                          (the three cases use seeds S, S+1, S+2)\n"
-          "  --output-dir DIR        write SVG plots into DIR, one per output\n"
-          "                          (fig1_east_position.svg, ... with --paper): new, in an\n"
-          "                          existing directory; it appears whole or not at all\n"
-          "  --format F              table (default; sigma ratios), csv or json\n"
-          "  -o, --output FILE       write the report to FILE (atomically)\n"
-          "  --force                 allow replacing an existing FILE, or an existing DIR\n"
-          "                          that holds only validate's plots\n"
-          "  -h, --help              show this help\n"
-          "\n"
-          "A progress bar with the time left goes to stderr when it is a terminal,\n"
-          "otherwise a line every 10 s (ARWALLOC_PROGRESS_INTERVAL_S to change it;\n"
-          "none for a shorter run).  Ctrl-C stops the\n"
-          "runs; the report then covers the times reached (exit status 1).\n"
-          "Exit status: 0 success, 1 runtime failure or interrupted, 2 bad command line.\n",
-          f);
-}
+static const char usage[] =
+    "Usage: arwalloc validate [PROFILE.json] [options]\n"
+    "       arwalloc validate --paper [--output-dir DIR] [options]\n"
+    "\n"
+    "Check the fast model on a mission by Monte Carlo: N runs of a strapdown\n"
+    "mechanisation (ENU, vertical channel held, perfect alignment) on the ideal\n"
+    "IMU of a vehicle at rest that follows the mission's attitude history, with\n"
+    "gyro angle random walk added.  Reports the 1-sigma errors estimated from\n"
+    "the runs with their 99 % chi-square band, the model's sigma, and the\n"
+    "fraction of (time, output) points where the model lies inside the band.\n"
+    "Profiles and the mission options are as for 'arwalloc predict'.\n"
+    "\n"
+    "Options (each also as --option=value):\n"
+    "  --latitude-deg L        latitude, -89 to 89 deg (default " STR(ARW_PAPER_LATITUDE_DEG) ")\n"
+    "  --times-h T1,T2,...     report times in h (>= 0, non-decreasing)\n"
+    "  --duration-h T          report grid 0, S, 2S, ... up to T h (default "
+    STR(DEFAULT_DURATION_H) ")\n"
+    "  --step-min S            grid step in min (default " STR(DEFAULT_STEP_MIN) ")\n"
+    "  --arw KX,KY,KZ          body-axis gyro ARW, deg/sqrt(h) (default "
+    STR(ARW_PAPER_ARW_DEG_PER_SQRT_H) " each)\n"
+    "  --arw-enu KE,KN,KU      noise in the east, north, up directions instead\n"
+    "                          (the paper's Eq. 17), deg/sqrt(h)\n"
+    "  --heading-deg H, --pitch-deg P, --roll-deg R   constant attitude, deg\n"
+    "  --model M               the model compared: closed (default), exact, paper\n"
+    "  --runs N                Monte Carlo runs (default " STR(DEFAULT_RUNS) ")\n"
+    "  --seed S                seed of the random streams (default " STR(DEFAULT_SEED) ")\n"
+    "  --threads N             worker threads: 0 (the default) for automatic\n"
+    "                          (OMP_NUM_THREADS, or the cores), or 1 to 64; the\n"
+    "                          numbers do not depend on it\n"
+    "  --imu-rate-hz F         IMU rate (default " STR(DEFAULT_IMU_RATE_HZ) " Hz)\n"
+    "  --paper                 the paper's Fig. 1-3: east, north and up equivalent\n"
+    "                          ARW of 0.003 deg/sqrt(h), " STR(PAPER_RUNS) " runs, "
+    STR(PAPER_HOURS) " h, L = 39.9121 deg,\n"
+    "                          against the complete (closed) and the paper's model\n"
+    "                          (the three cases use seeds S, S+1, S+2)\n"
+    "  --output-dir DIR        write SVG plots into DIR, one per output\n"
+    "                          (fig1_east_position.svg, ... with --paper): new, in an\n"
+    "                          existing directory; it appears whole or not at all\n"
+    "  --format F              table (default; sigma ratios), csv or json\n"
+    "  -o, --output FILE       write the report to FILE (atomically)\n"
+    "  --force                 allow replacing an existing FILE, or an existing DIR\n"
+    "                          that holds only validate's plots\n"
+    "  -h, --help              show this help\n"
+    "\n"
+    "A progress bar with the time left goes to stderr when it is a terminal,\n"
+    "otherwise a line every 10 s (ARWALLOC_PROGRESS_INTERVAL_S to change it;\n"
+    "none for a shorter run).  Ctrl-C stops the\n"
+    "runs; the report then covers the times reached (exit status 1).\n"
+    "Exit status: 0 success, 1 runtime failure or interrupted, 2 bad command line.\n";
 
+/* The mission options, and validate's own (the common ones aside). */
 static cli_exit take_option(void *ctx, int opt, const char *value, cli_error *err)
 {
     validate_options *o = ctx;
     if (opt < CLI_MISSION_OPT_COUNT)
         return cli_mission_take(&o->m, opt, value, err);
-    if (opt == OPT_OLD_PLOT_DIR) {
-        if (!o->old)
-            o->old = specs[opt].name;
-        opt = OPT_OUTPUT_DIR;
-    }
-    cli_exit once = cli_set_once(o->given, specs, opt, err);
-    if (once != CLI_EXIT_OK)
-        return once;
     const cli_option_spec *spec = &specs[opt];
     switch (opt) {
     case OPT_RUNS:
@@ -137,34 +128,17 @@ static cli_exit take_option(void *ctx, int opt, const char *value, cli_error *er
     case OPT_PAPER:
         o->paper = true;
         return CLI_EXIT_OK;
-    case OPT_OUTPUT_DIR:
-        o->output_dir = value;
-        return CLI_EXIT_OK;
-    case OPT_FORMAT:
-        return cli_parse_format(spec, value, true, &o->format, err);
-    case OPT_OUTPUT:
-        o->output_path = value;
-        return CLI_EXIT_OK;
-    case OPT_FORCE:
-        o->force = true;
-        return CLI_EXIT_OK;
     default:
         return CLI_EXIT_OK;
     }
 }
 
-static cli_exit conflict(int a, int b, const char *why, cli_error *err)
-{
-    cli_error_set(err, "%s conflicts with %s (%s)", specs[a].name, specs[b].name, why);
-    return CLI_EXIT_USAGE;
-}
-
 static cli_exit check_conflicts(const validate_options *o, cli_error *err)
 {
-    if (o->given[OPT_PAPER]) {
+    if (o->c.given[OPT_PAPER]) {
         for (int i = 0; i < CLI_MISSION_OPT_COUNT; i++) {
-            if (o->m.given[i])
-                return conflict(OPT_PAPER, i, "the paper's case is fixed", err);
+            if (o->c.given[i])
+                return cli_conflict(specs, OPT_PAPER, i, "the paper's case is fixed", err);
         }
         if (o->m.profile_path != NULL) {
             cli_error_set(err, "--paper conflicts with a profile (the paper's case is fixed)");
@@ -174,32 +148,26 @@ static cli_exit check_conflicts(const validate_options *o, cli_error *err)
     return cli_mission_check_conflicts(&o->m, err);
 }
 
-static cli_exit take_profile(void *ctx, const char *value, cli_error *err)
-{
-    validate_options *o = ctx;
-    return cli_mission_take_profile(&o->m, value, PREFIX " --help", err);
-}
-
-static const cli_parser parser = {specs, OPT_COUNT, OPT_HELP, PREFIX " --help", take_option,
-                                  take_profile};
+static const cli_parser parser = {
+    .specs = specs, .count = OPT_COUNT, .prefix = PREFIX, .help_hint = PREFIX " --help", .usage = usage, .help_opt = OPT_HELP,
+    .format_opt = OPT_FORMAT, .csv_ok = true, .output_opt = OPT_OUTPUT, .force_opt = OPT_FORCE,
+    .dir_opt = OPT_OUTPUT_DIR, .old_dir_opt = OPT_OLD_PLOT_DIR, .take = take_option,
+    .positional = cli_mission_take_profile};
 
 static cli_exit parse_options(int argc, char **argv, validate_options *o, cli_error *err)
 {
     memset(o, 0, sizeof *o);
-    cli_mission_init(&o->m, specs, &rules);
+    cli_mission_init(&o->m, specs, &rules, o->c.given);
     o->runs = DEFAULT_RUNS;
     o->seed = DEFAULT_SEED;
     o->imu_rate_hz = DEFAULT_IMU_RATE_HZ;
-    o->format = CLI_FORMAT_TABLE;
 
-    cli_exit st = cli_args_parse(&parser, argc, argv, o, &o->help, err);
-    if (o->old)
-        cli_outdir_note_old(PREFIX, o->old);
-    if (st != CLI_EXIT_OK || o->help)
+    cli_exit st = cli_args_parse(&parser, argc, argv, o, &o->m, &o->c, err);
+    if (st != CLI_EXIT_OK || o->c.help)
         return st;
     st = check_conflicts(o, err);
     if (st == CLI_EXIT_OK && o->paper) {
-        if (!o->given[OPT_RUNS])
+        if (!o->c.given[OPT_RUNS])
             o->runs = PAPER_RUNS;
         o->m.duration_h = PAPER_HOURS;
         o->m.arw_deg_per_sqrt_h[0] = ARW_PAPER_ARW_DEG_PER_SQRT_H;
@@ -212,8 +180,8 @@ static cli_exit parse_options(int argc, char **argv, validate_options *o, cli_er
         st = CLI_EXIT_USAGE;
     }
     /* refused before the (long) run rather than after it */
-    if (st == CLI_EXIT_OK && o->output_dir)
-        st = cli_outdir_check(o->output_dir, o->force, &validate_dir_kind, err);
+    if (st == CLI_EXIT_OK && o->c.output_dir)
+        st = cli_outdir_check(o->c.output_dir, o->c.force, &validate_dir_kind, err);
     return st;
 }
 
@@ -258,12 +226,10 @@ cli_exit cli_validate(int argc, char **argv)
     arw_attitude_history *own = NULL;
 
     cli_exit status = parse_options(argc, argv, &opt, &err);
-    if (status == CLI_EXIT_OK && opt.help) {
-        print_usage(stdout);
+    if (status == CLI_EXIT_OK && opt.c.help)
         goto cleanup;
-    }
     if (status == CLI_EXIT_OK)
-        status = cli_output_open(&out, opt.output_path, opt.force, &err);
+        status = cli_output_open(&out, opt.c.output_path, opt.c.force, &err);
     validate_mission ms;
     if (status == CLI_EXIT_OK)
         status = setup_mission(&opt, &ms, &own, &err);
@@ -295,11 +261,11 @@ cli_exit cli_validate(int argc, char **argv)
         status = CLI_EXIT_FAILURE;
     }
     if (status == CLI_EXIT_OK) {
-        if (opt.format == CLI_FORMAT_JSON)
+        if (opt.c.format == CLI_FORMAT_JSON)
             status = validate_write_json(out.stream, &opt, res, &err);
-        else if (opt.format == CLI_FORMAT_CSV && !opt.paper)
+        else if (opt.c.format == CLI_FORMAT_CSV && !opt.paper)
             validate_write_csv(out.stream, &res[0], NULL, true);
-        else if (opt.format == CLI_FORMAT_CSV) {
+        else if (opt.c.format == CLI_FORMAT_CSV) {
             static const char *const names[3] = {"east", "north", "up"};
             for (int c = 0; c < 3; c++)
                 validate_write_csv(out.stream, &res[c], names[c], c == 0);
@@ -308,7 +274,7 @@ cli_exit cli_validate(int argc, char **argv)
         else
             validate_write_table(out.stream, &opt, &res[0]);
     }
-    if (status == CLI_EXIT_OK && opt.output_dir)
+    if (status == CLI_EXIT_OK && opt.c.output_dir)
         status = validate_write_dir(&opt, res, &od, &err);
     if (status == CLI_EXIT_OK)
         status = cli_output_commit(&out, &err);

@@ -128,7 +128,7 @@ void validate_write_csv(FILE *f, const validate_result *r, const char *case_name
     fputs("time_h", f);
     for (size_t q = 0; q < ARW_JSON_QUANTITY_COUNT; q++)
         for (int j = 0; j < 4; j++)
-            fprintf(f, ",%s_%s", arw_json_quantity_key((arw_json_quantity)q), part[j]);
+            fprintf(f, ",%s_%s", arw__json_quantity_key((arw_json_quantity)q), part[j]);
     fputc('\n', f);
 rows:
     for (size_t k = 0; k < r->n; k++) {
@@ -179,19 +179,12 @@ cli_exit validate_write_json(FILE *f, const validate_options *o, const validate_
         arw_json_validation cases[3];
         for (int c = 0; c < 3; c++)
             cases[c] = json_case(&res[c], "closed");
-        st = arw_json_validation_paper_render(&head, cases, &text);
+        st = arw__json_validation_paper_render(&head, cases, &text);
     } else {
         arw_json_validation v = json_case(&res[0], arw_model_kind_name(o->m.model));
-        st = arw_json_validation_render(&head, &v, &text);
+        st = arw__json_validation_render(&head, &v, &text);
     }
-    if (st != ARW_OK) {
-        cli_error_set(err, "cannot write JSON: %s", arw_status_to_string(st));
-        return CLI_EXIT_FAILURE;
-    }
-    fputs(text, f);
-    fputc('\n', f);
-    arw_json_free(text);
-    return CLI_EXIT_OK;
+    return cli_write_json(f, st, text, err);
 }
 
 /* ---- the plots ---- */
@@ -325,7 +318,7 @@ const cli_outdir_kind validate_dir_kind = {"a plot directory", "the SVG plots th
 cli_exit validate_write_dir(const validate_options *o, const validate_result *res,
                             cli_outdir *od, cli_error *err)
 {
-    cli_exit st = cli_outdir_open(od, o->output_dir, o->force, &validate_dir_kind, err);
+    cli_exit st = cli_outdir_open(od, o->c.output_dir, o->c.force, &validate_dir_kind, err);
     if (st == CLI_EXIT_OK)
         st = o->paper ? write_paper_plots(res, od, err) : write_plots(o, &res[0], od, err);
     if (st == CLI_EXIT_OK)
