@@ -52,8 +52,8 @@ static double random_problem(int *feasible, int *varying)
     /* typical 1-sigma errors of 0.003 deg/sqrt(h) gyros after hours, in each unit */
     static const double scale[] = {3000, 3000, 4000, 0.5, 0.5, 0.7, 0.02, 0.005, 0.005};
     int nm = 1 + (int)(urand() * MAX_MISSIONS);
-    arw_attitude_history *h[MAX_MISSIONS] = {NULL};
-    arw_requirement_set *rs[MAX_MISSIONS] = {NULL};
+    arw_history *h[MAX_MISSIONS] = {NULL};
+    arw_requirements *rs[MAX_MISSIONS] = {NULL};
     double lat[MAX_MISSIONS];
     char text[8192], err[512];
     static char req_text[MAX_MISSIONS][8192];
@@ -150,9 +150,9 @@ static double time_constant_windows(double dur_h, int reps)
              0.02 * lim, dur_h, 10.0 * lim, dur_h, 2.0 * lim, dur_h);
     const char *cost_json = "{\"model\": \"power\", \"reference_arw_deg_per_sqrt_h\": 0.01, "
                             "\"reference_cost\": 1000, \"exponent\": 1.5}";
-    arw_requirement_set *rs = NULL;
+    arw_requirements *rs = NULL;
     arw_cost_model *c = NULL;
-    arw_attitude_history *h = NULL;
+    arw_history *h = NULL;
     double times[15], result = -1.0;
     if (arw_requirements_parse(text, strlen(text), "windows", 0, &rs, err, sizeof err) != ARW_OK ||
         arw_cost_parse(cost_json, strlen(cost_json), "cost", &c, err, sizeof err) != ARW_OK ||
@@ -180,7 +180,7 @@ done:
     return result;
 }
 
-static double time_allocation(const arw_mission *m, const arw_requirement_set *rs,
+static double time_allocation(const arw_mission *m, const arw_requirements *rs,
                               const arw_cost_model *c, int reps, double *cost)
 {
     double t[15];
@@ -208,14 +208,14 @@ int main(void)
     const arw_inputs_spec spec = {.profiles = default_profile, .n_profiles = 1};
     arw_inputs *in = NULL;
     arw_mission *ship = NULL;
-    arw_requirement_set *srs = NULL;
+    arw_requirements *srs = NULL;
     if (arw_inputs_load(&spec, &in, err, sizeof err) ||
         arw_mission_load(ARW_PROFILE_DIR "/ship_1hz_72h.json", &ship, err, sizeof err)) {
         fprintf(stderr, "bench_allocate: %s\n", err);
         return 1;
     }
     const arw_mission *dm = arw_inputs_mission(in, 0);
-    const arw_requirement_set *drs = arw_inputs_requirements(in, 0);
+    const arw_requirements *drs = arw_inputs_requirements(in, 0);
     const arw_cost_model *cost = arw_inputs_cost(in);
     const char *ship_reqs =
         "[{\"id\": \"cep72\", \"quantity\": \"position_horizontal\", \"statistic\": \"cep\", \"limit_nmi\": 1, \"at_h\": [72]},"

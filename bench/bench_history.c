@@ -37,7 +37,7 @@ int main(void)
     }
     for (size_t i = 0; i < nt; i++)
         t[i] = 60.0 * (double)i;
-    arw_attitude_history *h = NULL;
+    arw_history *h = NULL;
     char err[256];
     if (arw_history_from_samples(s, ns, 72 * 3600.0, &h, err, sizeof err) != ARW_OK) {
         fprintf(stderr, "bench_history: %s\n", err);

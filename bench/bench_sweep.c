@@ -18,7 +18,7 @@
 #define N 20
 #define REPS 3
 
-static double time_sweep(const arw_mission *m, const arw_requirement_set *rs,
+static double time_sweep(const arw_mission *m, const arw_requirements *rs,
                          const arw_cost_model *c, int threads, const double *gyros, size_t *ok)
 {
     double lat[N], dur[N], t[REPS];
@@ -63,7 +63,7 @@ int main(void)
         return 1;
     }
     const arw_mission *m = arw_inputs_mission(in, 0);
-    const arw_requirement_set *rs = arw_inputs_requirements(in, 0);
+    const arw_requirements *rs = arw_inputs_requirements(in, 0);
     const arw_cost_model *cost = arw_inputs_cost(in);
     size_t ok1 = 0, ok2 = 0;
     double t1 = time_sweep(m, rs, cost, 1, NULL, &ok1);

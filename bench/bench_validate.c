@@ -35,7 +35,7 @@ typedef struct speed {
     double wall_s;   /* median wall time */
 } speed;
 
-static speed measure(const arw_attitude_history *h, int threads)
+static speed measure(const arw_history *h, int threads)
 {
     double wall[REPS], cpu[REPS];
     double steps = 0.0;
@@ -79,7 +79,7 @@ int main(void)
     rot.axis_count = 1;
     rot.axes[0] = 2;
     rot.rate_rad_per_s[0] = 6.0 * ARW_DEG_TO_RAD;
-    arw_attitude_history *h = NULL;
+    arw_history *h = NULL;
     if (arw_history_from_rotation(&rot, HOURS * 3600.0, &h, NULL, 0) != ARW_OK)
         return 1;
     speed r1 = measure(h, 1);

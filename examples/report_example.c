@@ -56,7 +56,7 @@ int main(int argc, char **argv)
     size_t len = 0;
     char *text = read_file(argv[1], &len);
     arw_mission *m = NULL;
-    arw_requirement_set *reqs = NULL;
+    arw_requirements *reqs = NULL;
     arw_cost_model *cost = NULL;
     arw_allocator *a = arw_allocator_create();
     arw_report_files *files = NULL, *again = NULL;

@@ -45,7 +45,7 @@ typedef struct {
 
 typedef struct {
     arw_model model;
-    const arw_attitude_history *h;
+    const arw_history *h;
     int constant;
     double c_bn[3][3];
     double duration;
@@ -391,7 +391,7 @@ static int self_check(ref_problem *p)
     return 0;
 }
 
-int ref_rebind(ref_problem *p, const arw_requirement_set *const *sets)
+int ref_rebind(ref_problem *p, const arw_requirements *const *sets)
 {
     for (size_t j = 0; j < p->nr; j++) {
         rreq *q = &p->q[j];

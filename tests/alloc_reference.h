@@ -53,14 +53,14 @@
 /* One mission as the reference sees it. */
 typedef struct ref_mission_spec {
     double latitude_rad;
-    const arw_attitude_history *history; /* used when !constant */
+    const arw_history *history; /* used when !constant */
     int constant;                        /* 1: c_bn holds for the whole mission */
     double c_bn[3][3];
     double duration_s;
     const double *kinks_s; /* attitude switch times (sampled exactly) */
     size_t n_kinks;
     double step_s; /* window sampling step */
-    const arw_requirement_set *reqs;
+    const arw_requirements *reqs;
 } ref_mission_spec;
 
 typedef struct ref_problem ref_problem;
@@ -72,7 +72,7 @@ void ref_destroy(ref_problem *p);
 
 /* The same missions and times with other limits (sets parsed from the same
  * text but for the limits); 0 on success. */
-int ref_rebind(ref_problem *p, const arw_requirement_set *const *sets);
+int ref_rebind(ref_problem *p, const arw_requirements *const *sets);
 
 /* Power-law or catalog cost model (bounds, ties); 0 on success. */
 int ref_set_cost(ref_problem *p, const arw_cost_model *cost);

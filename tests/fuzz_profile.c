@@ -83,7 +83,7 @@ static void fuzz_csv(const uint8_t *data, size_t size)
     arw__csv_release(&rd);
     check_message(st, err, "fuzz.csv", NULL);
     if (st == ARW_OK) {
-        arw_attitude_history *h = NULL;
+        arw_history *h = NULL;
         if (arw_history_from_samples(s, n, 60.0, &h, err, sizeof err) != ARW_OK)
             abort(); /* the reader accepted what the constructor refuses */
         arw_history_destroy(h);
@@ -108,7 +108,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     if ((st == ARW_OK) != (m != NULL))
         abort();
     if (m) {
-        const arw_attitude_history *h = arw_mission_history(m);
+        const arw_history *h = arw_mission_history(m);
         double d = arw_mission_duration_s(m), c[3][3], k[3];
         if (!h || arw_history_dcm(h, 0.0, c) != ARW_OK || arw_history_dcm(h, d, c) != ARW_OK ||
             arw_history_dcm(h, 0.5 * d, c) != ARW_OK)

@@ -14,9 +14,9 @@
 #define D2R ARW_DEG_TO_RAD
 #define KU ARW_DEG_PER_SQRT_H_TO_RAD_PER_SQRT_S
 
-static arw_requirement_set *reqs_of(const char *json)
+static arw_requirements *reqs_of(const char *json)
 {
-    arw_requirement_set *r = NULL;
+    arw_requirements *r = NULL;
     char err[300];
     arw_status st = arw_requirements_parse(json, strlen(json), "r.json", 0.0, &r, err, sizeof err);
     if (st != ARW_OK)
@@ -39,14 +39,14 @@ static arw_cost_model *cost_of(const char *json)
 /* One allocation: requirements, cost, one mission at lat_deg with history h
  * (owned by the case from here on), run and checked to succeed. */
 typedef struct {
-    arw_requirement_set *rs;
+    arw_requirements *rs;
     arw_cost_model *cost;
-    arw_attitude_history *h;
+    arw_history *h;
     arw_allocator *a;
 } alloc_case;
 
 static void case_run(alloc_case *c, const char *req_json, const char *cost_json, double lat_deg,
-                     arw_attitude_history *h)
+                     arw_history *h)
 {
     c->rs = reqs_of(req_json);
     c->cost = cost_of(cost_json);
@@ -70,9 +70,9 @@ static void case_free(alloc_case *c)
     arw_cost_destroy(c->cost);
 }
 
-static arw_attitude_history *constant_history(double heading_deg, double hours)
+static arw_history *constant_history(double heading_deg, double hours)
 {
-    arw_attitude_history *h = NULL;
+    arw_history *h = NULL;
     arw_history_constant(heading_deg * D2R, 0, 0, hours * 3600.0, &h);
     return h;
 }
@@ -89,7 +89,7 @@ static double cost_at(const arw_cost_model *c, const double k[3])
 }
 
 /* worst value / limit over every requirement (listed times only) */
-static double worst_ratio(const arw_model *m, double c[3][3], const arw_requirement_set *rs,
+static double worst_ratio(const arw_model *m, double c[3][3], const arw_requirements *rs,
                           double s[][ARW_MOMENT_COUNT][3], const double k[3])
 {
     double w = 0.0;
@@ -108,7 +108,7 @@ static double worst_ratio(const arw_model *m, double c[3][3], const arw_requirem
 }
 
 /* the cheapest feasible point of a log grid, refined twice around the best */
-static double grid_search(const arw_model *m, double c[3][3], const arw_requirement_set *rs,
+static double grid_search(const arw_model *m, double c[3][3], const arw_requirements *rs,
                           const arw_cost_model *cost, double best_k[3])
 {
     static double s[64][ARW_MOMENT_COUNT][3];
@@ -154,7 +154,7 @@ static void check_against_grid(const char *req_json, const char *cost_json, doub
     alloc_case ac;
     case_run(&ac, req_json, cost_json, lat_deg, constant_history(heading_deg, 72));
     arw_allocator *a = ac.a;
-    arw_requirement_set *rs = ac.rs;
+    arw_requirements *rs = ac.rs;
     arw_cost_model *cost = ac.cost;
     assert_true(arw_allocator_feasible(a));
     double k[3];
@@ -251,10 +251,10 @@ static void an_unreachable_limit_is_reported_infeasible(void **state)
 static void a_disagreeing_post_check_fails_the_run(void **state)
 {
     (void)state;
-    arw_requirement_set *rs = reqs_of("[{\"quantity\": \"heading\", \"limit_deg\": 0.05, \"at_h\": [10]}]");
+    arw_requirements *rs = reqs_of("[{\"quantity\": \"heading\", \"limit_deg\": 0.05, \"at_h\": [10]}]");
     arw_cost_model *cost = cost_of("{\"model\": \"power\", \"reference_arw_deg_per_sqrt_h\": 0.01,"
                                    " \"reference_cost\": 1, \"exponent\": 1}");
-    arw_attitude_history *h = constant_history(0, 24);
+    arw_history *h = constant_history(0, 24);
     for (int broken = 0; broken < 2; broken++) {
         arw_allocator *a = arw_allocator_create();
         assert_non_null(a);
@@ -284,7 +284,7 @@ static void a_window_is_met_at_its_true_maximum(void **state)
     /* the heading turns every 30 min, so the east position rises and falls */
     arw_attitude_sample seg[4] = {{0, 0, 0, 0}, {1800.0, M_PI / 2, 0, 0}, {3600.0, M_PI, 0, 0},
                                   {5400.0, 1.5 * M_PI, 0, 0}};
-    arw_attitude_history *h = NULL;
+    arw_history *h = NULL;
     arw_history_from_segments(seg, 4, 4 * 3600.0, &h, NULL, 0);
     alloc_case ac;
     case_run(&ac, "[{\"quantity\": \"position_east\", \"limit_m\": 300, \"window_h\": [0.5, 1.6]}]",
@@ -293,7 +293,7 @@ static void a_window_is_met_at_its_true_maximum(void **state)
              " \"reference_cost\": 5, \"exponent\": 1}}",
              39.9121, h);
     arw_allocator *a = ac.a;
-    arw_requirement_set *rs = ac.rs;
+    arw_requirements *rs = ac.rs;
     double k[3];
     arw_allocator_arw(a, k);
     /* dense sampling of the window at the allocated gyros */
@@ -365,7 +365,7 @@ static void a_catalog_gives_the_cheapest_feasible_combination(void **state)
     alloc_case ac;
     case_run(&ac, req_json, cost_json, 39.9121, constant_history(0.4 / D2R, 24));
     arw_allocator *a = ac.a;
-    arw_requirement_set *rs = ac.rs;
+    arw_requirements *rs = ac.rs;
     arw_cost_model *cost = ac.cost;
     assert_true(arw_allocator_feasible(a));
     size_t g[3];
@@ -424,7 +424,7 @@ static void a_catalog_gives_the_cheapest_feasible_combination(void **state)
 static void case_attitude(alloc_case *ac, const char *req_json, const char *cost_json, double lat_deg,
                           double heading_deg, double pitch_deg, double roll_deg, double hours)
 {
-    arw_attitude_history *h = NULL;
+    arw_history *h = NULL;
     assert_int_equal(arw_history_constant(heading_deg * D2R, pitch_deg * D2R, roll_deg * D2R,
                                           hours * 3600.0, &h), ARW_OK);
     case_run(ac, req_json, cost_json, lat_deg, h);
@@ -437,7 +437,7 @@ static void case_attitude(alloc_case *ac, const char *req_json, const char *cost
 static double grid_cost(const char *req_at_json, const char *cost_json, double lat_deg,
                         double heading_deg, double pitch_deg, double roll_deg, double kg[3])
 {
-    arw_requirement_set *rs = reqs_of(req_at_json);
+    arw_requirements *rs = reqs_of(req_at_json);
     arw_cost_model *c = cost_of(cost_json);
     arw_model m;
     arw__model_init(&m, ARW_MODEL_CLOSED, NULL, lat_deg * D2R);
@@ -541,7 +541,7 @@ static void a_catalog_with_bounds_considers_only_the_grades_inside(void **state)
 {
     (void)state;
     alloc_case ac;
-    arw_attitude_history *h = NULL;
+    arw_history *h = NULL;
     assert_int_equal(arw_history_constant(0, 0, 0, 10 * 3600.0, &h), ARW_OK);
     case_run(&ac, DEFAULT_REQS("\"window_h\": [0, 10]"),
              "{\"model\": \"catalog\", \"grades\": [{\"name\": \"B\", \"arw_deg_per_sqrt_h\": 0.004, \"cost\": 1},"
@@ -577,10 +577,10 @@ static void a_catalog_with_bounds_considers_only_the_grades_inside(void **state)
 static void an_uncertified_point_is_never_reported(void **state)
 {
     (void)state;
-    arw_requirement_set *rs = reqs_of(CASE3_REQS("3, 9, 18"));
+    arw_requirements *rs = reqs_of(CASE3_REQS("3, 9, 18"));
     arw_cost_model *cost = cost_of("{\"model\": \"power\", \"reference_arw_deg_per_sqrt_h\": 0.00032, "
                                    "\"reference_cost\": 73.3, \"exponent\": 2.16}");
-    arw_attitude_history *h = NULL;
+    arw_history *h = NULL;
     assert_int_equal(arw_history_constant(244 * D2R, 4.4 * D2R, -5.0 * D2R, 18 * 3600.0, &h), ARW_OK);
     arw_allocator *a = arw_allocator_create();
     assert_non_null(a);

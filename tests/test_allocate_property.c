@@ -279,11 +279,11 @@ typedef struct {
     arw_rotation rot;
     double step;
     double c_bn[3][3];
-    arw_attitude_history *h;
+    arw_history *h;
     int nreq;
     req_spec req[MAX_REQS];
     sbuf json;
-    arw_requirement_set *rs;
+    arw_requirements *rs;
 } gen_mission;
 
 typedef struct {
@@ -833,7 +833,7 @@ static void set_limits(problem *pb, const double k[3])
         parse_reqs(m);
     }
     free(ratio);
-    const arw_requirement_set *sets[MAX_MISSIONS];
+    const arw_requirements *sets[MAX_MISSIONS];
     for (int i = 0; i < pb->nm; i++)
         sets[i] = pb->m[i].rs;
     if (ref_rebind(pb->ref, sets) != 0)

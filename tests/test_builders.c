@@ -42,10 +42,10 @@ static int same_bits(double a, double b)
         }                                                                                      \
     } while (0)
 
-static arw_requirement_set *parsed_set(const char *json, double duration_s)
+static arw_requirements *parsed_set(const char *json, double duration_s)
 {
     char err[512];
-    arw_requirement_set *s = NULL;
+    arw_requirements *s = NULL;
     arw_status st = arw_requirements_parse(json, strlen(json), "r.json", duration_s, &s, err,
                                            sizeof err);
     assert_ok(st, "", err);
@@ -61,17 +61,17 @@ static arw_cost_model *parsed_cost(const char *json)
     return m;
 }
 
-static arw_requirement_set *new_set(double duration_s)
+static arw_requirements *new_set(double duration_s)
 {
     char err[256] = "x";
-    arw_requirement_set *s = NULL;
+    arw_requirements *s = NULL;
     assert_int_equal(arw_requirements_create(duration_s, &s, err, sizeof err), ARW_OK);
     assert_non_null(s);
     assert_string_equal(err, "");
     return s;
 }
 
-static void add_ok(arw_requirement_set *s, const arw_requirement *r)
+static void add_ok(arw_requirements *s, const arw_requirement *r)
 {
     char err[512] = "x";
     arw_status st = arw_requirements_add(s, r, err, sizeof err);
@@ -128,7 +128,7 @@ static void expect_same_requirement(const arw_requirement *a, const arw_requirem
     assert_bits(a->window_s[1], b->window_s[1]);
 }
 
-static void expect_same_set(const arw_requirement_set *a, const arw_requirement_set *b)
+static void expect_same_set(const arw_requirements *a, const arw_requirements *b)
 {
     assert_int_equal(arw_requirements_count(a), arw_requirements_count(b));
     for (size_t i = 0; i < arw_requirements_count(a); i++)
@@ -165,7 +165,7 @@ static void add_error_d(const arw_requirement *r, double duration_s, arw_status 
                         const char *expected)
 {
     char err[512];
-    arw_requirement_set *s = new_set(duration_s);
+    arw_requirements *s = new_set(duration_s);
     arw_status st = arw_requirements_add(s, r, err, sizeof err);
     assert_message(st, err, want, expected);
     assert_int_equal(arw_requirements_count(s), 0);
@@ -262,9 +262,9 @@ static const char every_kind_json[] =
     " {\"id\": \"tn\", \"quantity\": \"tilt_north\", \"limit_mrad\": 0.1, \"at_h\": [0.1]}]";
 
 /* The same in code: times in s as the parser makes them (h * 3600). */
-static arw_requirement_set *every_kind_built(void)
+static arw_requirements *every_kind_built(void)
 {
-    arw_requirement_set *s = new_set(72 * H);
+    arw_requirements *s = new_set(72 * H);
     double *t = malloc(4 * sizeof *t); /* freed right after each add */
     assert_non_null(t);
     arw_requirement r;
@@ -315,7 +315,7 @@ static arw_requirement_set *every_kind_built(void)
 static void a_set_built_in_code_equals_the_parsed_one(void **state)
 {
     (void)state;
-    arw_requirement_set *p = parsed_set(every_kind_json, 72 * H), *b = every_kind_built();
+    arw_requirements *p = parsed_set(every_kind_json, 72 * H), *b = every_kind_built();
     expect_same_set(b, p);
     /* the names the builder filled in are the parser's */
     assert_string_equal(arw_requirements_get(b, 0)->statistic.name, "cep");
@@ -338,12 +338,12 @@ static void a_set_built_in_code_equals_the_parsed_one(void **state)
 static void object_form_and_defaults_are_the_same(void **state)
 {
     (void)state;
-    arw_requirement_set *p =
+    arw_requirements *p =
         parsed_set("{\"requirements\": [{\"quantity\": \"position_horizontal\", \"limit_nmi\": "
                    "0.5, \"window_h\": [0, 10]}, {\"quantity\": \"heading\", \"limit_deg\": 0.01, "
                    "\"at_h\": [10]}]}",
                    0.0);
-    arw_requirement_set *b = new_set(0.0);
+    arw_requirements *b = new_set(0.0);
     arw_requirement r = over("", ARW_Q_POSITION_HORIZONTAL, ARW_STATISTIC_DRMS, 1, 0.5, "nmi",
                              ARW_NMI_M, 0.0, 10 * H);
     add_ok(b, &r);
@@ -361,14 +361,14 @@ static void create_refuses_bad_arguments(void **state)
 {
     (void)state;
     char err[256];
-    arw_requirement_set *s = (arw_requirement_set *)&s;
+    arw_requirements *s = (arw_requirements *)&s;
     assert_int_equal(arw_requirements_create(1.0, NULL, err, sizeof err), ARW_ERR_INVALID_ARGUMENT);
     assert_string_equal(err, "out: NULL (no place for the requirements)");
     assert_int_equal(arw_requirements_create(-1.0, &s, err, sizeof err), ARW_ERR_OUT_OF_RANGE);
     assert_null(s);
     assert_string_equal(err, "duration_s: -1 is out of range (allowed: finite and >= 0; 0 to skip "
                              "the check)");
-    s = (arw_requirement_set *)&s;
+    s = (arw_requirements *)&s;
     assert_int_equal(arw_requirements_create(NAN, &s, err, sizeof err), ARW_ERR_NOT_FINITE);
     assert_null(s);
     assert_string_equal(err, "duration_s: nan is not finite (allowed: finite and >= 0; 0 to skip "
@@ -535,7 +535,7 @@ static void bad_limits(void **state)
               "0.0017453292519943294 rad (allowed: within a relative 1e-12 of it)");
     /* within the tolerance: kept as given (another way to compute it) */
     a.limit_si = 6 * ARW_DEG_TO_RAD / 60.0;
-    arw_requirement_set *s = new_set(0.0);
+    arw_requirements *s = new_set(0.0);
     add_ok(s, &a);
     assert_bits(arw_requirements_get(s, 0)->limit_si, 6 * ARW_DEG_TO_RAD / 60.0);
     arw_requirements_destroy(s);
@@ -568,7 +568,7 @@ static void bad_times_and_windows(void **state)
     t[2] = 80 * H;
     add_error(&r, ARW_ERR_OUT_OF_RANGE,
               "times_s[2]: 288000 is beyond the mission's 259200 s (allowed: 0 to 259200 s)");
-    arw_requirement_set *s = new_set(0.0); /* no duration: no check */
+    arw_requirements *s = new_set(0.0); /* no duration: no check */
     add_ok(s, &r);
     arw_requirements_destroy(s);
     t[2] = -0.0; /* -0 is 0 */
@@ -616,7 +616,7 @@ static void duplicate_ids_and_a_failed_add_changes_nothing(void **state)
     (void)state;
     char err[256];
     double t = 3600.0;
-    arw_requirement_set *s = new_set(0.0);
+    arw_requirements *s = new_set(0.0);
     arw_requirement r = at("h", ARW_Q_HEADING, ARW_STATISTIC_K_SIGMA, 1, 1, "deg", DEG, &t, 1);
     add_ok(s, &r);
     snprintf(r.id, sizeof r.id, "t");
@@ -644,7 +644,7 @@ static void check_duration_names_built_requirements_in_s(void **state)
 {
     (void)state;
     char err[256];
-    arw_requirement_set *s = new_set(0.0);
+    arw_requirements *s = new_set(0.0);
     assert_int_equal(arw_requirements_check_duration(s, 72 * H, "b", err, sizeof err),
                      ARW_ERR_INVALID_ARGUMENT);
     assert_string_equal(err, "b: no requirements (the set is empty: add at least one with "
@@ -689,7 +689,7 @@ static void parse_mission_gives_the_profiles_paths(void **state)
              reqs);
     snprintf(wrapped, sizeof wrapped, "{\"requirements\": %s}", reqs);
     arw_mission *m = parse_mission_ok(json);
-    arw_requirement_set *a = NULL, *b = parsed_set(wrapped, 10 * H);
+    arw_requirements *a = NULL, *b = parsed_set(wrapped, 10 * H);
     assert_int_equal(arw_requirements_parse_mission(m, "p.json", &a, err, sizeof err), ARW_OK);
     assert_string_equal(err, "");
     expect_same_set(a, b);
@@ -704,7 +704,7 @@ static void parse_mission_gives_the_profiles_paths(void **state)
     /* the messages of the profile's text, as the CLI gives them */
     m = parse_mission_ok("{\"latitude_deg\": 40, \"duration_h\": 10, \"requirements\": [{\"id\": \"a\", "
                 "\"quantity\": \"heading\", \"limit_deg\": 1, \"at_h\": [11]}]}");
-    a = (arw_requirement_set *)&a;
+    a = (arw_requirements *)&a;
     assert_int_equal(arw_requirements_parse_mission(m, "p.json", &a, err, sizeof err),
                      ARW_ERR_OUT_OF_RANGE);
     assert_null(a);
@@ -1009,7 +1009,7 @@ static void bad_bounds_and_ties(void **state)
 static void the_builders_copy_times_grades_and_names(void **state)
 {
     (void)state;
-    arw_requirement_set *s = new_set(10 * H);
+    arw_requirements *s = new_set(10 * H);
     arw_requirement *r = calloc(1, sizeof *r);
     double *t = malloc(3 * sizeof *t);
     assert_non_null(r);
@@ -1052,7 +1052,7 @@ static void the_builders_copy_times_grades_and_names(void **state)
     }
 
     /* both still work: a sweep copy of the set outlives its base */
-    arw_requirement_set *copy = NULL;
+    arw_requirements *copy = NULL;
     char err[256];
     assert_int_equal(arw_sweep_apply_requirements(s, 10 * H, 24 * H, "b", &copy, err, sizeof err),
                      ARW_OK);
@@ -1073,7 +1073,7 @@ typedef struct outcome {
     arw_alloc_requirement r[16];
 } outcome;
 
-static void allocate(const arw_attitude_history *h, const arw_requirement_set *reqs,
+static void allocate(const arw_history *h, const arw_requirements *reqs,
                      const arw_cost_model *cost, outcome *o)
 {
     memset(o, 0, sizeof *o);
@@ -1133,7 +1133,7 @@ static void an_allocation_from_built_objects_equals_the_parsed_one(void **state)
         " {\"id\": \"hdg\", \"quantity\": \"heading\", \"statistic\": \"3sigma\","
         "  \"limit_arcmin\": 6, \"window_h\": [1, 24]},"
         " {\"id\": \"tilt\", \"quantity\": \"tilt_east\", \"limit_arcsec\": 30, \"at_h\": [24]}]";
-    arw_requirement_set *p = parsed_set(reqs_json, 24 * H), *b = new_set(24 * H);
+    arw_requirements *p = parsed_set(reqs_json, 24 * H), *b = new_set(24 * H);
     double t3[3] = {6 * H, 12.5 * H, 24 * H}, t1 = 24 * H;
     arw_requirement r = over("cep", ARW_Q_POSITION_HORIZONTAL, ARW_STATISTIC_CIRCLE, ARW_STAT_P_CEP,
                              1.5, "nmi", ARW_NMI_M, 0, 24 * H);
@@ -1169,12 +1169,12 @@ static void an_allocation_from_built_objects_equals_the_parsed_one(void **state)
     arw_cost_model *cb = cost_ok(ca, NULL);
 
     /* a constant attitude and one that turns (held pieces: windows searched) */
-    arw_attitude_history *hc = NULL, *hv = NULL;
+    arw_history *hc = NULL, *hv = NULL;
     assert_int_equal(arw_history_constant(0.3, 0.01, -0.02, 24 * H, &hc), ARW_OK);
     arw_attitude_sample seg[3] = {{0.0, 0.3, 0.0, 0.0}, {8 * H, 1.9, 0.01, 0.0},
                                   {16 * H, -2.5, 0.0, 0.02}};
     assert_int_equal(arw_history_from_segments(seg, 3, 24 * H, &hv, NULL, 0), ARW_OK);
-    const arw_attitude_history *hs[2] = {hc, hv};
+    const arw_history *hs[2] = {hc, hv};
     for (int i = 0; i < 2; i++) {
         outcome x, y;
         allocate(hs[i], p, pp, &x);
@@ -1204,8 +1204,8 @@ static void an_allocation_from_built_objects_equals_the_parsed_one(void **state)
 static void an_empty_built_set_is_refused_where_it_is_used(void **state)
 {
     (void)state;
-    arw_requirement_set *s = new_set(0.0);
-    arw_attitude_history *h = NULL;
+    arw_requirements *s = new_set(0.0);
+    arw_history *h = NULL;
     assert_int_equal(arw_history_constant(0.0, 0.0, 0.0, 10 * H, &h), ARW_OK);
     arw_allocator *a = arw_allocator_create();
     assert_non_null(a);
@@ -1216,7 +1216,7 @@ static void an_empty_built_set_is_refused_where_it_is_used(void **state)
     assert_non_null(sw);
     assert_int_equal(arw_sweep_add_base(sw, NULL, 0.5, h, s), ARW_ERR_INVALID_ARGUMENT);
     arw_sweep_destroy(sw);
-    arw_requirement_set *copy = (arw_requirement_set *)&copy;
+    arw_requirements *copy = (arw_requirements *)&copy;
     char err[256];
     assert_int_equal(arw_sweep_apply_requirements(s, 10 * H, 5 * H, "b", &copy, err, sizeof err),
                      ARW_ERR_INVALID_ARGUMENT);
@@ -1243,7 +1243,7 @@ static void out_of_memory_is_reported_without_leaks(void **state)
     for (k = 0; k < 100000; k++) {
         long before = live;
         char err[256] = "";
-        arw_requirement_set *s = NULL, *copy = NULL;
+        arw_requirements *s = NULL, *copy = NULL;
         arw_cost_model *m = NULL;
         size_t added = 0;
         countdown = k;

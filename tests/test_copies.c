@@ -20,17 +20,17 @@ static const char *COST = "{\"model\": \"power\", \"reference_arw_deg_per_sqrt_h
                           " \"reference_cost\": 1000, \"exponent\": 1.5,"
                           " \"same_for\": [\"x\", \"y\"]}";
 
-static arw_attitude_history *turning(void)
+static arw_history *turning(void)
 {
     arw_attitude_sample seg[3] = {{0.0, 0.0, 0.0, 0.0},
                                   {2.0 * ARW_HOUR_S, 1.2, 0.05, 0.0},
                                   {5.0 * ARW_HOUR_S, 2.5, -0.02, 0.01}};
-    arw_attitude_history *h = NULL;
+    arw_history *h = NULL;
     assert_int_equal(arw_history_from_segments(seg, 3, 8.0 * ARW_HOUR_S, &h, NULL, 0), ARW_OK);
     return h;
 }
 
-static void inputs(arw_requirement_set **rq, arw_cost_model **cost)
+static void inputs(arw_requirements **rq, arw_cost_model **cost)
 {
     char err[256];
     assert_int_equal(arw_requirements_parse(REQS, strlen(REQS), "r.json", 8.0 * ARW_HOUR_S, rq, err,
@@ -42,10 +42,10 @@ static void inputs(arw_requirement_set **rq, arw_cost_model **cost)
 /* The allocation with the inputs kept, and with them destroyed at once. */
 static void allocate(int destroy_early, double arw[3], double *cost_out)
 {
-    arw_requirement_set *rq;
+    arw_requirements *rq;
     arw_cost_model *cost;
     inputs(&rq, &cost);
-    arw_attitude_history *h = turning();
+    arw_history *h = turning();
     arw_allocator *a = arw_allocator_create();
     assert_non_null(a);
     assert_int_equal(arw_allocator_add_mission(a, NULL, 0.6, h, rq), ARW_OK);
@@ -86,11 +86,11 @@ static void test_report_copies(void **state)
     double k[3] = {3e-5, 3e-5, 5e-5};
     arw_report_row rows[2][2];
     for (int early = 0; early < 2; early++) {
-        arw_requirement_set *rq;
+        arw_requirements *rq;
         arw_cost_model *cost;
         inputs(&rq, &cost);
         arw_cost_destroy(cost);
-        arw_attitude_history *h = turning();
+        arw_history *h = turning();
         arw_report *r = arw_report_create();
         assert_non_null(r);
         assert_int_equal(arw_report_add_mission(r, NULL, 0.6, h, rq), ARW_OK);
@@ -114,10 +114,10 @@ static void test_report_copies(void **state)
 static void test_copy_is_the_same(void **state)
 {
     (void)state;
-    arw_requirement_set *rq;
+    arw_requirements *rq;
     arw_cost_model *cost;
     inputs(&rq, &cost);
-    arw_requirement_set *rc = arw_requirements_copy(rq);
+    arw_requirements *rc = arw_requirements_copy(rq);
     arw_cost_model *cc = arw_cost_copy(cost);
     assert_non_null(rc);
     assert_non_null(cc);

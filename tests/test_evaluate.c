@@ -54,7 +54,7 @@ static void statistics_follow_their_definitions(void **state)
 typedef struct {
     arw_model m;
     double c[3][3];
-    const arw_attitude_history *h; /* NULL: the constant c */
+    const arw_history *h; /* NULL: the constant c */
 } model_ctx;
 
 static arw_status sens_fn(void *ctx, const double *t, size_t n, double (*s)[ARW_MOMENT_COUNT][3])
@@ -72,7 +72,7 @@ static void window_maximum_matches_dense_sampling(void **state)
      * constant attitude a variance never decreases) */
     arw_attitude_sample seg[4] = {{0, 0, 0, 0}, {1800.0, M_PI / 2, 0, 0}, {3600.0, M_PI, 0, 0},
                                   {5400.0, 1.5 * M_PI, 0, 0}};
-    arw_attitude_history *h = NULL;
+    arw_history *h = NULL;
     assert_int_equal(arw_history_from_segments(seg, 4, 4 * 3600.0, &h, NULL, 0), ARW_OK);
     static model_ctx mc;
     arw__model_init(&mc.m, ARW_MODEL_CLOSED, NULL, 39.9121 * ARW_DEG_TO_RAD);

@@ -65,7 +65,7 @@ static void compare_sens(double sa[ARW_MOMENT_COUNT][3], double sb[ARW_MOMENT_CO
     }
 }
 
-static void run_vs_exact(const arw_attitude_history *h, double lat_deg, const double *t, size_t n,
+static void run_vs_exact(const arw_history *h, double lat_deg, const double *t, size_t n,
                          const double k[3], double tol, const char *label)
 {
     arw_model mc, me;
@@ -86,7 +86,7 @@ static void run_vs_exact(const arw_attitude_history *h, double lat_deg, const do
 
 /* run_vs_exact at 39.9121 deg, the test's worst reported (report, tol),
  * and h destroyed. */
-static void expect_exact_chain(arw_attitude_history *h, const double *t, size_t n,
+static void expect_exact_chain(arw_history *h, const double *t, size_t n,
                                const double k[3], double tol, const char *label,
                                const char *report)
 {
@@ -98,7 +98,7 @@ static void expect_exact_chain(arw_attitude_history *h, const double *t, size_t 
 /* Model m (initialised) on history h against m at the one attitude heading
  * 30, pitch 10, roll -5 deg that h holds, at times t[0..n) (n <= 8), the
  * test's worst reported (report, tol). */
-static void expect_one_attitude(const arw_model *m, const arw_attitude_history *h,
+static void expect_one_attitude(const arw_model *m, const arw_history *h,
                                 const double *t, size_t n, const double k[3], double tol,
                                 const char *label, const char *report)
 {
@@ -121,7 +121,7 @@ static void segments_match_the_exact_chain(void **state)
         {7.5 * 3600, 200 * D2R, -1 * D2R, 5 * D2R}, {12.0 * 3600, 30 * D2R, 0.0, 0.0},
         {20.0 * 3600, 310 * D2R, 10 * D2R, -5 * D2R}, {30.0 * 3600, 150 * D2R, 0.0, 2 * D2R},
     };
-    arw_attitude_history *h = NULL;
+    arw_history *h = NULL;
     assert_int_equal(arw_history_from_segments(seg, 6, 72 * 3600.0, &h, NULL, 0), ARW_OK);
     double t[145];
     for (int i = 0; i <= 144; i++)
@@ -142,7 +142,7 @@ static void segments_match_the_exact_chain(void **state)
 
 /* n seconds of 1 Hz held samples of a rolling, pitching ship whose heading
  * swings and drifts by drift rad/s */
-static arw_attitude_history *ship_samples(size_t n, double drift)
+static arw_history *ship_samples(size_t n, double drift)
 {
     arw_attitude_sample *s = malloc(n * sizeof *s);
     assert_non_null(s);
@@ -153,7 +153,7 @@ static arw_attitude_history *ship_samples(size_t n, double drift)
         s[i].pitch_rad = 0.05 * sin(t / 37.0);
         s[i].roll_rad = 0.1 * sin(t / 11.0);
     }
-    arw_attitude_history *h = NULL;
+    arw_history *h = NULL;
     assert_int_equal(arw_history_from_samples(s, n, (double)n, &h, NULL, 0), ARW_OK);
     free(s);
     return h;
@@ -162,7 +162,7 @@ static arw_attitude_history *ship_samples(size_t n, double drift)
 static void held_samples_at_1hz_match_the_exact_chain(void **state)
 {
     (void)state;
-    arw_attitude_history *h = ship_samples(7200, 0.001); /* 2 h */
+    arw_history *h = ship_samples(7200, 0.001); /* 2 h */
     double t[25];
     for (int i = 0; i <= 24; i++)
         t[i] = 300.0 * i;
@@ -183,7 +183,7 @@ static void constant_attitude_as_1000_segments_equals_one_attitude(void **state)
         seg[i].pitch_rad = 10 * D2R;
         seg[i].roll_rad = -5 * D2R;
     }
-    arw_attitude_history *h = NULL;
+    arw_history *h = NULL;
     assert_int_equal(arw_history_from_segments(seg, 1000, dur, &h, NULL, 0), ARW_OK);
     arw_model m;
     arw__model_init(&m, ARW_MODEL_CLOSED, NULL, 39.9121 * D2R);
@@ -203,7 +203,7 @@ static void a_90_deg_heading_change_swaps_x_and_y(void **state)
     memcpy(b, a, sizeof a);
     for (int i = 0; i < 3; i++)
         b[i].heading_rad += 90 * D2R;
-    arw_attitude_history *ha = NULL, *hb = NULL;
+    arw_history *ha = NULL, *hb = NULL;
     arw_history_from_segments(a, 3, 24 * 3600.0, &ha, NULL, 0);
     arw_history_from_segments(b, 3, 24 * 3600.0, &hb, NULL, 0);
     arw_model m;
@@ -237,7 +237,7 @@ static void fast_rotation_averages_the_horizontal_gyros(void **state)
      * equal those of a fixed IMU with Kx = Ky = sqrt((Kx^2 + Ky^2)/2) */
     arw_rotation r = {.kind = ARW_ROTATION_CONTINUOUS, .axis_count = 1, .axes = {2},
                       .rate_rad_per_s = {6 * D2R}};
-    arw_attitude_history *h = NULL;
+    arw_history *h = NULL;
     assert_int_equal(arw_history_from_rotation(&r, 2 * 3600.0, &h, NULL, 0), ARW_OK);
     arw_model m;
     arw__model_init(&m, ARW_MODEL_CLOSED, NULL, 39.9121 * D2R);
@@ -271,7 +271,7 @@ static void continuous_rotation_matches_a_finely_held_exact_chain(void **state)
     (void)state;
     arw_rotation r = {.kind = ARW_ROTATION_CONTINUOUS, .axis_count = 2, .axes = {2, 0},
                       .rate_rad_per_s = {6 * D2R, 1.5 * D2R}, .base_heading_rad = 20 * D2R};
-    arw_attitude_history *h = NULL;
+    arw_history *h = NULL;
     assert_int_equal(arw_history_from_rotation(&r, 1800.0, &h, NULL, 0), ARW_OK);
     double t[4] = {60.0, 600.0, 1200.0, 1800.0};
     const double k[3] = {1.0, 3.0, 0.5};
@@ -287,7 +287,7 @@ static void indexed_rotation_matches_the_exact_chain(void **state)
     arw_rotation r = {.kind = ARW_ROTATION_INDEXED, .axis_count = 2, .axes = {2, 1},
                       .position_count = 4, .positions_rad = pos, .dwell_s = 300.0,
                       .slew_rate_rad_per_s = 10 * D2R};
-    arw_attitude_history *h = NULL;
+    arw_history *h = NULL;
     assert_int_equal(arw_history_from_rotation(&r, 4 * 3600.0, &h, NULL, 0), ARW_OK);
     /* the attitude: dwell at position 0, then slew about z */
     double c[3][3], e[3][3];
@@ -321,7 +321,7 @@ static void exact_chain_over_equal_steps_equals_one_attitude(void **state)
         s[i].pitch_rad = 10 * D2R;
         s[i].roll_rad = -5 * D2R;
     }
-    arw_attitude_history *h = NULL;
+    arw_history *h = NULL;
     assert_int_equal(arw_history_from_samples(s, n, (double)n, &h, NULL, 0), ARW_OK);
     arw_model me;
     assert_int_equal(arw__model_init(&me, ARW_MODEL_EXACT, NULL, 39.9121 * D2R), ARW_OK);
@@ -336,7 +336,7 @@ static void exact_chain_over_equal_steps_equals_one_attitude(void **state)
 
 /* The checkpointed closed pass (the allocator's) against the one-pass
  * evaluation, at unsorted and repeated times, at checkpoints and between. */
-static void check_checkpointed(const arw_attitude_history *h, double lat_deg, const char *label)
+static void check_checkpointed(const arw_history *h, double lat_deg, const char *label)
 {
     arw_model mc;
     assert_int_equal(arw__model_init(&mc, ARW_MODEL_CLOSED, NULL, lat_deg * D2R), ARW_OK);
@@ -380,7 +380,7 @@ static void check_checkpointed(const arw_attitude_history *h, double lat_deg, co
 static void checkpointed_pass_equals_the_one_pass(void **state)
 {
     (void)state;
-    arw_attitude_history *h = ship_samples(6 * 3600, 0.0001);
+    arw_history *h = ship_samples(6 * 3600, 0.0001);
     check_checkpointed(h, 39.9121, "checkpoints, 1 Hz samples");
     arw_history_destroy(h);
 
@@ -408,7 +408,7 @@ static void checkpointed_pass_equals_the_one_pass(void **state)
 static void a_copy_outlives_its_original(void **state)
 {
     (void)state;
-    arw_attitude_history *h = NULL, *c1, *c2;
+    arw_history *h = NULL, *c1, *c2;
     arw_attitude_sample seg[2] = {{0.0, 0.0, 0.0, 0.0}, {50.0, 90 * D2R, 0.0, 0.0}};
     assert_int_equal(arw_history_from_segments(seg, 2, 100.0, &h, NULL, 0), ARW_OK);
     c1 = arw_history_copy(h);
@@ -429,7 +429,7 @@ static void bad_histories_and_times_are_rejected(void **state)
 {
     (void)state;
     char err[200];
-    arw_attitude_history *h = (arw_attitude_history *)1;
+    arw_history *h = (arw_history *)1;
     arw_attitude_sample late[2] = {{5.0, 0, 0, 0}, {10.0, 0, 0, 0}};
     assert_int_equal(arw_history_from_samples(late, 2, 20.0, &h, err, sizeof err), ARW_ERR_OUT_OF_RANGE);
     assert_null(h);
@@ -452,11 +452,11 @@ static void bad_histories_and_times_are_rejected(void **state)
     assert_int_equal(arw_history_is_constant(h, cc), 1);
     assert_close(cc[0][0], 1.0, 0, 0, "constant history dcm");
     arw_attitude_sample two[2] = {{0.0, 0, 0, 0}, {100.0, 0.5, 0, 0}};
-    arw_attitude_history *hv = NULL;
+    arw_history *hv = NULL;
     assert_int_equal(arw_history_from_segments(two, 2, 200.0, &hv, NULL, 0), ARW_OK);
     assert_int_equal(arw_history_is_constant(hv, cc), 0);
     arw_history_destroy(hv);
-    arw_attitude_history *c = arw_history_copy(h);
+    arw_history *c = arw_history_copy(h);
     assert_non_null(c);
     assert_close(arw_history_duration_s(c), 3600.0, 0, 0, "copy duration");
     arw_history_destroy(c);

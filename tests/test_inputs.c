@@ -1,5 +1,5 @@
 /* test_inputs.c - the inputs of an allocation read together (arw_inputs_load)
- * and the model beside a Monte Carlo (arw_mc_model_sigma), through the
+ * and the model beside a Monte Carlo (arw_montecarlo_model_sigma), through the
  * public API only. */
 #define _POSIX_C_SOURCE 200809L /* mkdtemp */
 
@@ -128,7 +128,7 @@ static void one_profile(void **state)
     assert_string_equal(arw_mission_name(m), "b");
     assert_close(arw_mission_duration_s(m), 5.0 * ARW_HOUR_S, 0.0, 0.0, "duration");
     assert_null(arw_inputs_shared_requirements(in));
-    const arw_requirement_set *rs = arw_inputs_requirements(in, 0);
+    const arw_requirements *rs = arw_inputs_requirements(in, 0);
     assert_non_null(rs);
     assert_int_equal(arw_requirements_count(rs), 1);
     assert_int_equal(arw_requirements_get(rs, 0)->quantity, ARW_Q_VELOCITY_NORTH);
@@ -155,8 +155,8 @@ static void two_profiles(void **state)
     assert_string_equal(arw_mission_name(arw_inputs_mission(in, 0)), "a");
     assert_string_equal(arw_mission_name(arw_inputs_mission(in, 1)), "b");
     /* each its own requirements */
-    const arw_requirement_set *ra = arw_inputs_requirements(in, 0);
-    const arw_requirement_set *rb = arw_inputs_requirements(in, 1);
+    const arw_requirements *ra = arw_inputs_requirements(in, 0);
+    const arw_requirements *rb = arw_inputs_requirements(in, 1);
     assert_int_equal(arw_requirements_count(ra), 2);
     assert_string_equal(arw_requirements_get(ra, 0)->id, "cep");
     assert_int_equal(arw_requirements_count(rb), 1);
@@ -198,7 +198,7 @@ static void shared_requirements(void **state)
     arw_inputs_spec spec = {.profiles = paths, .n_profiles = 2,
                             .requirements_path = path_of("reqs4.json")};
     arw_inputs *in = load(&spec, ARW_OK, NULL);
-    const arw_requirement_set *shared = arw_inputs_shared_requirements(in);
+    const arw_requirements *shared = arw_inputs_shared_requirements(in);
     assert_non_null(shared);
     assert_ptr_equal(arw_inputs_requirements(in, 0), shared);
     assert_ptr_equal(arw_inputs_requirements(in, 1), shared);
@@ -344,7 +344,7 @@ static void bad_arguments(void **state)
 
 /* ---- the model beside a Monte Carlo ---- */
 
-/* sigma[q] from sensitivities s and ARW k, in the order of arw_mc_point. */
+/* sigma[q] from sensitivities s and ARW k, in the order of arw_montecarlo_estimate. */
 static void sigma_of(double s[ARW_MOMENT_COUNT][3], const double k[3],
                      double sigma[ARW_QUANTITY_COUNT])
 {
@@ -385,7 +385,7 @@ static void mc_constant_attitude(void **state)
     const double k[3] = {0.002 * ARW_DEG_PER_SQRT_H_TO_RAD_PER_SQRT_S,
                          0.004 * ARW_DEG_PER_SQRT_H_TO_RAD_PER_SQRT_S,
                          0.001 * ARW_DEG_PER_SQRT_H_TO_RAD_PER_SQRT_S};
-    arw_attitude_history *h = NULL;
+    arw_history *h = NULL;
     assert_int_equal(arw_history_constant(0.6, 0.05, -0.03, 2.0 * ARW_HOUR_S, &h), ARW_OK);
     arw_earth e = arw_earth_default();
     arw_montecarlo *mc = arw_montecarlo_create();
@@ -401,7 +401,7 @@ static void mc_constant_attitude(void **state)
     assert_int_equal(arw_montecarlo_run(mc), ARW_OK);
     size_t n = arw_montecarlo_time_count(mc);
     assert_int_equal(n, 4);
-    arw_mc_point pts[4];
+    arw_montecarlo_estimate pts[4];
     double t[4];
     for (size_t i = 0; i < n; i++) {
         assert_int_equal(arw_montecarlo_point(mc, i, &pts[i]), ARW_OK);
@@ -412,9 +412,9 @@ static void mc_constant_attitude(void **state)
 
     double got[4][ARW_QUANTITY_COUNT], want[4][ARW_QUANTITY_COUNT];
     char err[256] = "x";
-    arw_mc_mission m = {.earth = &e, .latitude_rad = lat, .history = h,
+    arw_montecarlo_mission m = {.earth = &e, .latitude_rad = lat, .history = h,
                         .arw_rad_per_sqrt_s = {k[0], k[1], k[2]}};
-    assert_int_equal(arw_mc_model_sigma(&m, ARW_MODEL_CLOSED, pts, n, got, err, sizeof err), ARW_OK);
+    assert_int_equal(arw_montecarlo_model_sigma(&m, ARW_MODEL_CLOSED, pts, n, got, err, sizeof err), ARW_OK);
     assert_string_equal(err, "");
 
     arw_model *model = NULL;
@@ -428,16 +428,16 @@ static void mc_constant_attitude(void **state)
     check_rows(got, want, n, "closed, constant attitude");
     /* a different model kind gives different numbers: the kind is used */
     double paper[4][ARW_QUANTITY_COUNT];
-    assert_int_equal(arw_mc_model_sigma(&m, ARW_MODEL_PAPER, pts, n, paper, err, sizeof err), ARW_OK);
+    assert_int_equal(arw_montecarlo_model_sigma(&m, ARW_MODEL_PAPER, pts, n, paper, err, sizeof err), ARW_OK);
     assert_true(fabs(paper[3][ARW_OUT_POSITION_EAST] - got[3][ARW_OUT_POSITION_EAST]) >
                 1e-6 * got[3][ARW_OUT_POSITION_EAST]);
-    /* and the pairing is what arw_mc_inside_fraction takes */
-    double frac = arw_mc_inside_fraction(pts, (const double(*)[ARW_QUANTITY_COUNT])got, n);
+    /* and the pairing is what arw_montecarlo_inside_fraction takes */
+    double frac = arw_montecarlo_inside_fraction(pts, (const double(*)[ARW_QUANTITY_COUNT])got, n);
     assert_true(frac >= 0.0 && frac <= 1.0);
 
     /* a NULL earth is the default one */
     m.earth = NULL;
-    assert_int_equal(arw_mc_model_sigma(&m, ARW_MODEL_CLOSED, pts, n, paper, err, sizeof err), ARW_OK);
+    assert_int_equal(arw_montecarlo_model_sigma(&m, ARW_MODEL_CLOSED, pts, n, paper, err, sizeof err), ARW_OK);
     check_rows(paper, got, n, "default earth");
     free(s);
     arw_model_destroy(model);
@@ -453,18 +453,18 @@ static void mc_navigation_noise(void **state)
     const double lat = -30.0 * ARW_DEG_TO_RAD;
     const double k[3] = {0.0, 0.003 * ARW_DEG_PER_SQRT_H_TO_RAD_PER_SQRT_S,
                          0.005 * ARW_DEG_PER_SQRT_H_TO_RAD_PER_SQRT_S};
-    arw_attitude_history *h = NULL;
+    arw_history *h = NULL;
     assert_int_equal(arw_history_constant(1.0, 0.2, 0.1, 10.0 * ARW_HOUR_S, &h), ARW_OK);
-    arw_mc_point pts[3];
+    arw_montecarlo_estimate pts[3];
     memset(pts, 0, sizeof pts);
     double t[3] = {600.0, 3.0 * ARW_HOUR_S, 9.5 * ARW_HOUR_S};
     for (int i = 0; i < 3; i++)
         pts[i].time_s = t[i];
-    arw_mc_mission m = {.latitude_rad = lat, .history = h, .navigation_noise = 1,
+    arw_montecarlo_mission m = {.latitude_rad = lat, .history = h, .navigation_noise = 1,
                         .arw_rad_per_sqrt_s = {k[0], k[1], k[2]}};
     double got[3][ARW_QUANTITY_COUNT], want[3][ARW_QUANTITY_COUNT];
     char err[256];
-    assert_int_equal(arw_mc_model_sigma(&m, ARW_MODEL_EXACT, pts, 3, got, err, sizeof err), ARW_OK);
+    assert_int_equal(arw_montecarlo_model_sigma(&m, ARW_MODEL_EXACT, pts, 3, got, err, sizeof err), ARW_OK);
     arw_model *model = NULL;
     assert_int_equal(arw_model_create(ARW_MODEL_EXACT, NULL, lat, &model), ARW_OK);
     double eye[3][3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}}, s[3][ARW_MOMENT_COUNT][3];
@@ -488,19 +488,19 @@ static void mc_varying_attitude(void **state)
     arw_attitude_sample seg[3] = {{0.0, 0.0, 0.0, 0.0},
                                   {1.5 * ARW_HOUR_S, 1.2, 0.05, 0.0},
                                   {3.0 * ARW_HOUR_S, 2.5, -0.05, 0.02}};
-    arw_attitude_history *h = NULL;
+    arw_history *h = NULL;
     assert_int_equal(arw_history_from_segments(seg, 3, dur, &h, NULL, 0), ARW_OK);
-    arw_mc_point pts[4];
+    arw_montecarlo_estimate pts[4];
     memset(pts, 0, sizeof pts);
     double t[4] = {0.0, 1800.0, 2.0 * ARW_HOUR_S, dur};
     for (int i = 0; i < 4; i++)
         pts[i].time_s = t[i];
     arw_earth e = arw_earth_default();
-    arw_mc_mission m = {.earth = &e, .latitude_rad = lat, .history = h,
+    arw_montecarlo_mission m = {.earth = &e, .latitude_rad = lat, .history = h,
                         .arw_rad_per_sqrt_s = {k[0], k[1], k[2]}};
     double got[4][ARW_QUANTITY_COUNT], want[4][ARW_QUANTITY_COUNT];
     char err[256];
-    assert_int_equal(arw_mc_model_sigma(&m, ARW_MODEL_CLOSED, pts, 4, got, err, sizeof err), ARW_OK);
+    assert_int_equal(arw_montecarlo_model_sigma(&m, ARW_MODEL_CLOSED, pts, 4, got, err, sizeof err), ARW_OK);
     arw_model *model = NULL;
     assert_int_equal(arw_model_create(ARW_MODEL_CLOSED, &e, lat, &model), ARW_OK);
     double s[4][ARW_MOMENT_COUNT][3];
@@ -514,21 +514,21 @@ static void mc_varying_attitude(void **state)
 
     /* beyond the history */
     pts[3].time_s = 5.0 * ARW_HOUR_S;
-    assert_int_equal(arw_mc_model_sigma(&m, ARW_MODEL_CLOSED, pts, 4, got, err, sizeof err),
+    assert_int_equal(arw_montecarlo_model_sigma(&m, ARW_MODEL_CLOSED, pts, 4, got, err, sizeof err),
                      ARW_ERR_OUT_OF_RANGE);
     assert_string_equal(err, "report time 5 h is beyond the attitude history's 4 h");
     /* the paper's model and a varying attitude */
     pts[3].time_s = dur;
-    assert_int_equal(arw_mc_model_sigma(&m, ARW_MODEL_PAPER, pts, 4, got, err, sizeof err),
+    assert_int_equal(arw_montecarlo_model_sigma(&m, ARW_MODEL_PAPER, pts, 4, got, err, sizeof err),
                      ARW_ERR_INVALID_ARGUMENT);
     assert_string_equal(err, "the paper model assumes a constant attitude, and this one varies "
                              "(use the closed or exact model)");
     /* no points: nothing to do; no mission: refused */
-    assert_int_equal(arw_mc_model_sigma(&m, ARW_MODEL_CLOSED, NULL, 0, NULL, err, sizeof err), ARW_OK);
-    assert_int_equal(arw_mc_model_sigma(NULL, ARW_MODEL_CLOSED, pts, 4, got, err, sizeof err),
+    assert_int_equal(arw_montecarlo_model_sigma(&m, ARW_MODEL_CLOSED, NULL, 0, NULL, err, sizeof err), ARW_OK);
+    assert_int_equal(arw_montecarlo_model_sigma(NULL, ARW_MODEL_CLOSED, pts, 4, got, err, sizeof err),
                      ARW_ERR_INVALID_ARGUMENT);
     assert_string_equal(err, "no mission given");
-    assert_int_equal(arw_mc_model_sigma(&m, ARW_MODEL_CLOSED, NULL, 4, got, err, sizeof err),
+    assert_int_equal(arw_montecarlo_model_sigma(&m, ARW_MODEL_CLOSED, NULL, 4, got, err, sizeof err),
                      ARW_ERR_INVALID_ARGUMENT);
     assert_string_equal(err, "no Monte Carlo points given");
     arw_model_destroy(model);

@@ -11,9 +11,9 @@
 #include "arwalloc/arwalloc.h"
 #include "testutil.h"
 
-static arw_attitude_history *constant_history(double duration_h)
+static arw_history *constant_history(double duration_h)
 {
-    arw_attitude_history *h = NULL;
+    arw_history *h = NULL;
     assert_int_equal(arw_history_constant(0.3, 0.02, -0.01, duration_h * ARW_HOUR_S, &h), ARW_OK);
     return h;
 }
@@ -21,7 +21,7 @@ static arw_attitude_history *constant_history(double duration_h)
 static void test_create_and_read_back(void **state)
 {
     (void)state;
-    arw_attitude_history *h = constant_history(24.0);
+    arw_history *h = constant_history(24.0);
     arw_earth e = arw_earth_default();
     e.radius_m = 6.4e6;
     double gyros[3] = {1e-5, 2e-5, 3e-5};
@@ -70,7 +70,7 @@ static void expect_refused(const arw_mission_desc *d, arw_status want, const cha
 static void test_refused(void **state)
 {
     (void)state;
-    arw_attitude_history *h = constant_history(2.0);
+    arw_history *h = constant_history(2.0);
     arw_earth e = arw_earth_default();
     double gyros[3] = {1e-5, -1e-9, 0.0};
     arw_mission_desc d = {"x", NULL, 0.5, NULL, h, NULL};
@@ -103,7 +103,7 @@ static void test_refused(void **state)
     expect_refused(NULL, ARW_ERR_INVALID_ARGUMENT, "no mission description given");
     assert_int_equal(arw_mission_create(&d, NULL, NULL, 0), ARW_ERR_INVALID_ARGUMENT);
 
-    arw_attitude_history *longest = NULL;
+    arw_history *longest = NULL;
     assert_int_equal(arw_history_constant(0, 0, 0, 100001.0 * ARW_HOUR_S, &longest), ARW_OK);
     d.history = longest;
     expect_refused(&d, ARW_ERR_OUT_OF_RANGE, "duration 100001 h is out of range (allowed: > 0 and <= 100000 h)");
@@ -172,7 +172,7 @@ static void test_same_as_profile(void **state)
                      ARW_OK);
     arw_attitude_sample seg[2] = {{0.0, 10.0 * ARW_DEG_TO_RAD, 0.0, 0.0},
                                   {1.5 * ARW_HOUR_S, 100.0 * ARW_DEG_TO_RAD, 5.0 * ARW_DEG_TO_RAD, 0.0}};
-    arw_attitude_history *h = NULL;
+    arw_history *h = NULL;
     assert_int_equal(arw_history_from_segments(seg, 2, 3.0 * ARW_HOUR_S, &h, err, sizeof err), ARW_OK);
     arw_earth e = arw_earth_default();
     e.radius_m = 6371000.0;

@@ -38,7 +38,7 @@
 typedef struct mc_case {
     size_t n;
     double *times_s;
-    arw_mc_point *pts;
+    arw_montecarlo_estimate *pts;
 } mc_case;
 
 static void case_free(mc_case *c)
@@ -76,7 +76,7 @@ static void run_mc(arw_montecarlo *mc, double hours, mc_case *out)
 
 /* The model's sigma at the Monte Carlo's step times, for ARW scaled by
  * `scale`: body gyros k (or navigation axes when nav). */
-static double inside_fraction(const mc_case *c, double lat, const arw_attitude_history *h,
+static double inside_fraction(const mc_case *c, double lat, const arw_history *h,
                               int nav, const double k[3], double scale, arw_model_kind kind)
 {
     double *t = malloc(c->n * sizeof *t);
@@ -104,7 +104,7 @@ static double inside_fraction(const mc_case *c, double lat, const arw_attitude_h
         model[i][ARW_Q_POSITION_HORIZONTAL] = e.position_horizontal_m;
         model[i][ARW_Q_VELOCITY_HORIZONTAL] = e.velocity_horizontal_mps;
     }
-    double f = arw_mc_inside_fraction(c->pts, (const double(*)[ARW_QUANTITY_COUNT])model, c->n);
+    double f = arw_montecarlo_inside_fraction(c->pts, (const double(*)[ARW_QUANTITY_COUNT])model, c->n);
     arw_predictor_destroy(p);
     free(model);
     free(t);
@@ -117,9 +117,9 @@ static double inside_fraction(const mc_case *c, double lat, const arw_attitude_h
 static const double body_k[3] = {0.002 * KU, 0.003 * KU, 0.0045 * KU};
 static const double body_lat = 39.9121 * D2R;
 
-static void body_case(mc_case *c, arw_attitude_history **h_out)
+static void body_case(mc_case *c, arw_history **h_out)
 {
-    arw_attitude_history *h = NULL;
+    arw_history *h = NULL;
     assert_int_equal(arw_history_constant(30 * D2R, 5 * D2R, -4 * D2R, HOURS * 3600, &h), ARW_OK);
     arw_montecarlo *mc = arw_montecarlo_create();
     assert_non_null(mc);
@@ -136,7 +136,7 @@ static void closed_model_lies_inside_the_99_percent_band(void **state)
 {
     (void)state;
     mc_case c;
-    arw_attitude_history *h;
+    arw_history *h;
     body_case(&c, &h);
     double f = inside_fraction(&c, body_lat, h, 0, body_k, 1.0, ARW_MODEL_CLOSED);
     double fe = inside_fraction(&c, body_lat, h, 0, body_k, 1.0, ARW_MODEL_EXACT);
@@ -151,7 +151,7 @@ static void closed_model_lies_inside_the_99_percent_band(void **state)
     assert_true(f2 < REQUIRED_INSIDE);
     assert_true(f2 < 0.05);
     /* the band: at 99 % with N runs, about sigma (1 -+ 2.58 / sqrt(2N)) */
-    const arw_mc_point *p = &c.pts[c.n - 1];
+    const arw_montecarlo_estimate *p = &c.pts[c.n - 1];
     double lo = sqrt(RUNS / arw_stat_chi2_quantile(0.995, RUNS));
     double hi = sqrt(RUNS / arw_stat_chi2_quantile(0.005, RUNS));
     assert_close(p->lower[ARW_OUT_HEADING], p->sigma[ARW_OUT_HEADING] * lo, 1e-14, 0.0, "lower");
@@ -169,7 +169,7 @@ static void closed_model_lies_inside_the_99_percent_band(void **state)
  * closed model (inside_fraction's lat, h, nav, k) lies inside the band, and
  * with the ARW doubled it does not. */
 static void expect_inside_the_band(arw_montecarlo *mc, const char *what, double lat,
-                                   const arw_attitude_history *h, int nav, const double k[3])
+                                   const arw_history *h, int nav, const double k[3])
 {
     mc_case c;
     run_mc(mc, SMALL_HOURS, &c);
@@ -193,7 +193,7 @@ static void rotation_profile_lies_inside_the_band(void **state)
                      ARW_OK);
     double k[3];
     assert_true(arw_mission_gyros(m, k));
-    const arw_attitude_history *h = arw_mission_history(m);
+    const arw_history *h = arw_mission_history(m);
     double lat = arw_mission_latitude_rad(m);
     arw_montecarlo *mc = arw_montecarlo_create();
     assert_non_null(mc);
@@ -215,7 +215,7 @@ static void navigation_noise_matches_navigation_axis_model(void **state)
     const double k[3] = {0.003 * KU, 0.0, 0.002 * KU};
     arw_rotation rot = {.kind = ARW_ROTATION_CONTINUOUS, .axis_count = 1, .axes = {2},
                         .rate_rad_per_s = {3 * D2R}, .base_pitch_rad = 15 * D2R};
-    arw_attitude_history *h = NULL;
+    arw_history *h = NULL;
     assert_int_equal(arw_history_from_rotation(&rot, HOURS * 3600, &h, NULL, 0), ARW_OK);
     arw_montecarlo *mc = arw_montecarlo_create();
     assert_non_null(mc);
@@ -304,7 +304,7 @@ static void a_stopped_run_keeps_the_times_it_reached(void **state)
     assert_false(arw_montecarlo_cancelled(mc));
     assert_close(s.last_fraction, 1.0, 0.0, 0.0, "last progress");
     assert_int_equal(arw_montecarlo_time_count(mc), n);
-    arw_mc_point full[7];
+    arw_montecarlo_estimate full[7];
     for (size_t k = 0; k < n; k++)
         assert_int_equal(arw_montecarlo_point(mc, k, &full[k]), ARW_OK);
 
@@ -322,11 +322,11 @@ static void a_stopped_run_keeps_the_times_it_reached(void **state)
     assert_true(kept >= 1 && kept < n);
     assert_int_equal(arw_montecarlo_time_count(mc), kept);
     for (size_t k = 0; k < kept; k++) {
-        arw_mc_point q;
+        arw_montecarlo_estimate q;
         assert_int_equal(arw_montecarlo_point(mc, k, &q), ARW_OK);
         assert_memory_equal(&q, &full[k], sizeof q);
     }
-    arw_mc_point p;
+    arw_montecarlo_estimate p;
     assert_int_equal(arw_montecarlo_point(mc, kept, &p), ARW_ERR_OUT_OF_RANGE);
     arw_montecarlo_destroy(mc);
     free(t);
@@ -339,7 +339,7 @@ static void setters_reject_bad_values(void **state)
     (void)state;
     arw_montecarlo *mc = arw_montecarlo_create();
     assert_non_null(mc);
-    arw_mc_point p;
+    arw_montecarlo_estimate p;
     assert_int_equal(arw_montecarlo_point(mc, 0, &p), ARW_ERR_STATE);
     assert_int_equal(arw_montecarlo_run(mc), ARW_ERR_STATE);
     assert_string_equal(arw_montecarlo_errmsg(mc), "no report times set");
@@ -356,7 +356,7 @@ static void setters_reject_bad_values(void **state)
     assert_int_equal(arw_montecarlo_set_times(mc, t_bad, 2), ARW_ERR_OUT_OF_RANGE);
     assert_int_equal(arw_montecarlo_set_times(mc, t_bad, 0), ARW_ERR_INVALID_ARGUMENT);
     /* a time beyond the history */
-    arw_attitude_history *h = NULL;
+    arw_history *h = NULL;
     assert_int_equal(arw_history_constant(0, 0, 0, 60.0, &h), ARW_OK);
     assert_int_equal(arw_montecarlo_set_attitude_history(mc, h), ARW_OK);
     const double t_far[1] = {61.0};
@@ -365,7 +365,7 @@ static void setters_reject_bad_values(void **state)
     arw_history_destroy(h);
     arw_montecarlo_destroy(mc);
     arw_montecarlo_destroy(NULL);
-    assert_true(isnan(arw_mc_inside_fraction(NULL, NULL, 0)));
+    assert_true(isnan(arw_montecarlo_inside_fraction(NULL, NULL, 0)));
 }
 
 
@@ -380,7 +380,7 @@ static void setters_reject_bad_values(void **state)
 static void out_of_memory_is_reported_without_leaks(void **state)
 {
     (void)state;
-    arw_attitude_history *h = NULL;
+    arw_history *h = NULL;
     assert_int_equal(arw_history_constant(0.3, 0.0, 0.0, 600.0, &h), ARW_OK);
     const double t[3] = {0.0, 300.0, 600.0};
     long k;

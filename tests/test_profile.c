@@ -114,7 +114,7 @@ static void check_dcm(const double got[3][3], const double want[3][3], const cha
 }
 
 /* History at t equals arw_attitude_dcm of these angles (deg). */
-static void check_held(const arw_attitude_history *h, double t, double heading_deg,
+static void check_held(const arw_history *h, double t, double heading_deg,
                        double pitch_deg, double roll_deg)
 {
     double got[3][3], want[3][3];
@@ -145,7 +145,7 @@ static void elementary(char axis, double a, double r[3][3])
 }
 
 /* History at t equals C_base * R_a0(theta0) * R_a1(theta1) (deg). */
-static void check_rotated(const arw_attitude_history *h, double t, double base_heading_deg,
+static void check_rotated(const arw_history *h, double t, double base_heading_deg,
                           char a0, double theta0_deg, char a1, double theta1_deg)
 {
     double got[3][3], want[3][3], r[3][3];
@@ -567,7 +567,7 @@ static void samples_short_by_round_off_cover_the_duration(void **state)
         s[k] = (arw_attitude_sample){k * 259.2, 0.001 * k, 0, 0};
     double end = s[N - 1].time_s + (s[N - 1].time_s - s[N - 2].time_s);
     assert_true(end < 129600.0); /* the case this test is about */
-    arw_attitude_history *h = NULL;
+    arw_history *h = NULL;
     char err[256] = "";
     assert_int_equal(arw_history_from_samples(s, N, 129600.0, &h, err, sizeof err), ARW_OK);
     assert_true(arw_history_duration_s(h) == 129600.0);
@@ -889,7 +889,7 @@ static void minimal_profile_gets_the_defaults(void **state)
     assert_close(k[0], -1, 0, 0, "gyros untouched");
     assert_null(arw_mission_requirements_json(m));
     assert_null(arw_mission_cost_json(m));
-    const arw_attitude_history *h = arw_mission_history(m);
+    const arw_history *h = arw_mission_history(m);
     assert_non_null(h);
     assert_close(arw_history_duration_s(h), 72 * 3600.0, 0, 0, "history duration");
     check_held(h, 0, 0, 0, 0);
@@ -904,7 +904,7 @@ static void segments_hold_until_the_next_start(void **state)
     (void)state;
     arw_mission *m = load_ok("good_segments.json");
     assert_string_equal(arw_mission_name(m), "three legs");
-    const arw_attitude_history *h = arw_mission_history(m);
+    const arw_history *h = arw_mission_history(m);
     check_held(h, 0, 0, 0, 0);
     check_held(h, 5 * 3600.0, 0, 0, 0);
     check_held(h, 10 * 3600.0, 30, 5, -2);
@@ -918,7 +918,7 @@ static void segments_hold_until_the_next_start(void **state)
 
 static void check_sample_history(const arw_mission *m)
 {
-    const arw_attitude_history *h = arw_mission_history(m);
+    const arw_history *h = arw_mission_history(m);
     assert_close(arw_mission_duration_s(m), 1800, 0, 0, "duration");
     check_held(h, 0, 10, 0, 0);
     check_held(h, 300, 10, 0, 0);
@@ -954,7 +954,7 @@ typedef struct rotated_at {
 static void expect_rotation(const char *name, const rotated_at *want, size_t n)
 {
     arw_mission *m = load_ok(name);
-    const arw_attitude_history *h = arw_mission_history(m);
+    const arw_history *h = arw_mission_history(m);
     for (size_t i = 0; i < n; i++)
         check_rotated(h, want[i].t, want[i].base_heading_deg, want[i].a0, want[i].theta0_deg,
                       want[i].a1, want[i].theta1_deg);

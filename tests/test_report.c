@@ -38,7 +38,7 @@ static const double karw[3] = {0.002 * KU, 0.003 * KU, 0.004 * KU};
 
 typedef struct {
     arw_mission *m;
-    arw_requirement_set *rs;
+    arw_requirements *rs;
     arw_report *r;
 } fixture;
 
@@ -268,8 +268,8 @@ static void report_out_of_memory_is_reported_without_leaks(void **state)
         " {\"quantity\": \"position_horizontal\", \"statistic\": \"cep\", \"limit_nmi\": 5,"
         "  \"window_h\": [0, 1]}]";
     char err[300];
-    arw_requirement_set *rs = NULL;
-    arw_attitude_history *h = NULL;
+    arw_requirements *rs = NULL;
+    arw_history *h = NULL;
     assert_int_equal(arw_requirements_parse(rj, strlen(rj), "r", 4 * 3600.0, &rs, err, sizeof err), ARW_OK);
     assert_int_equal(arw_history_constant(0.3, 0.01, -0.02, 4 * 3600.0, &h), ARW_OK);
     long k;

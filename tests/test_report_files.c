@@ -133,7 +133,7 @@ static arw_allocator *allocate(const allocation *c, const inputs *g)
     char err[512];
     arw_allocator *a = arw_allocator_create();
     assert_non_null(a);
-    arw_requirement_set *shared = NULL;
+    arw_requirements *shared = NULL;
     if (c->requirements)
         assert_int_equal(arw_requirements_parse(g->req.text, g->req.len_bytes, g->req.label, 0.0,
                                                 &shared, err, sizeof err),
@@ -141,7 +141,7 @@ static arw_allocator *allocate(const allocation *c, const inputs *g)
     arw_mission *m[2] = {NULL, NULL};
     for (size_t i = 0; i < c->n; i++) {
         assert_int_equal(arw_mission_load(c->profiles[i], &m[i], err, sizeof err), ARW_OK);
-        arw_requirement_set *own = NULL;
+        arw_requirements *own = NULL;
         if (!shared)
             assert_int_equal(arw_requirements_parse_mission(m[i], c->profiles[i], &own, err,
                                                             sizeof err),

@@ -35,7 +35,7 @@ static void req_error_d(const char *json, double duration_h, arw_status want,
                         const char *expected)
 {
     char err[1024];
-    arw_requirement_set *s = (arw_requirement_set *)&s; /* must be set to NULL */
+    arw_requirements *s = (arw_requirements *)&s; /* must be set to NULL */
     arw_status st =
         arw_requirements_parse(json, strlen(json), "r.json", duration_h * 3600.0, &s, err,
                                sizeof err);
@@ -47,10 +47,10 @@ static void req_error(const char *json, arw_status want, const char *expected)
     req_error_d(json, 72.0, want, expected);
 }
 
-static arw_requirement_set *req_ok_d(const char *json, double duration_h)
+static arw_requirements *req_ok_d(const char *json, double duration_h)
 {
     char err[1024];
-    arw_requirement_set *s = NULL;
+    arw_requirements *s = NULL;
     arw_status st =
         arw_requirements_parse(json, strlen(json), "r.json", duration_h * 3600.0, &s, err,
                                sizeof err);
@@ -60,7 +60,7 @@ static arw_requirement_set *req_ok_d(const char *json, double duration_h)
     return s;
 }
 
-static arw_requirement_set *req_ok(const char *json)
+static arw_requirements *req_ok(const char *json)
 {
     return req_ok_d(json, 72.0);
 }
@@ -353,7 +353,7 @@ static void bad_arguments(void **state)
 {
     (void)state;
     char err[256];
-    arw_requirement_set *s = NULL;
+    arw_requirements *s = NULL;
     assert_int_equal(arw_requirements_parse("[]", 2, "r.json", 0.0, NULL, err, sizeof err),
                      ARW_ERR_INVALID_ARGUMENT);
     assert_string_equal(err, "r.json: no place for the requirements (out is NULL)");
@@ -420,7 +420,7 @@ static void every_quantity_and_unit_converts(void **state)
         char json[256];
         snprintf(json, sizeof json, "[{\"quantity\": \"%s\", \"%s\": %.17g, \"at_h\": [1]}]",
                  cases[i].quantity, cases[i].key, cases[i].value);
-        arw_requirement_set *s = req_ok(json);
+        arw_requirements *s = req_ok(json);
         const arw_requirement *r = arw_requirements_get(s, 0);
         assert_int_equal(r->quantity, q[i]);
         assert_string_equal(arw_quantity_name(r->quantity), cases[i].quantity);
@@ -436,7 +436,7 @@ static void every_quantity_and_unit_converts(void **state)
 static void every_statistic_and_the_defaults(void **state)
 {
     (void)state;
-    arw_requirement_set *s = req_ok(
+    arw_requirements *s = req_ok(
         "[{\"quantity\": \"heading\", \"limit_deg\": 1, \"at_h\": [1]},"
         " {\"quantity\": \"heading\", \"statistic\": \"1sigma\", \"limit_deg\": 1, \"at_h\": [1]},"
         " {\"quantity\": \"tilt_east\", \"statistic\": \"2sigma\", \"limit_deg\": 1, \"at_h\": [1]},"
@@ -477,7 +477,7 @@ static void every_statistic_and_the_defaults(void **state)
 static void times_and_windows_are_kept_as_given(void **state)
 {
     (void)state;
-    arw_requirement_set *s = req_ok(
+    arw_requirements *s = req_ok(
         "{\"requirements\": ["
         "{\"id\": \"pos72\", \"quantity\": \"position_horizontal\", \"statistic\": \"cep\", "
         "\"limit_nmi\": 1.0, \"at_h\": [72, 0, 24.5, 24.5]},"
@@ -509,7 +509,7 @@ static void check_duration_later(void **state)
     (void)state;
     const char *json = "[{\"quantity\": \"heading\", \"limit_deg\": 1, \"at_h\": [1, 100]},"
                        " {\"quantity\": \"heading\", \"limit_deg\": 1, \"window_h\": [0, 50]}]";
-    arw_requirement_set *s = req_ok_d(json, 0.0); /* no duration check */
+    arw_requirements *s = req_ok_d(json, 0.0); /* no duration check */
     char err[256];
     assert_int_equal(arw_requirements_check_duration(s, 100 * 3600.0, "m.json", err, sizeof err),
                      ARW_OK);
@@ -1084,7 +1084,7 @@ static void oom_one(const char *json, int cost)
     long k;
     for (k = 0; k < 100000; k++) {
         long before = live;
-        arw_requirement_set *s = NULL;
+        arw_requirements *s = NULL;
         arw_cost_model *m = NULL;
         countdown = k;
         arw_status st = cost ? arw_cost_parse(json, strlen(json), "c.json", &m, err, sizeof err)

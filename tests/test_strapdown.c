@@ -206,7 +206,7 @@ static void ideal_imu_dv_matches_quadrature_of_the_history(void **state)
     rot.axis_count = 1;
     rot.axes[0] = 2;
     rot.rate_rad_per_s[0] = r;
-    arw_attitude_history *h = NULL;
+    arw_history *h = NULL;
     assert_int_equal(arw_history_from_rotation(&rot, 100.0, &h, NULL, 0), ARW_OK);
     const double L = 40 * D2R, g = 9.8;
     static const double dts[] = {0.01, 0.05, 0.2};
@@ -301,7 +301,7 @@ static void strapdown_has_the_schuler_response(void **state)
 /* Zero noise: the worst error of the algorithm over the run, at every
  * report time after 0, as a fraction of the closed model's sigma for
  * 0.003 deg/sqrt(h) on each gyro. */
-static double zero_noise_worst(const arw_attitude_history *h, double lat, double rate_hz,
+static double zero_noise_worst(const arw_history *h, double lat, double rate_hz,
                                const char *label)
 {
     const size_t n = (size_t)(ZERO_NOISE_HOURS * 6) + 1; /* every 10 min */
@@ -358,7 +358,7 @@ static void zero_noise_error_is_below_one_percent_of_arw_sigma(void **state)
     /* at rest, level, heading 0 */
     assert_true(zero_noise_worst(NULL, L, 20.0, "at rest") < 0.01);
     /* at rest, heading 30, pitch 5, roll -3 */
-    arw_attitude_history *h = NULL;
+    arw_history *h = NULL;
     assert_int_equal(arw_history_constant(30 * D2R, 5 * D2R, -3 * D2R, dur, &h), ARW_OK);
     assert_true(zero_noise_worst(h, L, 20.0, "tilted") < 0.01);
     arw_history_destroy(h);

@@ -12,12 +12,12 @@
 #define H ARW_HOUR_S
 #define D2R ARW_DEG_TO_RAD
 
-static void dcm_at(const arw_attitude_history *h, double t, double c[3][3])
+static void dcm_at(const arw_history *h, double t, double c[3][3])
 {
     assert_int_equal(arw_history_dcm(h, t, c), ARW_OK);
 }
 
-static void expect_dcm(const arw_attitude_history *h, double t, double e[3][3], const char *what)
+static void expect_dcm(const arw_history *h, double t, double e[3][3], const char *what)
 {
     double c[3][3];
     dcm_at(h, t, c);
@@ -26,7 +26,7 @@ static void expect_dcm(const arw_attitude_history *h, double t, double e[3][3], 
             assert_close(c[i][j], e[i][j], 0.0, 1e-14, what);
 }
 
-static void expect_angles(const arw_attitude_history *h, double t, double hd, double pd, double rd,
+static void expect_angles(const arw_history *h, double t, double hd, double pd, double rd,
                           const char *what)
 {
     double e[3][3];
@@ -54,12 +54,12 @@ static void rx(double a, double r[3][3])
     memcpy(r, m, sizeof m);
 }
 
-static arw_attitude_history *segments3(double duration_h)
+static arw_history *segments3(double duration_h)
 {
     arw_attitude_sample seg[3] = {{0, 30 * D2R, 5 * D2R, -2 * D2R},
                                   {2 * H, 100 * D2R, 0, 1 * D2R},
                                   {6 * H, -170 * D2R, -3 * D2R, 0.5 * D2R}};
-    arw_attitude_history *h = NULL;
+    arw_history *h = NULL;
     assert_int_equal(arw_history_from_segments(seg, 3, duration_h * H, &h, NULL, 0), ARW_OK);
     return h;
 }
@@ -67,7 +67,7 @@ static arw_attitude_history *segments3(double duration_h)
 static void heading_turns_the_history_so_it_starts_on_the_given_heading(void **state)
 {
     (void)state;
-    arw_attitude_history *b = segments3(10), *h = NULL;
+    arw_history *b = segments3(10), *h = NULL;
     arw_sweep_point p = {.set = ARW_SWEEP_HEADING, .heading_rad = 90 * D2R};
     char err[256];
     assert_int_equal(arw_sweep_apply_history(b, &p, 0.1, &h, err, sizeof err), ARW_OK);
@@ -89,7 +89,7 @@ static void heading_turns_the_history_so_it_starts_on_the_given_heading(void **s
 static void duration_cuts_a_held_history_or_holds_its_last_attitude(void **state)
 {
     (void)state;
-    arw_attitude_history *b = segments3(10), *h = NULL;
+    arw_history *b = segments3(10), *h = NULL;
     arw_sweep_point p = {.set = ARW_SWEEP_DURATION, .duration_s = 4 * H};
     assert_int_equal(arw_sweep_apply_history(b, &p, 0.1, &h, NULL, 0), ARW_OK);
     assert_close(arw_history_duration_s(h), 4 * H, 0, 0, "shorter");
@@ -122,7 +122,7 @@ static void duration_cuts_a_held_history_or_holds_its_last_attitude(void **state
 static void rotation_on_turns_a_constant_attitude_about_body_z(void **state)
 {
     (void)state;
-    arw_attitude_history *b = NULL, *h = NULL;
+    arw_history *b = NULL, *h = NULL;
     assert_int_equal(arw_history_constant(20 * D2R, 3 * D2R, 1 * D2R, 5 * H, &b), ARW_OK);
     arw_sweep_point p = {.set = ARW_SWEEP_ROTATION, .rotation = 1};
     double rate = ARW_SWEEP_DEFAULT_ROTATION_RATE_DEG_PER_S * D2R;
@@ -158,7 +158,7 @@ static void rotation_on_turns_a_constant_attitude_about_body_z(void **state)
 static void rotation_on_a_varying_held_attitude_is_an_error(void **state)
 {
     (void)state;
-    arw_attitude_history *b = segments3(10), *h = (arw_attitude_history *)&h;
+    arw_history *b = segments3(10), *h = (arw_history *)&h;
     arw_sweep_point p = {.set = ARW_SWEEP_ROTATION, .rotation = 1};
     char err[320] = "";
     assert_int_equal(arw_sweep_apply_history(b, &p, 0.1, &h, err, sizeof err),
@@ -183,7 +183,7 @@ static void a_rotating_base_keeps_turning_or_stops_at_its_base_attitude(void **s
                         .base_pitch_rad = 1 * D2R, .base_roll_rad = -1 * D2R, .axis_count = 2,
                         .axes = {2, 0}, .position_count = 4, .positions_rad = pos,
                         .dwell_s = 300, .slew_rate_rad_per_s = 10 * D2R};
-    arw_attitude_history *b = NULL, *h = NULL;
+    arw_history *b = NULL, *h = NULL;
     assert_int_equal(arw_history_from_rotation(&rot, 10 * H, &b, NULL, 0), ARW_OK);
     /* off: the base (vehicle) attitude, constant */
     arw_sweep_point p = {.set = ARW_SWEEP_ROTATION | ARW_SWEEP_DURATION, .rotation = 0,
@@ -229,7 +229,7 @@ static void a_rotating_base_keeps_turning_or_stops_at_its_base_attitude(void **s
     arw_history_destroy(b);
 }
 
-static arw_requirement_set *reqs_10h(void)
+static arw_requirements *reqs_10h(void)
 {
     static const char json[] =
         "[{\"id\": \"cep\", \"quantity\": \"position_horizontal\", \"statistic\": \"cep\","
@@ -237,7 +237,7 @@ static arw_requirement_set *reqs_10h(void)
         " {\"quantity\": \"velocity_east\", \"statistic\": {\"probability\": 0.95},"
         "  \"limit_mps\": 0.7, \"window_h\": [1, 5]},"
         " {\"id\": \"hdg\", \"quantity\": \"heading\", \"limit_arcmin\": 0.6, \"at_h\": [2, 10]}]";
-    arw_requirement_set *s = NULL;
+    arw_requirements *s = NULL;
     assert_int_equal(arw_requirements_parse(json, sizeof json - 1, "r.json", 10 * H, &s, NULL, 0),
                      ARW_OK);
     return s;
@@ -257,7 +257,7 @@ static void expect_times(const arw_requirement *r, double a_h, double b_h, const
 static void requirement_times_at_the_end_follow_it_others_stay(void **state)
 {
     (void)state;
-    arw_requirement_set *b = reqs_10h(), *s = NULL;
+    arw_requirements *b = reqs_10h(), *s = NULL;
     char err[320] = "";
     assert_int_equal(arw_sweep_apply_requirements(b, 10 * H, 24 * H, "r.json", &s, err, sizeof err),
                      ARW_OK);
@@ -290,7 +290,7 @@ static void requirement_times_at_the_end_follow_it_others_stay(void **state)
     assert_true(arw_requirements_get(s, 0)->window_s[1] == odd);
     assert_true(arw_requirements_get(s, 2)->times_s[1] == odd);
     arw_requirements_destroy(s);
-    s = (arw_requirement_set *)&s;
+    s = (arw_requirements *)&s;
     assert_int_equal(arw_sweep_apply_requirements(b, 10 * H, 1.5 * H, "r.json", &s, err, sizeof err),
                      ARW_ERR_OUT_OF_RANGE);
     assert_null(s);
@@ -319,8 +319,8 @@ static arw_cost_model *power_cost(void)
 static void a_latitude_sweep_equals_separate_allocations_on_any_thread_count(void **state)
 {
     (void)state;
-    arw_attitude_history *h = segments3(10);
-    arw_requirement_set *r = reqs_10h();
+    arw_history *h = segments3(10);
+    arw_requirements *r = reqs_10h();
     arw_cost_model *cost = power_cost();
     const double lat[3] = {10 * D2R, -40 * D2R, 70 * D2R};
     arw_sweep_case cases[2][3];
@@ -372,8 +372,8 @@ static void a_latitude_sweep_equals_separate_allocations_on_any_thread_count(voi
 static void a_failing_case_does_not_stop_the_others(void **state)
 {
     (void)state;
-    arw_attitude_history *h = segments3(10);
-    arw_requirement_set *r = reqs_10h();
+    arw_history *h = segments3(10);
+    arw_requirements *r = reqs_10h();
     const double dur[3] = {1.5 * H, 10 * H, 12 * H};
     const double k[3] = {0.002 * ARW_DEG_PER_SQRT_H_TO_RAD_PER_SQRT_S,
                          0.002 * ARW_DEG_PER_SQRT_H_TO_RAD_PER_SQRT_S,
@@ -398,7 +398,7 @@ static void a_failing_case_does_not_stop_the_others(void **state)
         /* the heading requirement at the end, against a direct evaluation */
         arw_model m;
         assert_int_equal(arw__model_init(&m, ARW_MODEL_CLOSED, NULL, 0.5), ARW_OK);
-        arw_attitude_history *hc = NULL;
+        arw_history *hc = NULL;
         assert_int_equal(arw_sweep_apply_history(h, &c.point, 0.1, &hc, NULL, 0), ARW_OK);
         double t = dur[i], s[1][ARW_MOMENT_COUNT][3];
         assert_int_equal(arw_model_sensitivity_history(&m, hc, &t, 1, s), ARW_OK);
@@ -462,8 +462,8 @@ static void out_of_memory_is_reported_without_leaks(void **state)
     (void)state;
     cJSON_Hooks hooks = {__wrap_malloc, __wrap_free};
     cJSON_InitHooks(&hooks);
-    arw_attitude_history *b = segments3(10);
-    arw_requirement_set *r = reqs_10h();
+    arw_history *b = segments3(10);
+    arw_requirements *r = reqs_10h();
     const double k3[3] = {1e-4, 2e-4, 3e-4};
     const double dur[2] = {4 * H, 12 * H};
     for (int what = 0; what < 4; what++) {
@@ -471,8 +471,8 @@ static void out_of_memory_is_reported_without_leaks(void **state)
         for (k = 0; k < 100000; k++) {
             long before = live;
             char err[320] = "";
-            arw_attitude_history *h = NULL;
-            arw_requirement_set *s = NULL;
+            arw_history *h = NULL;
+            arw_requirements *s = NULL;
             arw_sweep *sw = NULL;
             arw_sweep_point p = {.set = ARW_SWEEP_HEADING | ARW_SWEEP_DURATION,
                                  .heading_rad = 1.0, .duration_s = 5 * H};

@@ -14,7 +14,7 @@
 
 typedef struct {
     const arw_model *model;
-    const arw_attitude_history *history;
+    const arw_history *history;
     const double *times;
     double s[NT][ARW_MOMENT_COUNT][3];
     arw_status st;
@@ -32,7 +32,7 @@ static void shared_objects_give_the_same_answers_in_parallel(void **state)
 {
     (void)state;
     arw_attitude_sample seg[3] = {{0, 0, 0, 0}, {3600.0, 1.0, 0.1, 0}, {9000.0, 2.0, 0, -0.1}};
-    arw_attitude_history *h = NULL;
+    arw_history *h = NULL;
     assert_int_equal(arw_history_from_segments(seg, 3, 6 * 3600.0, &h, NULL, 0), ARW_OK);
     arw_model *m = NULL;
     assert_int_equal(arw_model_create(ARW_MODEL_CLOSED, NULL, 0.7, &m), ARW_OK);

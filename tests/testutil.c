@@ -60,7 +60,7 @@ arw_mission *arw_parse_mission_ok(const char *json, const char *file, int line)
     return m;
 }
 
-void arw_check_same_history(const arw_attitude_history *a, const arw_attitude_history *b,
+void arw_check_same_history(const arw_history *a, const arw_history *b,
                             double end_s, double step_s, const char *file, int line)
 {
     for (double t = 0.0; t <= end_s; t += step_s) {

@@ -55,7 +55,7 @@ arw_mission *arw_parse_mission_ok(const char *json, const char *file, int line);
 
 /* Fails unless histories a and b give the same attitude, bit for bit, at
  * t = 0, step_s, 2 step_s, ... up to end_s. */
-void arw_check_same_history(const arw_attitude_history *a, const arw_attitude_history *b,
+void arw_check_same_history(const arw_history *a, const arw_history *b,
                             double end_s, double step_s, const char *file, int line);
 #define assert_same_history(a, b, end_s, step_s) \
     arw_check_same_history((a), (b), (end_s), (step_s), __FILE__, __LINE__)

@@ -63,8 +63,8 @@ ARW_API void arw_allocator_destroy(arw_allocator *a);
 /* A mission: Earth (NULL: default), latitude, attitude history (copied) and
  * its requirements (copied; times must lie within the history's duration). */
 ARW_API arw_status arw_allocator_add_mission(arw_allocator *a, const arw_earth *earth,
-                                             double latitude_rad, const arw_attitude_history *h,
-                                             const arw_requirement_set *reqs);
+                                             double latitude_rad, const arw_history *h,
+                                             const arw_requirements *reqs);
 /* Power-law costs on every axis, or catalog costs on every axis (discrete
  * grades: the cheapest feasible combination is found exactly, by
  * enumerating the combinations in order of cost; tied axes take grades of

@@ -50,14 +50,14 @@ ARW_API arw_status arw_mission_parse(const char *json, size_t len, const char *l
  * and err holds one line naming label, the JSON path, the value and what is
  * allowed. */
 ARW_API arw_status arw_requirements_parse(const char *json, size_t len, const char *label,
-                                          double duration_s, arw_requirement_set **out,
+                                          double duration_s, arw_requirements **out,
                                           char *err, size_t err_size);
 /* The "requirements" member of a mission profile, parsed with the
  * mission's duration: messages name label and the paths as they are in the
  * profile ($.requirements[i]...).  A profile without requirements:
  * ARW_ERR_INVALID_ARGUMENT, "LABEL: $.requirements: missing (...)". */
 ARW_API arw_status arw_requirements_parse_mission(const arw_mission *m, const char *label,
-                                                  arw_requirement_set **out, char *err,
+                                                  arw_requirements **out, char *err,
                                                   size_t err_size);
 /* ---- cost models ---- */
 
@@ -134,9 +134,9 @@ ARW_API const arw_mission *arw_inputs_mission(const arw_inputs *in, size_t i);
  * default profile's label. */
 ARW_API const char *arw_inputs_label(const arw_inputs *in, size_t i);
 /* Mission i's requirements: its own, or the shared set of the file. */
-ARW_API const arw_requirement_set *arw_inputs_requirements(const arw_inputs *in, size_t i);
+ARW_API const arw_requirements *arw_inputs_requirements(const arw_inputs *in, size_t i);
 /* The requirements file's set, or NULL when each mission has its own. */
-ARW_API const arw_requirement_set *arw_inputs_shared_requirements(const arw_inputs *in);
+ARW_API const arw_requirements *arw_inputs_shared_requirements(const arw_inputs *in);
 /* The cost model (NULL with without_cost). */
 ARW_API const arw_cost_model *arw_inputs_cost(const arw_inputs *in);
 

@@ -68,7 +68,7 @@ typedef struct arw_rotation {
     double slew_rate_rad_per_s;
 } arw_rotation;
 
-typedef struct arw_attitude_history arw_attitude_history;
+typedef struct arw_history arw_history;
 
 #define ARW_HISTORY_END_TOL 1e-12
 
@@ -80,28 +80,28 @@ typedef struct arw_attitude_history arw_attitude_history;
  * round-off of times k * T / N) counts as full.  Angles finite.  On error *out is NULL, and
  * err (if not NULL) holds one line naming the offending entry. */
 ARW_API arw_status arw_history_from_segments(const arw_attitude_sample *seg, size_t n,
-                                             double duration_s, arw_attitude_history **out,
+                                             double duration_s, arw_history **out,
                                              char *err, size_t err_size);
 ARW_API arw_status arw_history_from_samples(const arw_attitude_sample *s, size_t n,
-                                            double duration_s, arw_attitude_history **out,
+                                            double duration_s, arw_history **out,
                                             char *err, size_t err_size);
 ARW_API arw_status arw_history_from_rotation(const arw_rotation *r, double duration_s,
-                                             arw_attitude_history **out, char *err,
+                                             arw_history **out, char *err,
                                              size_t err_size);
 /* A constant attitude over [0, duration_s]. */
 ARW_API arw_status arw_history_constant(double heading_rad, double pitch_rad, double roll_rad,
-                                        double duration_s, arw_attitude_history **out);
+                                        double duration_s, arw_history **out);
 /* A history never changes once built: a copy shares it (O(1), thread-safe),
  * and each copy is given back with arw_history_destroy (NULL on NULL). */
-ARW_API arw_attitude_history *arw_history_copy(const arw_attitude_history *h);
-ARW_API void arw_history_destroy(arw_attitude_history *h);
+ARW_API arw_history *arw_history_copy(const arw_history *h);
+ARW_API void arw_history_destroy(arw_history *h);
 
-ARW_API double arw_history_duration_s(const arw_attitude_history *h);
+ARW_API double arw_history_duration_s(const arw_history *h);
 /* 1, and the attitude in c_bn, if the history holds one attitude over its
  * whole duration; else 0 (c_bn untouched). */
-ARW_API int arw_history_is_constant(const arw_attitude_history *h, double c_bn[3][3]);
+ARW_API int arw_history_is_constant(const arw_history *h, double c_bn[3][3]);
 /* C_b^n at time_s (0 <= time_s <= duration); ARW_ERR_OUT_OF_RANGE outside. */
-ARW_API arw_status arw_history_dcm(const arw_attitude_history *h, double time_s,
+ARW_API arw_status arw_history_dcm(const arw_history *h, double time_s,
                                    double c_bn[3][3]);
 
 /* ---- missions ---- */
@@ -121,7 +121,7 @@ typedef struct arw_mission_desc {
     const char *description; /* NULL or "": none */
     double latitude_rad;     /* within +-ARW_MAX_LATITUDE_DEG */
     const arw_earth *earth;  /* NULL: arw_earth_default(); checked by arw_earth_check */
-    const arw_attitude_history *history; /* duration > 0 and <= ARW_MISSION_MAX_DURATION_H */
+    const arw_history *history; /* duration > 0 and <= ARW_MISSION_MAX_DURATION_H */
     const double *gyros_arw_rad_per_sqrt_s; /* NULL: none; else 3 values, finite and >= 0 */
 } arw_mission_desc;
 
@@ -140,7 +140,7 @@ ARW_API double arw_mission_latitude_rad(const arw_mission *m);
 ARW_API double arw_mission_duration_s(const arw_mission *m);
 ARW_API arw_earth arw_mission_earth(const arw_mission *m);
 /* Owned by the mission. */
-ARW_API const arw_attitude_history *arw_mission_history(const arw_mission *m);
+ARW_API const arw_history *arw_mission_history(const arw_mission *m);
 /* 1 and the three body-gyro ARW (rad/sqrt(s)) if the profile gives
  * "arw_deg_per_sqrt_h", else 0. */
 ARW_API int arw_mission_gyros(const arw_mission *m, double arw_rad_per_sqrt_s[3]);

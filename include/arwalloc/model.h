@@ -123,7 +123,7 @@ ARW_API void arw_model_system_matrix(const arw_model *model, double a[7][7]);
  * midpoint); PAPER: ARW_ERR_INVALID_ARGUMENT (the paper's Eq. 15 assumes a
  * constant attitude). */
 ARW_API arw_status arw_model_sensitivity_history(const arw_model *model,
-                                                 const arw_attitude_history *h,
+                                                 const arw_history *h,
                                                  const double *times_s, size_t n,
                                                  double (*s)[ARW_MOMENT_COUNT][3]);
 

@@ -63,7 +63,7 @@ ARW_API arw_status arw_predictor_set_attitude(arw_predictor *p, double heading_r
  * lie within its duration.  A later set_attitude or set_navigation_axes
  * replaces it. */
 ARW_API arw_status arw_predictor_set_attitude_history(arw_predictor *p,
-                                                      const arw_attitude_history *h);
+                                                      const arw_history *h);
 /* Navigation-axis mode: the three "gyros" are equivalent east, north and up
  * ARW sources, independent of each other (the paper's Eq. 15 / Eq. 17 view);
  * attitude is then irrelevant. */

@@ -79,8 +79,8 @@ ARW_API void arw_report_destroy(arw_report *r);
 /* As arw_allocator_add_mission: Earth (NULL: default), latitude, history
  * (copied), requirements (copied; times within the history's duration). */
 ARW_API arw_status arw_report_add_mission(arw_report *r, const arw_earth *earth,
-                                          double latitude_rad, const arw_attitude_history *h,
-                                          const arw_requirement_set *reqs);
+                                          double latitude_rad, const arw_history *h,
+                                          const arw_requirements *reqs);
 
 /* Evaluates everything for per-axis ARW in rad/sqrt(s) (finite, > 0), with
  * curve_points >= 2 points per mission from 0 to its duration (0: the

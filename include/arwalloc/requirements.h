@@ -64,7 +64,7 @@ typedef struct arw_requirement {
     double window_s[2];
 } arw_requirement;
 
-typedef struct arw_requirement_set arw_requirement_set;
+typedef struct arw_requirements arw_requirements;
 
 /* One line in err naming the first requirement time beyond duration_s
  * (ARW_ERR_OUT_OF_RANGE), or ARW_ERR_INVALID_ARGUMENT for a set that holds
@@ -73,17 +73,17 @@ typedef struct arw_requirement_set arw_requirement_set;
  * ("$[0].at_h[1]: 100 is beyond ..."), requirements built in code by their
  * index and the time in s ("requirements[0].times_s[1]: 360000 is beyond
  * the mission's 259200 s ..."). */
-ARW_API arw_status arw_requirements_check_duration(const arw_requirement_set *set,
+ARW_API arw_status arw_requirements_check_duration(const arw_requirements *set,
                                                    double duration_s, const char *label,
                                                    char *err, size_t err_size);
 /* A copy of set (the same requirements, messages and duration check), or
  * NULL (set NULL, or no memory). */
-ARW_API arw_requirement_set *arw_requirements_copy(const arw_requirement_set *set);
-ARW_API size_t arw_requirements_count(const arw_requirement_set *set);
+ARW_API arw_requirements *arw_requirements_copy(const arw_requirements *set);
+ARW_API size_t arw_requirements_count(const arw_requirements *set);
 /* Requirement i (from 0), owned by the set; NULL when i >= count.  The
  * pointer stays valid until the set is destroyed (adding moves nothing). */
-ARW_API const arw_requirement *arw_requirements_get(const arw_requirement_set *set, size_t i);
-ARW_API void arw_requirements_destroy(arw_requirement_set *set);
+ARW_API const arw_requirement *arw_requirements_get(const arw_requirements *set, size_t i);
+ARW_API void arw_requirements_destroy(arw_requirements *set);
 
 /* ---- building a set in code ----
  *
@@ -103,7 +103,7 @@ ARW_API void arw_requirements_destroy(arw_requirement_set *set);
 
 /* duration_s > 0: the mission duration every time must respect; 0 skips
  * that check (then arw_requirements_check_duration).  Finite and >= 0. */
-ARW_API arw_status arw_requirements_create(double duration_s, arw_requirement_set **out,
+ARW_API arw_status arw_requirements_create(double duration_s, arw_requirements **out,
                                            char *err, size_t err_size);
 /* Appends a copy of *r (its times_s are copied: the caller's array may be
  * freed after the call).  The members, as arw_requirement above:
@@ -125,7 +125,7 @@ ARW_API arw_status arw_requirements_create(double duration_s, arw_requirement_se
  *               0 <= t0 < t1 (time_count must be 0; times_s is ignored and
  *               stored as NULL).  Every time at most the set's duration
  *               when it is > 0. */
-ARW_API arw_status arw_requirements_add(arw_requirement_set *set, const arw_requirement *r,
+ARW_API arw_status arw_requirements_add(arw_requirements *set, const arw_requirement *r,
                                         char *err, size_t err_size);
 
 /* ---- evaluation ---- */

@@ -73,19 +73,19 @@ typedef struct arw_sweep_point {
  * ARW_ROTATION_MAX_RATE_DEG_PER_S).  On error *out is NULL and err holds one
  * line: ARW_ERR_INVALID_ARGUMENT for rotation on a varying held attitude,
  * the history constructors' statuses otherwise. */
-ARW_API arw_status arw_sweep_apply_history(const arw_attitude_history *base,
+ARW_API arw_status arw_sweep_apply_history(const arw_history *base,
                                            const arw_sweep_point *p,
                                            double rotation_rate_rad_per_s,
-                                           arw_attitude_history **out, char *err,
+                                           arw_history **out, char *err,
                                            size_t err_size);
 
 /* The requirements of a case whose duration is duration_s, from a set made
  * for base_duration_s (the rules above).  label names the set in messages.
  * ARW_ERR_OUT_OF_RANGE with a message naming the requirement (by id, or #N
  * from 1) when a time cannot move. */
-ARW_API arw_status arw_sweep_apply_requirements(const arw_requirement_set *base,
+ARW_API arw_status arw_sweep_apply_requirements(const arw_requirements *base,
                                                 double base_duration_s, double duration_s,
-                                                const char *label, arw_requirement_set **out,
+                                                const char *label, arw_requirements **out,
                                                 char *err, size_t err_size);
 
 /* ---- the sweep handle ---- */
@@ -100,8 +100,8 @@ ARW_API void arw_sweep_destroy(arw_sweep *sw);
  * ARW_ERR_INVALID_ARGUMENT).  Cases run over the bases in the order added,
  * then the grid. */
 ARW_API arw_status arw_sweep_add_base(arw_sweep *sw, const arw_earth *earth, double latitude_rad,
-                                      const arw_attitude_history *h,
-                                      const arw_requirement_set *reqs);
+                                      const arw_history *h,
+                                      const arw_requirements *reqs);
 /* The values of one parameter (one ARW_SWEEP_* bit): latitudes in rad
  * (|L| <= 89 deg), durations in s (> 0), headings in rad (finite), rotation
  * 0 or 1.  n >= 1; the values are copied, in the order given.  A parameter

@@ -120,14 +120,14 @@ ARW_API arw_status arw_imu_ideal_increments(const arw_earth *earth, double latit
  * chi2_nu / nu with Satterthwaite's nu = N (tr S)^2 / tr(S^2) (S the
  * sample east-north covariance) stands in for it.  dof holds N or that nu.
  * At time 0 every error is 0 (perfect alignment) and so are the bands. */
-typedef struct arw_mc_point {
+typedef struct arw_montecarlo_estimate {
     double time_s; /* the step time the errors were taken at */
     /* indexed by arw_quantity (arwalloc/quantity.h), SI units */
     double sigma[ARW_QUANTITY_COUNT];
     double lower[ARW_QUANTITY_COUNT];
     double upper[ARW_QUANTITY_COUNT];
     double dof[ARW_QUANTITY_COUNT];
-} arw_mc_point;
+} arw_montecarlo_estimate;
 
 /* Called by the calling thread between blocks of steps with the fraction
  * done (0..1); a nonzero return stops the run at the end of that block. */
@@ -149,7 +149,7 @@ ARW_API arw_status arw_montecarlo_set_latitude(arw_montecarlo *mc, double latitu
 /* The truth's attitude history (copied); NULL: constant level, heading 0.
  * Report times must lie within its duration. */
 ARW_API arw_status arw_montecarlo_set_attitude_history(arw_montecarlo *mc,
-                                                       const arw_attitude_history *h);
+                                                       const arw_history *h);
 /* Noise on the body gyros x, y, z: angle increments of variance K^2 dt. */
 ARW_API arw_status arw_montecarlo_set_gyros(arw_montecarlo *mc,
                                             const double arw_rad_per_sqrt_s[3]);
@@ -158,9 +158,9 @@ ARW_API arw_status arw_montecarlo_set_gyros(arw_montecarlo *mc,
  * noise acts in those navigation directions only. */
 ARW_API arw_status arw_montecarlo_set_navigation_noise(arw_montecarlo *mc,
                                                        const double arw_rad_per_sqrt_s[3]);
-/* runs 1..ARW_MC_MAX_RUNS; run r draws from its own stream seeded by
+/* runs 1..ARW_MONTECARLO_MAX_RUNS; run r draws from its own stream seeded by
  * (seed, r), so results do not depend on the thread count. */
-#define ARW_MC_MAX_RUNS 1000000
+#define ARW_MONTECARLO_MAX_RUNS 1000000
 ARW_API arw_status arw_montecarlo_set_runs(arw_montecarlo *mc, size_t runs, uint64_t seed);
 /* IMU rate, 1 to 10000 Hz.  The report times are taken at the nearest step. */
 ARW_API arw_status arw_montecarlo_set_imu_rate(arw_montecarlo *mc, double rate_hz);
@@ -169,8 +169,8 @@ ARW_API arw_status arw_montecarlo_set_confidence(arw_montecarlo *mc, double conf
 /* Worker threads, 0 = OpenMP's default; 1 without OpenMP. */
 ARW_API arw_status arw_montecarlo_set_threads(arw_montecarlo *mc, int threads);
 /* Report times in s, finite, >= 0, non-decreasing; copied.  At most
- * ARW_MC_MAX_POINTS runs x times. */
-#define ARW_MC_MAX_POINTS 10000000.0
+ * ARW_MONTECARLO_MAX_POINTS runs x times. */
+#define ARW_MONTECARLO_MAX_POINTS 10000000.0
 ARW_API arw_status arw_montecarlo_set_times(arw_montecarlo *mc, const double *times_s,
                                             size_t n);
 ARW_API arw_status arw_montecarlo_set_progress(arw_montecarlo *mc, arw_progress_fn fn,
@@ -188,7 +188,7 @@ ARW_API size_t arw_montecarlo_time_count(const arw_montecarlo *mc);
 ARW_API size_t arw_montecarlo_run_count(const arw_montecarlo *mc);
 /* Strapdown steps one run takes to the last report time. */
 ARW_API size_t arw_montecarlo_step_count(const arw_montecarlo *mc);
-ARW_API arw_status arw_montecarlo_point(const arw_montecarlo *mc, size_t k, arw_mc_point *out);
+ARW_API arw_status arw_montecarlo_point(const arw_montecarlo *mc, size_t k, arw_montecarlo_estimate *out);
 /* The errors of run r at report time k (the model's outputs, SI units). */
 ARW_API arw_status arw_montecarlo_sample(const arw_montecarlo *mc, size_t r, size_t k,
                                          double err[ARW_OUTPUT_COUNT]);
@@ -199,9 +199,9 @@ ARW_API const char *arw_montecarlo_errmsg(const arw_montecarlo *mc);
  * sigma model_sigma[k][q] lies within [lower, upper] of pts[k]; points where
  * the runs show no error at all (time 0) are not counted (a model sigma of
  * 0 elsewhere counts, and is outside).  NaN when none counts. */
-ARW_API double arw_mc_inside_fraction(const arw_mc_point *pts,
-                                      const double (*model_sigma)[ARW_QUANTITY_COUNT],
-                                      size_t n);
+ARW_API double arw_montecarlo_inside_fraction(const arw_montecarlo_estimate *pts,
+                                              const double (*model_sigma)[ARW_QUANTITY_COUNT],
+                                              size_t n);
 
 
 /* ---- the model at the runs' times ---- */
@@ -209,29 +209,29 @@ ARW_API double arw_mc_inside_fraction(const arw_mc_point *pts,
 /* What a Monte Carlo simulated, as the model sees it: the mission and the
  * noise given to arw_montecarlo_set_earth, _set_latitude,
  * _set_attitude_history and _set_gyros (or _set_navigation_noise). */
-typedef struct arw_mc_mission {
+typedef struct arw_montecarlo_mission {
     const arw_earth *earth;              /* NULL: the default Earth */
     double latitude_rad;
-    const arw_attitude_history *history; /* NULL: constant level attitude, heading 0 */
+    const arw_history *history; /* NULL: constant level attitude, heading 0 */
     /* nonzero: arw_rad_per_sqrt_s are the east, north and up equivalent ARW
      * of arw_montecarlo_set_navigation_noise (the model in navigation-axis
      * mode, where the attitude does not matter); 0: the body gyros x, y, z */
     int navigation_noise;
     double arw_rad_per_sqrt_s[3];
-} arw_mc_mission;
+} arw_montecarlo_mission;
 
 /* The model's 1-sigma at the time of each of the n points of a Monte Carlo
  * (pts[k].time_s, the step time the runs' errors were taken at), in the
- * order and the SI units of arw_mc_point.sigma: model_sigma[k] is for
- * pts[k], as arw_mc_inside_fraction pairs them.  kind: the model (the
+ * order and the SI units of arw_montecarlo_estimate.sigma: model_sigma[k] is for
+ * pts[k], as arw_montecarlo_inside_fraction pairs them.  kind: the model (the
  * paper's assumes a constant attitude).  Computed as arw_predictor does.
  * n == 0: nothing to do.  On error err holds one line (the predictor's
  * message, e.g. "report time 11 h is beyond the attitude history's 10 h")
  * and model_sigma is undefined. */
-ARW_API arw_status arw_mc_model_sigma(const arw_mc_mission *m, arw_model_kind kind,
-                                      const arw_mc_point *pts, size_t n,
-                                      double (*model_sigma)[ARW_QUANTITY_COUNT], char *err,
-                                      size_t err_size);
+ARW_API arw_status arw_montecarlo_model_sigma(const arw_montecarlo_mission *m, arw_model_kind kind,
+                                              const arw_montecarlo_estimate *pts, size_t n,
+                                              double (*model_sigma)[ARW_QUANTITY_COUNT], char *err,
+                                              size_t err_size);
 
 #ifdef __cplusplus
 }

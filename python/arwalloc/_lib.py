@@ -109,7 +109,7 @@ class AllocOptimality(ctypes.Structure):
 
 
 class McPoint(ctypes.Structure):
-    """arw_mc_point (validate.h): 1 + 4 x 9 doubles = 296 bytes."""
+    """arw_montecarlo_estimate (validate.h): 1 + 4 x 9 doubles = 296 bytes."""
     _fields_ = [("time_s", c_double), ("sigma", c_double * QUANTITY_COUNT),
                 ("lower", c_double * QUANTITY_COUNT),
                 ("upper", c_double * QUANTITY_COUNT),
@@ -152,7 +152,7 @@ STRUCTS = {
     "arw_errors": (Errors, 312),
     "arw_alloc_requirement": (AllocRequirement, 88),
     "arw_alloc_optimality": (AllocOptimality, 128),
-    "arw_mc_point": (McPoint, 296),
+    "arw_montecarlo_estimate": (McPoint, 296),
     "arw_statistic": (Statistic, 40),
     "arw_requirement": (Requirement, 176),
     "arw_grade": (Grade, 80),
@@ -276,7 +276,7 @@ _PROTOTYPES = {
     "arw_montecarlo_point": (_S, [_P, c_size_t, ctypes.c_void_p]),
     "arw_montecarlo_sample": (_S, [_P, c_size_t, c_size_t, _DP]),
     "arw_montecarlo_errmsg": (_STR, [_P]),
-    "arw_mc_inside_fraction": (c_double, [ctypes.POINTER(McPoint), _DP, c_size_t]),
+    "arw_montecarlo_inside_fraction": (c_double, [ctypes.POINTER(McPoint), _DP, c_size_t]),
 }
 
 # newer functions, used when the library has them (else None)

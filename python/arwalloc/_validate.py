@@ -216,7 +216,7 @@ def _collect(lib, mc, ms, history, samples, runs, seed, imu_rate_hz, confidence)
     t_s = [pts[k].time_s for k in range(n)]
     mod = _model_sigma(lib, ms, history, t_s) if n > 0 else np.zeros((0, 9))
     mod_c = np.ascontiguousarray(mod, dtype=np.float64)
-    inside = lib.arw_mc_inside_fraction(pts, mod_c.ctypes.data_as(ctypes.POINTER(ctypes.c_double)),
+    inside = lib.arw_montecarlo_inside_fraction(pts, mod_c.ctypes.data_as(ctypes.POINTER(ctypes.c_double)),
                                         n)
 
     def table(get):

@@ -42,7 +42,7 @@ void arw_allocator_destroy(arw_allocator *a)
 }
 
 arw_status arw_allocator_add_mission(arw_allocator *a, const arw_earth *earth, double latitude_rad,
-                                     const arw_attitude_history *h, const arw_requirement_set *reqs)
+                                     const arw_history *h, const arw_requirements *reqs)
 {
     if (!a || !h || !reqs)
         return ARW_ERR_INVALID_ARGUMENT;

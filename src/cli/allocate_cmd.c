@@ -115,7 +115,7 @@ static cli_exit make_view(const alloc_options *o, const arw_allocator *a, arw__a
                           cli_error *err)
 {
     const char *labels[ALLOC_MAX_PROFILES];
-    const arw_requirement_set *reqs[ALLOC_MAX_PROFILES];
+    const arw_requirements *reqs[ALLOC_MAX_PROFILES];
     for (size_t i = 0; i < arw_inputs_mission_count(o->in); i++) {
         labels[i] = mission_label(o, i);
         reqs[i] = arw_inputs_requirements(o->in, i);

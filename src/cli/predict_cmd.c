@@ -185,16 +185,16 @@ static cli_exit run_prediction(const predict_options *o, arw_predictor **out, cl
 /* The library's output behind each reported quantity (NOT_AN_OUTPUT for the
  * horizontal ones, which combine east and north). */
 #define NOT_AN_OUTPUT ARW_OUTPUT_COUNT
-static const arw_output quantity_output[ARW_JSON_QUANTITY_COUNT] = {
-    [ARW_JSON_POSITION_EAST] = ARW_OUT_POSITION_EAST,
-    [ARW_JSON_POSITION_NORTH] = ARW_OUT_POSITION_NORTH,
-    [ARW_JSON_POSITION_HORIZONTAL] = NOT_AN_OUTPUT,
-    [ARW_JSON_VELOCITY_EAST] = ARW_OUT_VELOCITY_EAST,
-    [ARW_JSON_VELOCITY_NORTH] = ARW_OUT_VELOCITY_NORTH,
-    [ARW_JSON_VELOCITY_HORIZONTAL] = NOT_AN_OUTPUT,
-    [ARW_JSON_HEADING] = ARW_OUT_HEADING,
-    [ARW_JSON_TILT_EAST] = ARW_OUT_TILT_EAST,
-    [ARW_JSON_TILT_NORTH] = ARW_OUT_TILT_NORTH,
+static const arw_output quantity_output[ARW_QUANTITY_COUNT] = {
+    [ARW_Q_POSITION_EAST] = ARW_OUT_POSITION_EAST,
+    [ARW_Q_POSITION_NORTH] = ARW_OUT_POSITION_NORTH,
+    [ARW_Q_POSITION_HORIZONTAL] = NOT_AN_OUTPUT,
+    [ARW_Q_VELOCITY_EAST] = ARW_OUT_VELOCITY_EAST,
+    [ARW_Q_VELOCITY_NORTH] = ARW_OUT_VELOCITY_NORTH,
+    [ARW_Q_VELOCITY_HORIZONTAL] = NOT_AN_OUTPUT,
+    [ARW_Q_HEADING] = ARW_OUT_HEADING,
+    [ARW_Q_TILT_EAST] = ARW_OUT_TILT_EAST,
+    [ARW_Q_TILT_NORTH] = ARW_OUT_TILT_NORTH,
 };
 
 /* Share of var_E + var_N per gyro axis, from the east and north shares
@@ -224,18 +224,18 @@ static cli_exit make_row(const arw_predictor *p, const predict_options *o, size_
     }
     row->time_h = o->m.times_h[k];
     double *s = row->sigma;
-    s[ARW_JSON_POSITION_EAST] = e.position_east_m;
-    s[ARW_JSON_POSITION_NORTH] = e.position_north_m;
-    s[ARW_JSON_POSITION_HORIZONTAL] = e.position_horizontal_m;
-    s[ARW_JSON_VELOCITY_EAST] = e.velocity_east_mps;
-    s[ARW_JSON_VELOCITY_NORTH] = e.velocity_north_mps;
-    s[ARW_JSON_VELOCITY_HORIZONTAL] = e.velocity_horizontal_mps;
-    s[ARW_JSON_HEADING] = e.heading_rad / ARW_DEG_TO_RAD;
-    s[ARW_JSON_TILT_EAST] = e.tilt_east_rad / ARW_DEG_TO_RAD;
-    s[ARW_JSON_TILT_NORTH] = e.tilt_north_rad / ARW_DEG_TO_RAD;
+    s[ARW_Q_POSITION_EAST] = e.position_east_m;
+    s[ARW_Q_POSITION_NORTH] = e.position_north_m;
+    s[ARW_Q_POSITION_HORIZONTAL] = e.position_horizontal_m;
+    s[ARW_Q_VELOCITY_EAST] = e.velocity_east_mps;
+    s[ARW_Q_VELOCITY_NORTH] = e.velocity_north_mps;
+    s[ARW_Q_VELOCITY_HORIZONTAL] = e.velocity_horizontal_mps;
+    s[ARW_Q_HEADING] = e.heading_rad / ARW_DEG_TO_RAD;
+    s[ARW_Q_TILT_EAST] = e.tilt_east_rad / ARW_DEG_TO_RAD;
+    s[ARW_Q_TILT_NORTH] = e.tilt_north_rad / ARW_DEG_TO_RAD;
     row->position_en_m2 = e.position_cov_m2[0][1];
     row->velocity_en_m2ps2 = e.velocity_cov_m2ps2[0][1];
-    for (size_t q = 0; q < ARW_JSON_QUANTITY_COUNT; q++) {
+    for (size_t q = 0; q < ARW_QUANTITY_COUNT; q++) {
         arw_output m = quantity_output[q];
         if (m != NOT_AN_OUTPUT) {
             memcpy(row->share[q], e.share[m], sizeof row->share[q]);
@@ -243,10 +243,10 @@ static cli_exit make_row(const arw_predictor *p, const predict_options *o, size_
     }
     horizontal_share(&e, e.position_cov_m2[0][0], e.position_cov_m2[1][1],
                      ARW_OUT_POSITION_EAST, ARW_OUT_POSITION_NORTH,
-                     row->share[ARW_JSON_POSITION_HORIZONTAL]);
+                     row->share[ARW_Q_POSITION_HORIZONTAL]);
     horizontal_share(&e, e.velocity_cov_m2ps2[0][0], e.velocity_cov_m2ps2[1][1],
                      ARW_OUT_VELOCITY_EAST, ARW_OUT_VELOCITY_NORTH,
-                     row->share[ARW_JSON_VELOCITY_HORIZONTAL]);
+                     row->share[ARW_Q_VELOCITY_HORIZONTAL]);
 
     /* sensitivities per (deg/sqrt(h))^2, in the output units (deg for angles) */
     double sens[ARW_MOMENT_COUNT][3];
@@ -255,13 +255,13 @@ static cli_exit make_row(const arw_predictor *p, const predict_options *o, size_
         return library_error(p, st, err);
     }
     const double per_arw2 = ARW_DEG_PER_SQRT_H_TO_RAD_PER_SQRT_S * ARW_DEG_PER_SQRT_H_TO_RAD_PER_SQRT_S;
-    for (size_t q = 0; q < ARW_JSON_QUANTITY_COUNT; q++) {
+    for (size_t q = 0; q < ARW_QUANTITY_COUNT; q++) {
         arw_output m = quantity_output[q];
         for (size_t i = 0; i < 3; i++) {
             double v;
-            if (q == ARW_JSON_POSITION_HORIZONTAL) {
+            if (q == ARW_Q_POSITION_HORIZONTAL) {
                 v = sens[ARW_OUT_POSITION_EAST][i] + sens[ARW_OUT_POSITION_NORTH][i];
-            } else if (q == ARW_JSON_VELOCITY_HORIZONTAL) {
+            } else if (q == ARW_Q_VELOCITY_HORIZONTAL) {
                 v = sens[ARW_OUT_VELOCITY_EAST][i] + sens[ARW_OUT_VELOCITY_NORTH][i];
             } else {
                 v = sens[m][i];
@@ -274,7 +274,7 @@ static cli_exit make_row(const arw_predictor *p, const predict_options *o, size_
     }
 
     bool finite = isfinite(row->position_en_m2) && isfinite(row->velocity_en_m2ps2);
-    for (size_t q = 0; q < ARW_JSON_QUANTITY_COUNT; q++) {
+    for (size_t q = 0; q < ARW_QUANTITY_COUNT; q++) {
         finite = finite && isfinite(s[q]) && isfinite(row->share[q][0]) &&
                  isfinite(row->share[q][1]) && isfinite(row->share[q][2]);
     }
@@ -317,7 +317,7 @@ static void write_header_block(FILE *f, const predict_options *o)
     fputs("#\n", f);
 }
 
-static const char *const table_labels[1 + ARW_JSON_QUANTITY_COUNT][2] = {
+static const char *const table_labels[1 + ARW_QUANTITY_COUNT][2] = {
     {"time", "[h]"},        {"pos E", "[m]"},       {"pos N", "[m]"},
     {"pos horiz", "[m]"},   {"vel E", "[m/s]"},     {"vel N", "[m/s]"},
     {"vel horiz", "[m/s]"}, {"heading", "[deg]"},   {"tilt E", "[deg]"},
@@ -329,7 +329,7 @@ static const char *const table_labels[1 + ARW_JSON_QUANTITY_COUNT][2] = {
 static void write_table_row(FILE *f, const arw_json_row *row)
 {
     fprintf(f, "%*.6g", TABLE_WIDTH, row->time_h);
-    for (size_t q = 0; q < ARW_JSON_QUANTITY_COUNT; q++) {
+    for (size_t q = 0; q < ARW_QUANTITY_COUNT; q++) {
         fprintf(f, "  %*.6g", TABLE_WIDTH, row->sigma[q]);
     }
     fputc('\n', f);
@@ -339,7 +339,7 @@ static void write_table_head(FILE *f, const predict_options *o)
 {
     write_header_block(f, o);
     for (size_t line = 0; line < 2; line++) {
-        for (size_t c = 0; c < 1 + ARW_JSON_QUANTITY_COUNT; c++) {
+        for (size_t c = 0; c < 1 + ARW_QUANTITY_COUNT; c++) {
             fprintf(f, "%s%*s", c > 0 ? "  " : "", TABLE_WIDTH, table_labels[c][line]);
         }
         fputc('\n', f);
@@ -349,8 +349,8 @@ static void write_table_head(FILE *f, const predict_options *o)
 static void write_csv_head(FILE *f)
 {
     fputs("time_h", f);
-    for (size_t q = 0; q < ARW_JSON_QUANTITY_COUNT; q++) {
-        fprintf(f, ",%s", arw__json_quantity_key((arw_json_quantity)q));
+    for (size_t q = 0; q < ARW_QUANTITY_COUNT; q++) {
+        fprintf(f, ",%s", arw_quantity_key((arw_quantity)q));
     }
     fputc('\n', f);
 }
@@ -358,7 +358,7 @@ static void write_csv_head(FILE *f)
 static void write_csv_row(FILE *f, const arw_json_row *row)
 {
     fprintf(f, "%.17g", row->time_h);
-    for (size_t q = 0; q < ARW_JSON_QUANTITY_COUNT; q++) {
+    for (size_t q = 0; q < ARW_QUANTITY_COUNT; q++) {
         fprintf(f, ",%.17g", row->sigma[q]);
     }
     fputc('\n', f);

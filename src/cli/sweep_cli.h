@@ -63,7 +63,7 @@ typedef struct sweep_results {
  * and its requirements (its own, or the shared --requirements). */
 size_t sweep_base_count(const sweep_options *o);
 const arw_mission *sweep_base(const sweep_options *o, size_t b);
-const arw_requirement_set *sweep_base_reqs(const sweep_options *o, size_t b);
+const arw_requirements *sweep_base_reqs(const sweep_options *o, size_t b);
 
 /* The cases of a finished sweep in output units, into *r (freed with
  * sweep_free_results, also on failure). */

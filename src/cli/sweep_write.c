@@ -50,7 +50,7 @@ const arw_mission *sweep_base(const sweep_options *o, size_t b)
     return arw_inputs_mission(o->in, b);
 }
 
-const arw_requirement_set *sweep_base_reqs(const sweep_options *o, size_t b)
+const arw_requirements *sweep_base_reqs(const sweep_options *o, size_t b)
 {
     return arw_inputs_requirements(o->in, b);
 }
@@ -90,7 +90,7 @@ cli_exit sweep_collect(const sweep_options *o, const arw_sweep *sw, sweep_result
     size_t id = 0;
     for (size_t b = 0; b < sweep_base_count(o); b++) {
         r->id_offset[b] = id;
-        const arw_requirement_set *rs = sweep_base_reqs(o, b);
+        const arw_requirements *rs = sweep_base_reqs(o, b);
         for (size_t j = 0; j < arw_requirements_count(rs); j++, id++) {
             const arw_requirement *q = arw_requirements_get(rs, j);
             if (q->id[0])
@@ -153,7 +153,7 @@ cli_exit sweep_collect(const sweep_options *o, const arw_sweep *sw, sweep_result
         jc->cost = c.cost;
         jc->requirement_count = c.requirement_count;
         jc->requirements = r->reqs + used;
-        const arw_requirement_set *rs = sweep_base_reqs(o, c.base);
+        const arw_requirements *rs = sweep_base_reqs(o, c.base);
         bool feasible_alloc = !o->predict && c.outcome == ARW_SWEEP_OK;
         for (size_t j = 0; j < c.requirement_count; j++) {
             arw_alloc_requirement a;

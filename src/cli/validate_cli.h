@@ -52,7 +52,7 @@ typedef struct validate_options {
 typedef struct validate_mission {
     double latitude_rad;
     arw_earth earth;
-    const arw_attitude_history *history; /* NULL: level, heading 0 */
+    const arw_history *history; /* NULL: level, heading 0 */
     bool navigation_axes;
     double arw_rad_per_sqrt_s[3];
 } validate_mission;

@@ -4,7 +4,7 @@
  *
  * parse options -> run an arw_montecarlo (progress bar on a terminal,
  * Ctrl-C stops it cleanly) -> the model's sigma at the same times
- * (arw_mc_model_sigma; validate_run.c) -> a table, CSV or JSON report, and SVG
+ * (arw_montecarlo_model_sigma; validate_run.c) -> a table, CSV or JSON report, and SVG
  * plots (validate_write.c).  Units are converted at the edge.
  */
 #include <stdbool.h>
@@ -55,7 +55,7 @@ static const cli_mission_rules rules = {
     .help_hint = PREFIX " --help",
 };
 
-static const cli_range RANGE_RUNS = {1.0, ARW_MC_MAX_RUNS, false};
+static const cli_range RANGE_RUNS = {1.0, ARW_MONTECARLO_MAX_RUNS, false};
 static const cli_range RANGE_SEED = {0.0, MAX_SEED, false};
 static const cli_range RANGE_RATE = {1.0, 10000.0, false};
 
@@ -174,9 +174,9 @@ static cli_exit parse_options(int argc, char **argv, validate_options *o, cli_er
     }
     if (st == CLI_EXIT_OK)
         st = cli_mission_finish(&o->m, err);
-    if (st == CLI_EXIT_OK && o->runs * (double)o->m.time_count > ARW_MC_MAX_POINTS) {
+    if (st == CLI_EXIT_OK && o->runs * (double)o->m.time_count > ARW_MONTECARLO_MAX_POINTS) {
         cli_error_set(err, "--runs: %.0f runs x %zu report times is too many (allowed: runs x "
-                      "report times <= %.0f)", o->runs, o->m.time_count, ARW_MC_MAX_POINTS);
+                      "report times <= %.0f)", o->runs, o->m.time_count, ARW_MONTECARLO_MAX_POINTS);
         st = CLI_EXIT_USAGE;
     }
     /* refused before the (long) run rather than after it */
@@ -188,7 +188,7 @@ static cli_exit parse_options(int argc, char **argv, validate_options *o, cli_er
 /* ---- the command ---- */
 
 static cli_exit setup_mission(const validate_options *o, validate_mission *ms,
-                              arw_attitude_history **own, cli_error *err)
+                              arw_history **own, cli_error *err)
 {
     memset(ms, 0, sizeof *ms);
     *own = NULL;
@@ -223,7 +223,7 @@ cli_exit cli_validate(int argc, char **argv)
     cli_outdir od = {0};
     validate_result res[3];
     memset(res, 0, sizeof res);
-    arw_attitude_history *own = NULL;
+    arw_history *own = NULL;
 
     cli_exit status = parse_options(argc, argv, &opt, &err);
     if (status == CLI_EXIT_OK && opt.c.help)

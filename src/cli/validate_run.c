@@ -2,7 +2,7 @@
  * cli/validate_run.c - the runs of 'arwalloc validate' (cli/validate_cli.h):
  * an arw_montecarlo with its progress bar on a terminal (lines in a batch
  * job) and a clean stop on Ctrl-C, and the model's sigma at the same times
- * (arw_mc_model_sigma), in output units.
+ * (arw_montecarlo_model_sigma), in output units.
  */
 #define _POSIX_C_SOURCE 200809L /* isatty, fileno, clock_gettime */
 
@@ -140,12 +140,12 @@ void validate_result_free(validate_result *r)
 }
 
 /* The model kind's sigma at the times of the runs' points (library-order
- * rows, arw_mc_model_sigma). */
+ * rows, arw_montecarlo_model_sigma). */
 static cli_exit model_sigma(const validate_mission *ms, arw_model_kind kind,
-                            const arw_mc_point *pts, size_t n,
+                            const arw_montecarlo_estimate *pts, size_t n,
                             double (*out)[ARW_QUANTITY_COUNT], cli_error *err)
 {
-    const arw_mc_mission m = {
+    const arw_montecarlo_mission m = {
         .earth = &ms->earth,
         .latitude_rad = ms->latitude_rad,
         .history = ms->history,
@@ -154,7 +154,7 @@ static cli_exit model_sigma(const validate_mission *ms, arw_model_kind kind,
                                ms->arw_rad_per_sqrt_s[2]},
     };
     char msg[sizeof err->msg];
-    if (arw_mc_model_sigma(&m, kind, pts, n, out, msg, sizeof msg) != ARW_OK) {
+    if (arw_montecarlo_model_sigma(&m, kind, pts, n, out, msg, sizeof msg) != ARW_OK) {
         cli_error_set(err, "model: %s", msg);
         return CLI_EXIT_FAILURE;
     }
@@ -165,7 +165,7 @@ static cli_exit model_sigma(const validate_mission *ms, arw_model_kind kind,
 static void to_report_row(const double lib[ARW_QUANTITY_COUNT], arw_json_sigma_row row)
 {
     for (int q = 0; q < ARW_QUANTITY_COUNT; q++)
-        row[(arw_json_quantity)q] = lib[q] * arw_quantity_unit_per_si((arw_quantity)q);
+        row[(arw_quantity)q] = lib[q] * arw_quantity_unit_per_si((arw_quantity)q);
 }
 
 cli_exit validate_run(const validate_options *o, const validate_mission *ms, arw_model_kind kind,
@@ -175,7 +175,7 @@ cli_exit validate_run(const validate_options *o, const validate_mission *ms, arw
     cli_exit status = CLI_EXIT_OK;
     size_t n = o->m.time_count;
     double *t_s = malloc(n * sizeof *t_s);
-    arw_mc_point *pts = malloc(n * sizeof *pts);
+    arw_montecarlo_estimate *pts = malloc(n * sizeof *pts);
     double(*mod)[ARW_QUANTITY_COUNT] = malloc(n * sizeof *mod);
     double(*pap)[ARW_QUANTITY_COUNT] = malloc(n * sizeof *pap);
     res->times_h = malloc(n * sizeof *res->times_h);
@@ -233,9 +233,9 @@ cli_exit validate_run(const validate_options *o, const validate_mission *ms, arw
         status = model_sigma(ms, ARW_MODEL_PAPER, pts, res->n, pap, err);
     if (status != CLI_EXIT_OK)
         goto done;
-    res->inside = arw_mc_inside_fraction(pts, (const double(*)[ARW_QUANTITY_COUNT])mod, res->n);
+    res->inside = arw_montecarlo_inside_fraction(pts, (const double(*)[ARW_QUANTITY_COUNT])mod, res->n);
     res->paper_inside =
-        with_paper ? arw_mc_inside_fraction(pts, (const double(*)[ARW_QUANTITY_COUNT])pap, res->n)
+        with_paper ? arw_montecarlo_inside_fraction(pts, (const double(*)[ARW_QUANTITY_COUNT])pap, res->n)
                    : NAN;
     for (size_t k = 0; k < res->n; k++) {
         res->times_h[k] = pts[k].time_s / ARW_HOUR_S;

@@ -20,7 +20,7 @@
 #include "out/validate_out.h"
 
 /* The plots --output-dir holds: one per output ... */
-static const char *const plot_names[ARW_JSON_QUANTITY_COUNT] = {
+static const char *const plot_names[ARW_QUANTITY_COUNT] = {
     "validate_position_east_m.svg",   "validate_position_north_m.svg",
     "validate_position_horizontal_m.svg", "validate_velocity_east_mps.svg",
     "validate_velocity_north_mps.svg", "validate_velocity_horizontal_mps.svg",
@@ -30,15 +30,15 @@ static const char *const plot_names[ARW_JSON_QUANTITY_COUNT] = {
 /* ... or with --paper Fig. 1 east position, Fig. 2 north velocity, Fig. 3 heading */
 static const char *const paper_names[3] = {"fig1_east_position.svg", "fig2_north_velocity.svg",
                                            "fig3_heading.svg"};
-static const arw_json_quantity paper_quantity[3] = {ARW_JSON_POSITION_EAST,
-                                                    ARW_JSON_VELOCITY_NORTH, ARW_JSON_HEADING};
+static const arw_quantity paper_quantity[3] = {ARW_Q_POSITION_EAST,
+                                                    ARW_Q_VELOCITY_NORTH, ARW_Q_HEADING};
 
 /* ---- table, CSV, JSON ---- */
 
-static const char *const short_labels[ARW_JSON_QUANTITY_COUNT] = {
+static const char *const short_labels[ARW_QUANTITY_COUNT] = {
     "pos E", "pos N", "pos horiz", "vel E", "vel N", "vel horiz", "heading", "tilt E", "tilt N",
 };
-static const char *const long_labels[ARW_JSON_QUANTITY_COUNT] = {
+static const char *const long_labels[ARW_QUANTITY_COUNT] = {
     "east position (m)",       "north position (m)",    "horizontal position (m)",
     "east velocity (m/s)",     "north velocity (m/s)",  "horizontal velocity (m/s)",
     "heading (deg)",           "east tilt (deg)",       "north tilt (deg)",
@@ -72,12 +72,12 @@ static void write_head(FILE *f, const validate_options *o, const char *model)
 static void write_ratio_table(FILE *f, const validate_result *r, const arw_json_sigma_row *model)
 {
     fprintf(f, "%9s", "time [h]");
-    for (size_t q = 0; q < ARW_JSON_QUANTITY_COUNT; q++)
+    for (size_t q = 0; q < ARW_QUANTITY_COUNT; q++)
         fprintf(f, "  %9s", short_labels[q]);
     fputc('\n', f);
     for (size_t k = 0; k < r->n; k++) {
         fprintf(f, "%9.4g", r->times_h[k]);
-        for (size_t q = 0; q < ARW_JSON_QUANTITY_COUNT; q++) {
+        for (size_t q = 0; q < ARW_QUANTITY_COUNT; q++) {
             if (r->mc[k][q] > 0.0 && model[k][q] > 0.0)
                 fprintf(f, "  %9.3f", r->mc[k][q] / model[k][q]);
             else
@@ -126,16 +126,16 @@ void validate_write_csv(FILE *f, const validate_result *r, const char *case_name
     if (case_name)
         fputs("noise,", f);
     fputs("time_h", f);
-    for (size_t q = 0; q < ARW_JSON_QUANTITY_COUNT; q++)
+    for (size_t q = 0; q < ARW_QUANTITY_COUNT; q++)
         for (int j = 0; j < 4; j++)
-            fprintf(f, ",%s_%s", arw__json_quantity_key((arw_json_quantity)q), part[j]);
+            fprintf(f, ",%s_%s", arw_quantity_key((arw_quantity)q), part[j]);
     fputc('\n', f);
 rows:
     for (size_t k = 0; k < r->n; k++) {
         if (case_name)
             fprintf(f, "%s,", case_name);
         fprintf(f, "%.17g", r->times_h[k]);
-        for (size_t q = 0; q < ARW_JSON_QUANTITY_COUNT; q++)
+        for (size_t q = 0; q < ARW_QUANTITY_COUNT; q++)
             fprintf(f, ",%.17g,%.17g,%.17g,%.17g", r->mc[k][q], r->lo[k][q], r->hi[k][q],
                     r->model[k][q]);
         fputc('\n', f);
@@ -218,7 +218,7 @@ static cli_exit write_plots(const validate_options *o, const validate_result *r,
     char mc_label[64], model_label[64], title[160];
     snprintf(mc_label, sizeof mc_label, "Monte Carlo, %.0f runs (99 %% band)", o->runs);
     snprintf(model_label, sizeof model_label, "%s model", model);
-    for (size_t q = 0; q < ARW_JSON_QUANTITY_COUNT && status == CLI_EXIT_OK; q++) {
+    for (size_t q = 0; q < ARW_QUANTITY_COUNT && status == CLI_EXIT_OK; q++) {
         double *y = column((const arw_json_sigma_row *)r->mc, r->n, q);
         double *lo = column((const arw_json_sigma_row *)r->lo, r->n, q);
         double *hi = column((const arw_json_sigma_row *)r->hi, r->n, q);
@@ -303,7 +303,7 @@ static cli_exit write_paper_plots(const validate_result res[3], cli_outdir *od, 
 
 static bool is_plot_file(const char *name)
 {
-    for (size_t i = 0; i < ARW_JSON_QUANTITY_COUNT; i++)
+    for (size_t i = 0; i < ARW_QUANTITY_COUNT; i++)
         if (strcmp(name, plot_names[i]) == 0)
             return true;
     for (size_t i = 0; i < 3; i++)

@@ -22,7 +22,7 @@
 /* The held pieces of h when it has at most MAX_HELD of them and nothing
  * else (else *n = 0 and NULL). */
 #define MAX_HELD 64
-static arw__piece *held_pieces(const arw_attitude_history *h, size_t *n)
+static arw__piece *held_pieces(const arw_history *h, size_t *n)
 {
     arw__piece p[MAX_HELD];
     size_t k = 0, hint = 0;
@@ -153,8 +153,8 @@ arw_status arw__mission_eval_prepare(arw__mission_eval *ms, int window_grids)
 }
 
 arw_status arw__mission_eval_init(arw__mission_eval *ms, size_t index, const arw_earth *earth,
-                                  double latitude_rad, const arw_attitude_history *h,
-                                  const arw_requirement_set *reqs, char *err, size_t err_size)
+                                  double latitude_rad, const arw_history *h,
+                                  const arw_requirements *reqs, char *err, size_t err_size)
 {
     memset(ms, 0, sizeof *ms);
     if (!h || !reqs) {
@@ -186,8 +186,8 @@ arw_status arw__mission_eval_init(arw__mission_eval *ms, size_t index, const arw
 }
 
 arw_status arw__mission_evals_add(arw__mission_eval **list, size_t *n, const arw_earth *earth,
-                                  double latitude_rad, const arw_attitude_history *h,
-                                  const arw_requirement_set *reqs, char *err, size_t err_size)
+                                  double latitude_rad, const arw_history *h,
+                                  const arw_requirements *reqs, char *err, size_t err_size)
 {
     arw__mission_eval m;
     arw_status st = arw__mission_eval_init(&m, *n, earth, latitude_rad, h, reqs, err, err_size);

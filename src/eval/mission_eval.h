@@ -20,10 +20,10 @@
 
 typedef struct arw__mission_eval {
     arw_model closed, exact;
-    arw_attitude_history *h;
+    arw_history *h;
     int constant; /* the history holds one attitude, c_bn */
     double c_bn[3][3];
-    arw_requirement_set *reqs;
+    arw_requirements *reqs;
     /* a history of at most 64 held attitudes (else n_held = 0): the closed
      * sensitivities by superposition of constant-attitude ones */
     size_t n_held;
@@ -39,14 +39,14 @@ typedef struct arw__mission_eval {
  * requirements (every time within the history's duration).  index names
  * the mission in a message ("mission 2: ...").  On error nothing is held. */
 arw_status arw__mission_eval_init(arw__mission_eval *ms, size_t index, const arw_earth *earth,
-                                  double latitude_rad, const arw_attitude_history *h,
-                                  const arw_requirement_set *reqs, char *err, size_t err_size);
+                                  double latitude_rad, const arw_history *h,
+                                  const arw_requirements *reqs, char *err, size_t err_size);
 void arw__mission_eval_release(arw__mission_eval *ms);
 /* Appends one, as init (its index *n), to the array list of *n (which may
  * move: the caches of those already there are dropped first). */
 arw_status arw__mission_evals_add(arw__mission_eval **list, size_t *n, const arw_earth *earth,
-                                  double latitude_rad, const arw_attitude_history *h,
-                                  const arw_requirement_set *reqs, char *err, size_t err_size);
+                                  double latitude_rad, const arw_history *h,
+                                  const arw_requirements *reqs, char *err, size_t err_size);
 
 /* Builds the caches: the checkpointed pass where it serves, and with
  * window_grids the windows' grid sensitivities too. */

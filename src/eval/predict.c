@@ -20,7 +20,7 @@ struct arw_predictor {
     double latitude_rad;
     arw_model_kind kind;
     double c_bn[3][3];
-    arw_attitude_history *history; /* NULL: the constant c_bn */
+    arw_history *history; /* NULL: the constant c_bn */
     double *times_s;
     size_t n_times;
     double (*sens)[ARW_MOMENT_COUNT][3];
@@ -116,11 +116,11 @@ arw_status arw_predictor_set_attitude(arw_predictor *p, double heading_rad, doub
     return ARW_OK;
 }
 
-arw_status arw_predictor_set_attitude_history(arw_predictor *p, const arw_attitude_history *h)
+arw_status arw_predictor_set_attitude_history(arw_predictor *p, const arw_history *h)
 {
     if (!p || !h)
         return ARW_ERR_INVALID_ARGUMENT;
-    arw_attitude_history *c = arw_history_copy(h);
+    arw_history *c = arw_history_copy(h);
     if (!c)
         return fail(p, ARW_ERR_NO_MEMORY, "out of memory for the attitude history");
     invalidate(p);

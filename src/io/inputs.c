@@ -22,8 +22,8 @@ struct arw_inputs {
     size_t n;
     arw_mission **missions;      /* n */
     char **labels;               /* n */
-    arw_requirement_set **reqs;  /* n: each mission's own, NULL with a shared set */
-    arw_requirement_set *shared; /* the requirements file's, or NULL */
+    arw_requirements **reqs;  /* n: each mission's own, NULL with a shared set */
+    arw_requirements *shared; /* the requirements file's, or NULL */
     arw_cost_model *cost;        /* NULL with without_cost */
 };
 
@@ -314,14 +314,14 @@ const char *arw_inputs_label(const arw_inputs *in, size_t i)
     return in && i < in->n ? in->labels[i] : NULL;
 }
 
-const arw_requirement_set *arw_inputs_requirements(const arw_inputs *in, size_t i)
+const arw_requirements *arw_inputs_requirements(const arw_inputs *in, size_t i)
 {
     if (!in || i >= in->n)
         return NULL;
     return in->shared ? in->shared : in->reqs[i];
 }
 
-const arw_requirement_set *arw_inputs_shared_requirements(const arw_inputs *in)
+const arw_requirements *arw_inputs_shared_requirements(const arw_inputs *in)
 {
     return in ? in->shared : NULL;
 }

@@ -49,7 +49,7 @@ typedef struct profile {
     double latitude_rad;
     double duration_s;
     arw_earth earth;
-    arw_attitude_history *history;
+    arw_history *history;
     int has_gyros;
     double gyros_rad_per_sqrt_s[3];
     char *requirements_json, *cost_json; /* NULL when absent */

@@ -58,7 +58,7 @@ static arw_status constructor_failed(arw__jctx *c, arw_status st, const char *ms
 /* The history of held segments (segments != 0) or of samples, from
  * mission/history.c. */
 static arw_status build_history(arw__jctx *c, int segments, const arw_attitude_sample *s, size_t n,
-                                double duration_s, arw_attitude_history **h)
+                                double duration_s, arw_history **h)
 {
     char msg[256] = "";
     arw_status st = segments ? arw_history_from_segments(s, n, duration_s, h, msg, sizeof msg)
@@ -140,7 +140,7 @@ fail:
 
 /* "segments": [{"start_h", "heading_deg", "pitch_deg", "roll_deg"}, ...] */
 static arw_status read_segments(arw__jctx *c, const cJSON *arr, double duration_s,
-                                arw_attitude_history **h)
+                                arw_history **h)
 {
     static const held_list_words words = {
         "an array of segments", "empty (give at least 1 segment; the first starts at 0 h)",
@@ -158,7 +158,7 @@ static arw_status read_segments(arw__jctx *c, const cJSON *arr, double duration_
 
 /* "samples": [[time_s, heading_deg, pitch_deg, roll_deg], ...] */
 static arw_status read_samples(arw__jctx *c, const cJSON *arr, double duration_s,
-                               arw_attitude_history **h)
+                               arw_history **h)
 {
     arw_status st = arw__j_expect_type(c, arr, cJSON_IsArray(arr),
                                 "an array of samples [time_s, heading_deg, pitch_deg, roll_deg]");
@@ -215,7 +215,7 @@ cleanup:
 
 /* "samples_csv": "path" (relative to the profile's directory). */
 static arw_status read_samples_csv(arw__jctx *c, const cJSON *item, double duration_s,
-                                   arw_attitude_history **h, char **csv_path,
+                                   arw_history **h, char **csv_path,
                                    char csv_sha256[ARW_SHA256_HEX_SIZE])
 {
     arw_status st = arw__j_expect_type(c, item, cJSON_IsString(item) && item->valuestring,
@@ -541,7 +541,7 @@ static arw_status read_indexed(arw__jctx *c, const cJSON *obj, double duration_s
 
 /* "rotation": {"base": {...}, "continuous": {...} | "indexed": {...}} */
 static arw_status read_rotation(arw__jctx *c, const cJSON *obj, double duration_s,
-                                arw_attitude_history **h)
+                                arw_history **h)
 {
     static const char *const keys[] = {"base", "continuous", "indexed"};
     static const char *const base_keys[] = {"heading_deg", "pitch_deg", "roll_deg"};
@@ -582,7 +582,7 @@ static arw_status read_rotation(arw__jctx *c, const cJSON *obj, double duration_
  * the end of the mission, as held segments. */
 #define PATTERN_MAX_SEGMENTS 1000000
 static arw_status read_pattern(arw__jctx *c, const cJSON *obj, double duration_s,
-                               arw_attitude_history **h)
+                               arw_history **h)
 {
     static const char *const keys[] = {"period_h", "legs"};
     arw_status st = arw__j_object_keys(c, obj, "an object {\"period_h\": P, \"legs\": [...]}",
@@ -646,7 +646,7 @@ cleanup:
 }
 
 arw_status arw__profile_attitude(arw__jctx *c, const cJSON *root, double duration_s,
-                                 arw_attitude_history **h, char **csv_path,
+                                 arw_history **h, char **csv_path,
                                  char csv_sha256[ARW_SHA256_HEX_SIZE])
 {
     static const char *const forms[] = {"segments", "pattern", "samples", "samples_csv", "rotation"};

@@ -18,7 +18,7 @@
  * the hex digest of its bytes.  On error the message is in c (with the
  * JSON path) and *h is untouched. */
 arw_status arw__profile_attitude(arw__jctx *c, const cJSON *root, double duration_s,
-                                 arw_attitude_history **h, char **csv_path,
+                                 arw_history **h, char **csv_path,
                                  char csv_sha256[ARW_SHA256_HEX_SIZE]);
 
 #endif

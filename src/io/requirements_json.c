@@ -1,6 +1,6 @@
 /*
  * io/requirements_json.c - accuracy requirements: JSON text -> a validated,
- * immutable arw_requirement_set (the gyro cost models are read in
+ * immutable arw_requirements (the gyro cost models are read in
  * io/cost_json.c, the same way).
  *
  * The format is documented for users in docs/requirements.md.  The passes
@@ -302,7 +302,7 @@ static arw_status read_requirement(arw__jctx *c, const cJSON *e, double duration
 /* The builder refused a requirement the reader accepted: only an id that
  * an earlier requirement has (the last check), or no memory. */
 static arw_status add_failed(arw__jctx *c, const arw__rq_fail *f, const arw_requirement *r,
-                             const arw_requirement_set *set, int object_form)
+                             const arw_requirements *set, int object_form)
 {
     if (f->code == ARW__RQ_NO_MEMORY)
         return arw__j_fail(c, ARW_ERR_NO_MEMORY, "out of memory (%zu requirements)",
@@ -323,7 +323,7 @@ static arw_status add_failed(arw__jctx *c, const arw__rq_fail *f, const arw_requ
 
 /* member_form: root is the text of a profile's "requirements" member. */
 static arw_status build_requirements(arw__jctx *c, const cJSON *root, double duration_s,
-                                     int member_form, arw_requirement_set **out)
+                                     int member_form, arw_requirements **out)
 {
     static const char *const top_keys[1] = {"requirements"};
     const cJSON *arr = root;
@@ -358,7 +358,7 @@ static arw_status build_requirements(arw__jctx *c, const cJSON *root, double dur
         size_t m = time_slots(e);
         slots = m > slots ? m : slots;
     }
-    arw_requirement_set *set =
+    arw_requirements *set =
         arw__requirements_new(duration_s, object_form ? ARW__RQ_FORM_OBJECT : ARW__RQ_FORM_ARRAY);
     double *pool = slots <= SIZE_MAX / (2 * sizeof *pool) ? malloc(2 * slots * sizeof *pool) : NULL;
     if (!set || !pool) {
@@ -391,7 +391,7 @@ static arw_status build_requirements(arw__jctx *c, const cJSON *root, double dur
 }
 
 static arw_status parse_requirements(arw__jctx *c, const char *json, size_t len, double duration_s,
-                                     int member_form, arw_requirement_set **out)
+                                     int member_form, arw_requirements **out)
 {
     cJSON *root = NULL;
     arw_status st = arw__j_load(c, json ? json : "", len, 0, ARW__RQ_MAX_BYTES, "the size limit",
@@ -406,7 +406,7 @@ static arw_status parse_requirements(arw__jctx *c, const char *json, size_t len,
 }
 
 arw_status arw_requirements_parse(const char *json, size_t len, const char *label,
-                                  double duration_s, arw_requirement_set **out, char *err,
+                                  double duration_s, arw_requirements **out, char *err,
                                   size_t err_size)
 {
     arw__jctx c;
@@ -425,7 +425,7 @@ arw_status arw_requirements_parse(const char *json, size_t len, const char *labe
 }
 
 arw_status arw_requirements_parse_mission(const arw_mission *m, const char *label,
-                                          arw_requirement_set **out, char *err, size_t err_size)
+                                          arw_requirements **out, char *err, size_t err_size)
 {
     arw__jctx c;
     arw__j_ctx_init(&c, label, "mission", err, err_size);

@@ -15,7 +15,7 @@
 
 enum { HIST_HELD = 0, HIST_ROTATION = 1 };
 
-struct arw_attitude_history {
+struct arw_history {
     /* A history never changes once built, so copies share it: the number of
      * holders, and the last arw_history_destroy frees it. */
     atomic_size_t holders;
@@ -33,15 +33,15 @@ struct arw_attitude_history {
     double c_base[3][3];
 };
 
-static arw_attitude_history *alloc_history(void)
+static arw_history *alloc_history(void)
 {
-    arw_attitude_history *h = calloc(1, sizeof(arw_attitude_history));
+    arw_history *h = calloc(1, sizeof(arw_history));
     if (h)
         atomic_init(&h->holders, 1);
     return h;
 }
 
-void arw_history_destroy(arw_attitude_history *h)
+void arw_history_destroy(arw_history *h)
 {
     if (!h)
         return;
@@ -65,7 +65,7 @@ static int check_duration(double duration_s, char *err, size_t err_size)
 
 /* Held pieces from starts (n entries) and an end time. */
 static arw_status build_held(const arw_attitude_sample *p, size_t n, double end_s,
-                             double duration_s, const char *what, arw_attitude_history **out,
+                             double duration_s, const char *what, arw_history **out,
                              char *err, size_t err_size)
 {
     *out = NULL;
@@ -105,7 +105,7 @@ static arw_status build_held(const arw_attitude_sample *p, size_t n, double end_
                 what, end_s, duration_s);
         return ARW_ERR_OUT_OF_RANGE;
     }
-    arw_attitude_history *h = alloc_history();
+    arw_history *h = alloc_history();
     if (!h)
         goto nomem;
     h->kind = HIST_HELD;
@@ -129,7 +129,7 @@ nomem:
 }
 
 arw_status arw_history_from_segments(const arw_attitude_sample *seg, size_t n, double duration_s,
-                                     arw_attitude_history **out, char *err, size_t err_size)
+                                     arw_history **out, char *err, size_t err_size)
 {
     if (!out)
         return ARW_ERR_INVALID_ARGUMENT;
@@ -140,7 +140,7 @@ arw_status arw_history_from_segments(const arw_attitude_sample *seg, size_t n, d
 }
 
 arw_status arw_history_from_samples(const arw_attitude_sample *s, size_t n, double duration_s,
-                                    arw_attitude_history **out, char *err, size_t err_size)
+                                    arw_history **out, char *err, size_t err_size)
 {
     if (!out)
         return ARW_ERR_INVALID_ARGUMENT;
@@ -163,7 +163,7 @@ arw_status arw_history_from_samples(const arw_attitude_sample *s, size_t n, doub
 }
 
 arw_status arw_history_constant(double heading_rad, double pitch_rad, double roll_rad,
-                                double duration_s, arw_attitude_history **out)
+                                double duration_s, arw_history **out)
 {
     arw_attitude_sample s = {0.0, heading_rad, pitch_rad, roll_rad};
     return arw_history_from_segments(&s, 1, duration_s, out, NULL, 0);
@@ -192,7 +192,7 @@ static void mul3(double a[3][3], double b[3][3], double c[3][3])
 }
 
 arw_status arw_history_from_rotation(const arw_rotation *r, double duration_s,
-                                     arw_attitude_history **out, char *err, size_t err_size)
+                                     arw_history **out, char *err, size_t err_size)
 {
     if (!out || !r)
         return ARW_ERR_INVALID_ARGUMENT;
@@ -216,7 +216,7 @@ arw_status arw_history_from_rotation(const arw_rotation *r, double duration_s,
         arw__set_err(err, err_size, "rotation: the base attitude is not finite");
         return ARW_ERR_NOT_FINITE;
     }
-    arw_attitude_history *h = alloc_history();
+    arw_history *h = alloc_history();
     if (!h) {
         arw__set_err(err, err_size, "out of memory");
         return ARW_ERR_NO_MEMORY;
@@ -318,7 +318,7 @@ fail:
     return st;
 }
 
-static void rotation_dcm(const arw_attitude_history *h, const double theta[2], double c[3][3])
+static void rotation_dcm(const arw_history *h, const double theta[2], double c[3][3])
 {
     double r[3][3];
     memcpy(c, h->c_base, sizeof(double[3][3]));
@@ -330,7 +330,7 @@ static void rotation_dcm(const arw_attitude_history *h, const double theta[2], d
 
 /* Indexed rotation: the piece (dwell or slew) containing t, and the angles
  * at t. */
-static void indexed_piece(const arw_attitude_history *h, double t, arw__piece *pc, double theta[2])
+static void indexed_piece(const arw_history *h, double t, arw__piece *pc, double theta[2])
 {
     size_t P = h->rot.position_count;
     double k = floor(t / h->cycle_s), base = k * h->cycle_s, off = 0.0;
@@ -376,7 +376,7 @@ static void indexed_piece(const arw_attitude_history *h, double t, arw__piece *p
     theta[1] = h->positions[0][1];
 }
 
-void arw__history_piece_at(const arw_attitude_history *h, double t, size_t *hint, arw__piece *out)
+void arw__history_piece_at(const arw_history *h, double t, size_t *hint, arw__piece *out)
 {
     if (h->kind == HIST_HELD) {
         size_t k = *hint < h->n ? *hint : 0;
@@ -423,7 +423,7 @@ void arw__history_piece_at(const arw_attitude_history *h, double t, size_t *hint
     rotation_dcm(h, theta, out->c_bn);
 }
 
-arw_status arw_history_dcm(const arw_attitude_history *h, double time_s, double c_bn[3][3])
+arw_status arw_history_dcm(const arw_history *h, double time_s, double c_bn[3][3])
 {
     if (!h || !c_bn)
         return ARW_ERR_INVALID_ARGUMENT;
@@ -444,22 +444,22 @@ arw_status arw_history_dcm(const arw_attitude_history *h, double time_s, double 
     return ARW_OK;
 }
 
-double arw_history_duration_s(const arw_attitude_history *h)
+double arw_history_duration_s(const arw_history *h)
 {
     return h ? h->duration_s : NAN;
 }
 
-arw_attitude_history *arw_history_copy(const arw_attitude_history *h)
+arw_history *arw_history_copy(const arw_history *h)
 {
     if (!h)
         return NULL;
     /* immutable: the copy is the same object with one more holder */
-    arw_attitude_history *c = (arw_attitude_history *)h;
+    arw_history *c = (arw_history *)h;
     atomic_fetch_add_explicit(&c->holders, 1, memory_order_relaxed);
     return c;
 }
 
-int arw_history_is_constant(const arw_attitude_history *h, double c_bn[3][3])
+int arw_history_is_constant(const arw_history *h, double c_bn[3][3])
 {
     if (!h || !c_bn || h->kind != HIST_HELD)
         return 0;
@@ -472,7 +472,7 @@ int arw_history_is_constant(const arw_attitude_history *h, double c_bn[3][3])
 
 /* ---- for the sweep (history_internal.h) ---- */
 
-int arw__history_rotation(const arw_attitude_history *h, arw_rotation *out)
+int arw__history_rotation(const arw_history *h, arw_rotation *out)
 {
     if (!h || h->kind != HIST_ROTATION)
         return 0;

@@ -15,11 +15,11 @@ typedef struct arw__piece {
 
 /* The piece that contains time t (0 <= t < duration; t >= duration gives the
  * last piece).  *hint speeds up sequential calls; start it at 0. */
-void arw__history_piece_at(const arw_attitude_history *h, double t, size_t *hint,
+void arw__history_piece_at(const arw_history *h, double t, size_t *hint,
                            arw__piece *out);
 
 /* 1 and the rotation a rotation history was made from (positions_rad points
  * into h, valid while h lives); 0 for a held history (out untouched). */
-int arw__history_rotation(const arw_attitude_history *h, arw_rotation *out);
+int arw__history_rotation(const arw_history *h, arw_rotation *out);
 
 #endif

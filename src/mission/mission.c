@@ -16,7 +16,7 @@ struct arw_mission {
     double latitude_rad;
     double duration_s;
     arw_earth earth;
-    arw_attitude_history *history;
+    arw_history *history;
     int has_gyros;
     double gyros_rad_per_sqrt_s[3];
     /* set by the profile reader only */
@@ -158,7 +158,7 @@ arw_earth arw_mission_earth(const arw_mission *m)
     return m ? m->earth : arw_earth_default();
 }
 
-const arw_attitude_history *arw_mission_history(const arw_mission *m)
+const arw_history *arw_mission_history(const arw_mission *m)
 {
     return m ? m->history : NULL;
 }

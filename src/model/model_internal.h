@@ -103,7 +103,7 @@ int arw__paper_eq15_erratum(int output, int axis);
  * evaluator keeps pointers to model and history, which must outlive it; it is
  * not changed by evaluations, so threads may share it. */
 typedef struct arw__history_eval arw__history_eval;
-arw_status arw__history_eval_create(const arw_model *m, const arw_attitude_history *h,
+arw_status arw__history_eval_create(const arw_model *m, const arw_history *h,
                                     arw__history_eval **out);
 arw_status arw__history_eval_sensitivity(const arw__history_eval *e, const double *times_s,
                                          size_t n, double (*s)[ARW_MOMENT_COUNT][3]);

@@ -219,7 +219,7 @@ static void flush_run(accum *a)
 /* Three-point Gauss-Legendre over [t0, t0 + h]: the attitude c, or, when
  * hist is given, the history's attitude at each node. */
 static void add_gauss3(accum *a, double t0, double h, double c[3][3],
-                       const arw_attitude_history *hist)
+                       const arw_history *hist)
 {
     static const double gx[3] = {-0.77459666924148337704, 0.0, 0.77459666924148337704};
     static const double gw[3] = {5.0 / 18.0, 8.0 / 18.0, 5.0 / 18.0};
@@ -266,7 +266,7 @@ static void add_held(accum *a, double t0, double t1, double c[3][3])
     }
 }
 
-static void add_continuous(accum *a, const arw_attitude_history *hist, double t0, double t1,
+static void add_continuous(accum *a, const arw_history *hist, double t0, double t1,
                            double rate)
 {
     double len = t1 - t0;
@@ -331,10 +331,10 @@ static void report(accum *a, double t, double s[ARW_MOMENT_COUNT][3])
 }
 
 /* Walk the history from *t_cur to t_end, feeding each piece to add(). */
-typedef void (*piece_fn)(void *ctx, const arw_attitude_history *h, const arw__piece *pc,
+typedef void (*piece_fn)(void *ctx, const arw_history *h, const arw__piece *pc,
                          double t0, double t1);
 
-static void walk(const arw_attitude_history *h, double *t_cur, double t_end, size_t *hint,
+static void walk(const arw_history *h, double *t_cur, double t_end, size_t *hint,
                  piece_fn fn, void *ctx)
 {
     while (*t_cur < t_end) {
@@ -348,7 +348,7 @@ static void walk(const arw_attitude_history *h, double *t_cur, double t_end, siz
     }
 }
 
-static void closed_piece(void *ctx, const arw_attitude_history *h, const arw__piece *pc,
+static void closed_piece(void *ctx, const arw_history *h, const arw__piece *pc,
                          double t0, double t1)
 {
     accum *a = ctx;
@@ -527,7 +527,7 @@ static void chain_step(chain *c, double dt, double cbn[3][3])
     }
 }
 
-static void exact_piece(void *ctx, const arw_attitude_history *h, const arw__piece *pc,
+static void exact_piece(void *ctx, const arw_history *h, const arw__piece *pc,
                         double t0, double t1)
 {
     chain *c = ctx;
@@ -592,7 +592,7 @@ static void iso_of(double s[ARW_MOMENT_COUNT][3], double iso[ARW_MOMENT_COUNT])
         iso[mom] = s[mom][0] + s[mom][1] + s[mom][2];
 }
 
-static arw_status check_times(const arw_attitude_history *h, const double *times_s, size_t n)
+static arw_status check_times(const arw_history *h, const double *times_s, size_t n)
 {
     double dur = arw_history_duration_s(h);
     for (size_t k = 0; k < n; k++) {
@@ -604,7 +604,7 @@ static arw_status check_times(const arw_attitude_history *h, const double *times
     return ARW_OK;
 }
 
-arw_status arw_model_sensitivity_history(const arw_model *m, const arw_attitude_history *h,
+arw_status arw_model_sensitivity_history(const arw_model *m, const arw_history *h,
                                          const double *times_s, size_t n,
                                          double (*s)[ARW_MOMENT_COUNT][3])
 {
@@ -673,7 +673,7 @@ arw_status arw_model_sensitivity_history(const arw_model *m, const arw_attitude_
 
 struct arw__history_eval {
     accum base; /* the model's constants; accumulators zero */
-    const arw_attitude_history *h;
+    const arw_history *h;
     double step_s, duration_s;
     size_t n_ck;
     double (*ck)[2][NAX][7][NP]; /* M1, M3 at time c * step_s */
@@ -683,7 +683,7 @@ struct arw__history_eval {
 #define EVAL_MIN_STEP_S 60.0
 #define EVAL_MAX_CHECKPOINTS 4096
 
-arw_status arw__history_eval_create(const arw_model *m, const arw_attitude_history *h,
+arw_status arw__history_eval_create(const arw_model *m, const arw_history *h,
                                     arw__history_eval **out)
 {
     if (!m || !h || !out)

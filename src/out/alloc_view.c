@@ -23,7 +23,7 @@ void arw__alloc_view_free(arw__alloc_view *v)
 
 /* The rows: each requirement in its own unit. */
 static arw_status view_rows(const arw_allocator *a, const char *const *labels,
-                            const arw_requirement_set *const *reqs, arw__alloc_view *v, char *err,
+                            const arw_requirements *const *reqs, arw__alloc_view *v, char *err,
                             size_t err_size)
 {
     size_t n = v->n = arw_allocator_requirement_count(a);
@@ -134,7 +134,7 @@ static arw_status view_stated(const arw_allocator *a, double margin_percent, arw
 }
 
 arw_status arw__alloc_view_make(const arw_allocator *a, const char *const *labels,
-                                const arw_requirement_set *const *reqs,
+                                const arw_requirements *const *reqs,
                                 const arw_cost_model *cost, double margin_percent,
                                 arw__alloc_view *v, char *err, size_t err_size)
 {

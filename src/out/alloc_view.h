@@ -41,7 +41,7 @@ typedef struct arw__alloc_view {
  * grades are not cost's, ARW_ERR_NUMERICAL when the stated specification
  * cannot be evaluated, ARW_ERR_NO_MEMORY; err holds one line. */
 arw_status arw__alloc_view_make(const arw_allocator *a, const char *const *labels,
-                                const arw_requirement_set *const *reqs,
+                                const arw_requirements *const *reqs,
                                 const arw_cost_model *cost, double margin_percent,
                                 arw__alloc_view *v, char *err, size_t err_size);
 void arw__alloc_view_free(arw__alloc_view *v);

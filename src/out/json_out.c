@@ -20,20 +20,9 @@
 
 #include "out/json_write.h"
 
-static const char *const quantity_keys[ARW_JSON_QUANTITY_COUNT] = {
-    "position_east_m",   "position_north_m",   "position_horizontal_m",
-    "velocity_east_mps", "velocity_north_mps", "velocity_horizontal_mps",
-    "heading_deg",       "tilt_east_deg",      "tilt_north_deg",
-};
-
 static const char *const body_axis_keys[3] = {"x", "y", "z"};
 static const char *const navigation_axis_keys[3] = {"east", "north", "up"};
 static const char *const attitude_keys[3] = {"heading", "pitch", "roll"};
-
-const char *arw__json_quantity_key(arw_json_quantity q)
-{
-    return ((unsigned)q < ARW_JSON_QUANTITY_COUNT) ? quantity_keys[q] : "";
-}
 
 void arw__json_free(char *text)
 {
@@ -89,8 +78,8 @@ static arw_status add_per_axis(cJSON *object, const arw_json_prediction *pred,
                                const char *const *axis_keys, size_t offset)
 {
     arw_status st = ARW_OK;
-    for (size_t q = 0; st == ARW_OK && q < ARW_JSON_QUANTITY_COUNT; q++) {
-        cJSON *per_axis = cJSON_AddObjectToObject(object, quantity_keys[q]);
+    for (size_t q = 0; st == ARW_OK && q < ARW_QUANTITY_COUNT; q++) {
+        cJSON *per_axis = cJSON_AddObjectToObject(object, arw_quantity_key((arw_quantity)q));
         if (!per_axis)
             return ARW_ERR_NO_MEMORY;
         for (size_t a = 0; st == ARW_OK && a < 3; a++)
@@ -110,8 +99,8 @@ static arw_status build(cJSON *root, const arw_json_prediction *pred)
     cJSON *sigma = cJSON_AddObjectToObject(root, "sigma");
     if (!sigma)
         return ARW_ERR_NO_MEMORY;
-    for (size_t q = 0; st == ARW_OK && q < ARW_JSON_QUANTITY_COUNT; q++)
-        st = add_column(sigma, quantity_keys[q], pred,
+    for (size_t q = 0; st == ARW_OK && q < ARW_QUANTITY_COUNT; q++)
+        st = add_column(sigma, arw_quantity_key((arw_quantity)q), pred,
                         offsetof(arw_json_row, sigma) + q * sizeof(double));
     if (st != ARW_OK)
         return st;

@@ -30,33 +30,17 @@
 #include <stddef.h>
 
 #include "arwalloc/common.h"
-
-/* Reported quantities, in CSV column and JSON key order. */
-typedef enum arw_json_quantity {
-    ARW_JSON_POSITION_EAST = 0, /* m */
-    ARW_JSON_POSITION_NORTH,    /* m */
-    ARW_JSON_POSITION_HORIZONTAL, /* m, sqrt(east^2 + north^2) */
-    ARW_JSON_VELOCITY_EAST,     /* m/s */
-    ARW_JSON_VELOCITY_NORTH,    /* m/s */
-    ARW_JSON_VELOCITY_HORIZONTAL, /* m/s */
-    ARW_JSON_HEADING,           /* deg */
-    ARW_JSON_TILT_EAST,         /* deg */
-    ARW_JSON_TILT_NORTH,        /* deg */
-    ARW_JSON_QUANTITY_COUNT
-} arw_json_quantity;
-
-/* "position_east_m", ..., "tilt_north_deg"; "" for other values (never NULL). */
-const char *arw__json_quantity_key(arw_json_quantity q);
+#include "arwalloc/quantity.h"
 
 /* The errors at one report time. */
 typedef struct arw_json_row {
     double time_h;
-    double sigma[ARW_JSON_QUANTITY_COUNT];    /* 1-sigma, in the unit the key names */
+    double sigma[ARW_QUANTITY_COUNT];    /* 1-sigma, in the unit the key names */
     double position_en_m2;                    /* cov(position east, north) */
     double velocity_en_m2ps2;                 /* cov(velocity east, north) */
-    double share[ARW_JSON_QUANTITY_COUNT][3]; /* fraction of the variance per gyro axis */
+    double share[ARW_QUANTITY_COUNT][3]; /* fraction of the variance per gyro axis */
     /* variance per unit ARW^2 of each gyro axis: (key's unit)^2 per (deg/sqrt(h))^2 */
-    double sensitivity[ARW_JSON_QUANTITY_COUNT][3];
+    double sensitivity[ARW_QUANTITY_COUNT][3];
 } arw_json_row;
 
 typedef struct arw_json_prediction {
@@ -130,9 +114,5 @@ void arw__json_free(char *text);
 
 /* The names the CLI's writers still call these by (internal names start
  * with arw__; these go once no caller uses them). */
-#define arw_json_quantity_key arw__json_quantity_key
-#define arw_json_prediction_render arw__json_prediction_render
-#define arw_json_allocation_render arw__json_allocation_render
-#define arw_json_free arw__json_free
 
 #endif

@@ -314,7 +314,7 @@ arw_status arw__report_build_texts(const arw__report_build *b, const arw_json_al
         st = result_text(al, &b->inputs, &rep, &text[0], err, err_size);
     if (st == ARW_OK) {
         arw__report_doc doc = {al, &rep, content, b->n, b->info,
-                               (const arw_requirement_set *const *)b->reqs, &b->inputs};
+                               (const arw_requirements *const *)b->reqs, &b->inputs};
         text[1] = arw__report_csv(&doc);
         text[2] = arw__report_markdown(&doc);
         text[3] = arw__report_html(&doc);

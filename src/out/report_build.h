@@ -25,8 +25,8 @@
 typedef struct arw__report_build {
     size_t n;                   /* missions */
     arw_mission **missions;
-    arw_requirement_set **reqs; /* per mission (the shared set, when there is one) */
-    arw_requirement_set *shared;
+    arw_requirements **reqs; /* per mission (the shared set, when there is one) */
+    arw_requirements *shared;
     arw_cost_model *cost;       /* with need_cost */
     arw__report_mission *info;  /* label: the mission's name, or its input's label */
     const char **labels;        /* info[i].label, as an array */

@@ -235,7 +235,7 @@ arw_status arw_report_files_create(const arw_allocator *a, const arw_report_inpu
     arw__alloc_view v;
     memset(&v, 0, sizeof v);
     if (st == ARW_OK)
-        st = arw__alloc_view_make(a, b.labels, (const arw_requirement_set *const *)b.reqs, b.cost,
+        st = arw__alloc_view_make(a, b.labels, (const arw_requirements *const *)b.reqs, b.cost,
                                   design_margin_percent, &v, err, err_size);
     char *text[ARW__REPORT_FILES];
     size_t len[ARW__REPORT_FILES];
@@ -493,7 +493,7 @@ arw_status arw_report_files_from_result(const arw_result *r, arw_report_files **
     arw__alloc_view v;
     memset(&v, 0, sizeof v);
     if (st == ARW_OK)
-        st = arw__alloc_view_make(a, b.labels, (const arw_requirement_set *const *)b.reqs, b.cost,
+        st = arw__alloc_view_make(a, b.labels, (const arw_requirements *const *)b.reqs, b.cost,
                                   margin, &v, err, err_size);
     char *text[ARW__REPORT_FILES] = {NULL, NULL, NULL, NULL};
     size_t len[ARW__REPORT_FILES];

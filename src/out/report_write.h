@@ -43,7 +43,7 @@ typedef struct arw__report_doc {
     const arw_report *content;
     size_t n_missions;
     const arw__report_mission *missions;
-    const arw_requirement_set *const *reqs; /* per mission */
+    const arw_requirements *const *reqs; /* per mission */
     const arw_json_inputs *inputs;          /* for the digests */
 } arw__report_doc;
 

@@ -67,6 +67,5 @@ typedef struct arw_json_sweep {
 /* ARW_ERR_INVALID_ARGUMENT for NULL pointers, ARW_ERR_NO_MEMORY; on error
  * *text is NULL. */
 arw_status arw__json_sweep_render(const arw_json_sweep *s, char **text);
-#define arw_json_sweep_render arw__json_sweep_render /* the CLI's name for it */
 
 #endif

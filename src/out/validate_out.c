@@ -31,9 +31,9 @@ static bool add_sigma_set(cJSON *parent, const char *key, const arw_json_sigma_r
     cJSON *o = cJSON_AddObjectToObject(parent, key);
     if (!o)
         return false;
-    for (int q = 0; q < ARW_JSON_QUANTITY_COUNT; q++) {
-        if (!add_array(o, arw__json_quantity_key((arw_json_quantity)q),
-                       n ? &rows[0][q] : NULL, ARW_JSON_QUANTITY_COUNT, n))
+    for (int q = 0; q < ARW_QUANTITY_COUNT; q++) {
+        if (!add_array(o, arw_quantity_key((arw_quantity)q),
+                       n ? &rows[0][q] : NULL, ARW_QUANTITY_COUNT, n))
             return false;
     }
     return true;

@@ -33,7 +33,7 @@
 #include "arwalloc/common.h"
 #include "out/json_out.h"
 
-typedef double arw_json_sigma_row[ARW_JSON_QUANTITY_COUNT];
+typedef double arw_json_sigma_row[ARW_QUANTITY_COUNT];
 
 typedef struct arw_json_validation {
     bool completed;                    /* false when stopped early */
@@ -62,7 +62,5 @@ arw_status arw__json_validation_render(const arw_json_validation_head *head,
 arw_status arw__json_validation_paper_render(const arw_json_validation_head *head,
                                              const arw_json_validation cases[3], char **text);
 /* the CLI's names for them */
-#define arw_json_validation_render arw__json_validation_render
-#define arw_json_validation_paper_render arw__json_validation_paper_render
 
 #endif

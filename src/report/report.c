@@ -74,7 +74,7 @@ void arw_report_destroy(arw_report *r)
 }
 
 arw_status arw_report_add_mission(arw_report *r, const arw_earth *earth, double latitude_rad,
-                                  const arw_attitude_history *h, const arw_requirement_set *reqs)
+                                  const arw_history *h, const arw_requirements *reqs)
 {
     if (!r || !h || !reqs)
         return ARW_ERR_INVALID_ARGUMENT;

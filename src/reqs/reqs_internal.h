@@ -92,15 +92,15 @@ int arw__rq_window_ok(double t0_s, double t1_s);
 
 /* An empty set (duration_s as arw_requirements_create); NULL on failure
  * (no memory, or a duration that arw__rq_duration_ok refuses). */
-arw_requirement_set *arw__requirements_new(double duration_s, int form);
+arw_requirements *arw__requirements_new(double duration_s, int form);
 /* Every check of arw_requirements_add, then a copy of *r appended.
  * written_h: the times as written in h (time_count of them, or the 2 of a
  * window), kept for messages, or NULL for a requirement built in code. */
-arw_status arw__requirements_add(arw_requirement_set *set, const arw_requirement *r,
+arw_status arw__requirements_add(arw_requirements *set, const arw_requirement *r,
                                  const double *written_h, arw__rq_fail *fail);
 /* The message arw_requirements_add gives for fail (status returned). */
 arw_status arw__rq_fail_text(const arw__rq_fail *fail, const arw_requirement *r,
-                             const arw_requirement_set *set, char *err, size_t err_size);
+                             const arw_requirements *set, char *err, size_t err_size);
 
 /* ---- cost checks ---- */
 

@@ -140,18 +140,18 @@ typedef struct rq_node {
     double data[];
 } rq_node;
 
-struct arw_requirement_set {
+struct arw_requirements {
     double duration_s; /* 0: no check at add */
     int form;          /* ARW__RQ_FORM_*, for the parsed requirements */
     size_t count, cap;
     rq_node **node;
 };
 
-arw_requirement_set *arw__requirements_new(double duration_s, int form)
+arw_requirements *arw__requirements_new(double duration_s, int form)
 {
     if (!arw__rq_duration_ok(duration_s))
         return NULL;
-    arw_requirement_set *set = calloc(1, sizeof *set);
+    arw_requirements *set = calloc(1, sizeof *set);
     if (set) {
         set->duration_s = duration_s;
         set->form = form;
@@ -159,7 +159,7 @@ arw_requirement_set *arw__requirements_new(double duration_s, int form)
     return set;
 }
 
-void arw_requirements_destroy(arw_requirement_set *set)
+void arw_requirements_destroy(arw_requirements *set)
 {
     if (!set)
         return;
@@ -169,11 +169,11 @@ void arw_requirements_destroy(arw_requirement_set *set)
     free(set);
 }
 
-arw_requirement_set *arw_requirements_copy(const arw_requirement_set *set)
+arw_requirements *arw_requirements_copy(const arw_requirements *set)
 {
     if (!set)
         return NULL;
-    arw_requirement_set *c = arw__requirements_new(set->duration_s, set->form);
+    arw_requirements *c = arw__requirements_new(set->duration_s, set->form);
     for (size_t i = 0; c && i < set->count; i++) {
         arw__rq_fail fail;
         if (arw__requirements_add(c, &set->node[i]->r, set->node[i]->written_h, &fail) != ARW_OK) {
@@ -184,12 +184,12 @@ arw_requirement_set *arw_requirements_copy(const arw_requirement_set *set)
     return c;
 }
 
-size_t arw_requirements_count(const arw_requirement_set *set)
+size_t arw_requirements_count(const arw_requirements *set)
 {
     return set ? set->count : 0;
 }
 
-const arw_requirement *arw_requirements_get(const arw_requirement_set *set, size_t i)
+const arw_requirement *arw_requirements_get(const arw_requirements *set, size_t i)
 {
     return set && i < set->count ? &set->node[i]->r : NULL;
 }
@@ -242,7 +242,7 @@ static arw__rq_code check_limit(const arw_requirement *r)
     return ARW__RQ_OK;
 }
 
-static arw__rq_code check_times(const arw_requirement_set *set, const arw_requirement *r,
+static arw__rq_code check_times(const arw_requirements *set, const arw_requirement *r,
                                 size_t *index)
 {
     *index = 0;
@@ -280,7 +280,7 @@ static arw__rq_code check_times(const arw_requirement_set *set, const arw_requir
 
 /* Every check, in the reader's order: id, quantity, statistic, limit,
  * times, then the id against the others. */
-static arw__rq_code check_requirement(const arw_requirement_set *set, const arw_requirement *r,
+static arw__rq_code check_requirement(const arw_requirements *set, const arw_requirement *r,
                                       size_t *index)
 {
     *index = 0;
@@ -304,7 +304,7 @@ static arw__rq_code check_requirement(const arw_requirement_set *set, const arw_
     return ARW__RQ_OK;
 }
 
-arw_status arw__requirements_add(arw_requirement_set *set, const arw_requirement *r,
+arw_status arw__requirements_add(arw_requirements *set, const arw_requirement *r,
                                  const double *written_h, arw__rq_fail *fail)
 {
     fail->index = 0;
@@ -361,7 +361,7 @@ void arw__rq_show(char out[ARW__SHOW_SIZE], const char *s, size_t size)
 }
 
 arw_status arw__rq_fail_text(const arw__rq_fail *fail, const arw_requirement *r,
-                             const arw_requirement_set *set, char *err, size_t err_size)
+                             const arw_requirements *set, char *err, size_t err_size)
 {
     char q[ARW__SHOW_SIZE];
     size_t k = fail->index;
@@ -505,7 +505,7 @@ arw_status arw__rq_fail_text(const arw__rq_fail *fail, const arw_requirement *r,
     return ARW_ERR_INVALID_ARGUMENT;
 }
 
-arw_status arw_requirements_create(double duration_s, arw_requirement_set **out, char *err,
+arw_status arw_requirements_create(double duration_s, arw_requirements **out, char *err,
                                    size_t err_size)
 {
     arw__set_err(err, err_size, "%s", "");
@@ -528,7 +528,7 @@ arw_status arw_requirements_create(double duration_s, arw_requirement_set **out,
     return ARW_OK;
 }
 
-arw_status arw_requirements_add(arw_requirement_set *set, const arw_requirement *r, char *err,
+arw_status arw_requirements_add(arw_requirements *set, const arw_requirement *r, char *err,
                                 size_t err_size)
 {
     arw__set_err(err, err_size, "%s", "");
@@ -544,7 +544,7 @@ arw_status arw_requirements_add(arw_requirement_set *set, const arw_requirement 
     return ARW_OK;
 }
 
-arw_status arw_requirements_check_duration(const arw_requirement_set *set, double duration_s,
+arw_status arw_requirements_check_duration(const arw_requirements *set, double duration_s,
                                            const char *label, char *err, size_t err_size)
 {
     if (!label || !label[0])

@@ -1,6 +1,6 @@
 /*
  * sim/mc_compare.c - the model beside a Monte Carlo (arwalloc/validate.h,
- * arw_mc_model_sigma): for each point the runs reported, the model's
+ * arw_montecarlo_model_sigma): for each point the runs reported, the model's
  * 1-sigma at the same time, from an arw_predictor set up as the runs were.
  */
 #include "arwalloc/validate.h"
@@ -10,10 +10,10 @@
 #include "arwalloc/predict.h"
 #include "core/core_internal.h"
 
-arw_status arw_mc_model_sigma(const arw_mc_mission *m, arw_model_kind kind,
-                              const arw_mc_point *pts, size_t n,
-                              double (*model_sigma)[ARW_QUANTITY_COUNT], char *err,
-                              size_t err_size)
+arw_status arw_montecarlo_model_sigma(const arw_montecarlo_mission *m, arw_model_kind kind,
+                                      const arw_montecarlo_estimate *pts, size_t n,
+                                      double (*model_sigma)[ARW_QUANTITY_COUNT], char *err,
+                                      size_t err_size)
 {
     if (err && err_size)
         err[0] = '\0';

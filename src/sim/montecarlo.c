@@ -33,7 +33,7 @@
 struct arw_montecarlo {
     arw_earth earth;
     double latitude_rad;
-    arw_attitude_history *history; /* NULL: constant, level, heading 0 */
+    arw_history *history; /* NULL: constant, level, heading 0 */
     double arw[3];                 /* rad/sqrt(s) */
     int navigation_noise;          /* Eq. 17 mode */
     size_t runs;
@@ -50,7 +50,7 @@ struct arw_montecarlo {
     size_t done_times;
     size_t steps;
     double *err; /* [run][time][output] */
-    arw_mc_point *points;
+    arw_montecarlo_estimate *points;
     char errmsg[256];
 };
 
@@ -120,11 +120,11 @@ arw_status arw_montecarlo_set_latitude(arw_montecarlo *mc, double latitude_rad)
     return ARW_OK;
 }
 
-arw_status arw_montecarlo_set_attitude_history(arw_montecarlo *mc, const arw_attitude_history *h)
+arw_status arw_montecarlo_set_attitude_history(arw_montecarlo *mc, const arw_history *h)
 {
     if (!mc)
         return ARW_ERR_INVALID_ARGUMENT;
-    arw_attitude_history *copy = NULL;
+    arw_history *copy = NULL;
     if (h) {
         copy = arw_history_copy(h);
         if (!copy)
@@ -168,9 +168,9 @@ arw_status arw_montecarlo_set_runs(arw_montecarlo *mc, size_t runs, uint64_t see
 {
     if (!mc)
         return ARW_ERR_INVALID_ARGUMENT;
-    if (runs < 1 || runs > ARW_MC_MAX_RUNS)
+    if (runs < 1 || runs > ARW_MONTECARLO_MAX_RUNS)
         return fail(mc, ARW_ERR_OUT_OF_RANGE, "%zu runs (allowed: 1 to %d)", runs,
-                    ARW_MC_MAX_RUNS);
+                    ARW_MONTECARLO_MAX_RUNS);
     invalidate(mc);
     mc->runs = runs;
     mc->seed = seed;
@@ -320,7 +320,7 @@ static void reduce(arw_montecarlo *mc)
     const double f_lo = sqrt(nu / arw_stat_chi2_quantile(hi_p, nu));
     const double f_hi = sqrt(nu / arw_stat_chi2_quantile(lo_p, nu));
     for (size_t k = 0; k < mc->done_times; k++) {
-        arw_mc_point *p = &mc->points[k];
+        arw_montecarlo_estimate *p = &mc->points[k];
         double ss[ARW_OUTPUT_COUNT] = {0}, pen = 0.0, ven = 0.0;
         for (size_t r = 0; r < n; r++) { /* run order: the same sums for any thread count */
             const double *e = mc->err + (r * T + k) * ARW_OUTPUT_COUNT;
@@ -410,10 +410,10 @@ static arw_status check_run(arw_montecarlo *mc, double duration)
     if (mc->n_times == 0)
         return fail(mc, ARW_ERR_STATE, "no report times set");
     const size_t N = mc->runs, T = mc->n_times;
-    if ((double)N * (double)T > ARW_MC_MAX_POINTS)
+    if ((double)N * (double)T > ARW_MONTECARLO_MAX_POINTS)
         return fail(mc, ARW_ERR_OUT_OF_RANGE,
                     "%zu runs x %zu report times is too many (allowed: at most %.0f)", N, T,
-                    ARW_MC_MAX_POINTS);
+                    ARW_MONTECARLO_MAX_POINTS);
     if (mc->times_s[T - 1] > duration * (1.0 + 1e-12))
         return fail(mc, ARW_ERR_OUT_OF_RANGE,
                     "report time %g s is beyond the attitude history's duration %g s",
@@ -616,7 +616,7 @@ size_t arw_montecarlo_step_count(const arw_montecarlo *mc)
     return mc && mc->ran ? mc->steps : 0;
 }
 
-arw_status arw_montecarlo_point(const arw_montecarlo *mc, size_t k, arw_mc_point *out)
+arw_status arw_montecarlo_point(const arw_montecarlo *mc, size_t k, arw_montecarlo_estimate *out)
 {
     if (!mc || !out)
         return ARW_ERR_INVALID_ARGUMENT;
@@ -647,8 +647,8 @@ const char *arw_montecarlo_errmsg(const arw_montecarlo *mc)
     return mc ? mc->errmsg : "";
 }
 
-double arw_mc_inside_fraction(const arw_mc_point *pts,
-                              const double (*model_sigma)[ARW_QUANTITY_COUNT], size_t n)
+double arw_montecarlo_inside_fraction(const arw_montecarlo_estimate *pts,
+                                      const double (*model_sigma)[ARW_QUANTITY_COUNT], size_t n)
 {
     if (!pts || !model_sigma)
         return NAN;

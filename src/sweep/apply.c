@@ -15,7 +15,7 @@
 #include "mission/history_internal.h"
 
 /* The held pieces of base that start before end_s, as segments. */
-static arw_status held_segments(const arw_attitude_history *base, double end_s,
+static arw_status held_segments(const arw_history *base, double end_s,
                                 arw_attitude_sample **out, size_t *n, int *constant)
 {
     size_t cap = 16, m = 0, hint = 0;
@@ -54,8 +54,8 @@ static arw_status held_segments(const arw_attitude_history *base, double end_s,
     return ARW_OK;
 }
 
-arw_status arw_sweep_apply_history(const arw_attitude_history *base, const arw_sweep_point *p,
-                                   double rotation_rate_rad_per_s, arw_attitude_history **out,
+arw_status arw_sweep_apply_history(const arw_history *base, const arw_sweep_point *p,
+                                   double rotation_rate_rad_per_s, arw_history **out,
                                    char *err, size_t err_size)
 {
     if (!out)
@@ -153,9 +153,9 @@ static void req_name(const arw_requirement *q, size_t i, char buf[80])
 
 /* The case's copy of base: every requirement as it is, with its times
  * moved or cut (the rules in sweep.h), built with arw_requirements_add. */
-arw_status arw_sweep_apply_requirements(const arw_requirement_set *base, double base_duration_s,
+arw_status arw_sweep_apply_requirements(const arw_requirements *base, double base_duration_s,
                                         double duration_s, const char *label,
-                                        arw_requirement_set **out, char *err, size_t err_size)
+                                        arw_requirements **out, char *err, size_t err_size)
 {
     if (!out)
         return ARW_ERR_INVALID_ARGUMENT;
@@ -180,7 +180,7 @@ arw_status arw_sweep_apply_requirements(const arw_requirement_set *base, double 
     for (size_t i = 0; i < n; i++)
         if (arw_requirements_get(base, i)->time_count > most)
             most = arw_requirements_get(base, i)->time_count;
-    arw_requirement_set *set = NULL;
+    arw_requirements *set = NULL;
     double *times = most ? malloc(most * sizeof *times) : NULL;
     char msg[256] = "", name[80] = "";
     int own = 0; /* err holds this function's own message */

@@ -32,13 +32,13 @@ static const unsigned param_bit[P_COUNT] = {ARW_SWEEP_LATITUDE, ARW_SWEEP_DURATI
 typedef struct base_mission {
     arw_earth earth;
     double latitude_rad;
-    const arw_attitude_history *history;
-    const arw_requirement_set *reqs;
+    const arw_history *history;
+    const arw_requirements *reqs;
 } base_mission;
 
 /* The requirements of (base, duration index), or why there are none. */
 typedef struct req_slot {
-    arw_requirement_set *owned; /* NULL when the base's set applies as it is */
+    arw_requirements *owned; /* NULL when the base's set applies as it is */
     arw_status status;
     char message[320];
 } req_slot;
@@ -111,7 +111,7 @@ void arw_sweep_destroy(arw_sweep *sw)
 }
 
 arw_status arw_sweep_add_base(arw_sweep *sw, const arw_earth *earth, double latitude_rad,
-                              const arw_attitude_history *h, const arw_requirement_set *reqs)
+                              const arw_history *h, const arw_requirements *reqs)
 {
     if (!sw)
         return ARW_ERR_INVALID_ARGUMENT;
@@ -259,7 +259,7 @@ static void case_message(arw_sweep_case *c, const char *fmt, ...)
 
 typedef struct sens_ctx {
     const arw_model *model;
-    const arw_attitude_history *history;
+    const arw_history *history;
     int constant; /* the history holds one attitude, c_bn: no pass over it */
     double c_bn[3][3];
 } sens_ctx;
@@ -274,7 +274,7 @@ static arw_status history_sensitivity(void *ctx, const double *times_s, size_t n
 }
 
 static void predict_case(const arw_sweep *sw, const base_mission *b, arw_sweep_case *c,
-                         const arw_attitude_history *h, const arw_requirement_set *reqs,
+                         const arw_history *h, const arw_requirements *reqs,
                          arw_alloc_requirement *out)
 {
     arw_model m;
@@ -321,7 +321,7 @@ static void predict_case(const arw_sweep *sw, const base_mission *b, arw_sweep_c
 }
 
 static void allocate_case(const arw_sweep *sw, const base_mission *b, arw_sweep_case *c,
-                          const arw_attitude_history *h, const arw_requirement_set *reqs,
+                          const arw_history *h, const arw_requirements *reqs,
                           arw_alloc_requirement *out)
 {
     arw_allocator *a = arw_allocator_create();
@@ -367,9 +367,9 @@ static void run_case(const arw_sweep *sw, size_t k)
         case_message(c, "%s", slot->message);
         return;
     }
-    const arw_requirement_set *reqs = slot->owned ? slot->owned : b->reqs;
-    arw_attitude_history *own = NULL;
-    const arw_attitude_history *h = b->history;
+    const arw_requirements *reqs = slot->owned ? slot->owned : b->reqs;
+    arw_history *own = NULL;
+    const arw_history *h = b->history;
     unsigned moves = c->point.set & (ARW_SWEEP_DURATION | ARW_SWEEP_HEADING | ARW_SWEEP_ROTATION);
     if (moves) {
         char msg[320] = "";
