@@ -244,10 +244,11 @@ static cli_exit write_result(FILE *f, alloc_options *o, const arw_allocator *a, 
     cli_exit status = make_view(o, a, &v, err);
     /* the report first: if it fails, nothing is written */
     if (status == CLI_EXIT_OK && o->c.output_dir)
-        status = cli_report_from_files(&v.al, o->src.profiles, o->src.n_profiles,
-                                       arw_default_mission, sizeof arw_default_mission,
-                                       o->src.requirements_path, o->src.cost_path,
-                                       o->c.output_dir, o->c.force, &o->od, err);
+        status = cli_report_from_allocator(a, o->margin_percent, o->src.profiles,
+                                           o->src.n_profiles, arw_default_mission,
+                                           sizeof arw_default_mission, o->src.requirements_path,
+                                           o->src.cost_path, o->c.output_dir, o->c.force,
+                                           &o->od, err);
     if (status == CLI_EXIT_OK && o->c.format == CLI_FORMAT_JSON) {
         char *text = NULL;
         arw_status st = arw__json_allocation_render(&v.al, &text);

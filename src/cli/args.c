@@ -8,6 +8,7 @@
 #define _XOPEN_SOURCE 700 /* POSIX.1-2008 with XSI: realpath */
 
 #include "cli/args.h"
+#include "core/core_internal.h"
 
 #include <ctype.h>
 #include <errno.h>
@@ -49,19 +50,11 @@ const char *cli_text(char *buf, size_t size, const char *text)
     return buf;
 }
 
+_Static_assert(CLI_QUOTE_SIZE == ARW__QUOTE_SHORT_SIZE, "cli_quote is arw__quote_short");
+
 const char *cli_quote(char buf[CLI_QUOTE_SIZE], const char *text, size_t len)
 {
-    size_t n = len < CLI_QUOTE_MAX ? len : CLI_QUOTE_MAX;
-    for (size_t i = 0; i < n; i++) {
-        unsigned char c = (unsigned char)text[i];
-        buf[i] = (c >= 0x20 && c < 0x7f) ? (char)c : '?';
-    }
-    if (len > CLI_QUOTE_MAX) {
-        memcpy(buf + n, "...", 3);
-        n += 3;
-    }
-    buf[n] = '\0';
-    return buf;
+    return arw__quote_short(buf, text, len);
 }
 
 /* ---- options ---- */

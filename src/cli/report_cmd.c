@@ -19,7 +19,6 @@
 #include "cli/files.h"
 #include "cli/outdir.h"
 #include "cli/report_out.h"
-#include "out/report_files_internal.h"
 
 #define PREFIX CLI_PROGRAM " report"
 #define MAX_BYTES (64u * 1024u * 1024u)
@@ -148,28 +147,6 @@ static cli_exit given_read(given_files *g, const char *const *profiles, size_t n
     }
     g->in = (arw_report_inputs){n, g->p, requirements_path ? &g->req : NULL,
                                 cost_path ? &g->cost : NULL};
-    return status;
-}
-
-cli_exit cli_report_from_files(const arw_json_allocation *al, const char *const *profiles,
-                               size_t n_profiles, const unsigned char *default_mission,
-                               size_t default_len, const char *requirements_path,
-                               const char *cost_path, const char *dir, bool force, cli_outdir *od,
-                               cli_error *err)
-{
-    given_files g;
-    arw_report_files *f = NULL;
-    cli_exit status = given_read(&g, profiles, n_profiles, default_mission, default_len,
-                                 requirements_path, cost_path, err);
-    if (status == CLI_EXIT_OK) {
-        arw_status st = arw__report_files_from_allocation(al, &g.in, "result.json", &f, err->msg,
-                                                          sizeof err->msg);
-        status = exit_of(st);
-    }
-    if (status == CLI_EXIT_OK)
-        status = write_dir(dir, force, f, od, err);
-    arw_report_files_destroy(f);
-    given_free(&g);
     return status;
 }
 

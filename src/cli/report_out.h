@@ -27,15 +27,8 @@ extern const cli_outdir_kind cli_report_dir_kind;
  * built-in default mission when n_profiles is 0; the --requirements and
  * --cost files or NULL) and writes DIR through od (opened and committed
  * here; the caller ends it with cli_outdir_done, or with cli_outdir_discard
- * to undo it).  The texts are the library's: with cli_report_from_files,
- * of allocation al as allocate shows it; with cli_report_from_allocator, of
- * run allocator a and the design margin margin_percent
- * (arw_report_files_create), the same bytes. */
-cli_exit cli_report_from_files(const arw_json_allocation *al, const char *const *profiles,
-                               size_t n_profiles, const unsigned char *default_mission,
-                               size_t default_len, const char *requirements_path,
-                               const char *cost_path, const char *dir, bool force, cli_outdir *od,
-                               cli_error *err);
+ * to undo it).  The texts are the library's (arw_report_files_create), of
+ * run allocator a and the design margin margin_percent. */
 cli_exit cli_report_from_allocator(const arw_allocator *a, double margin_percent,
                                    const char *const *profiles, size_t n_profiles,
                                    const unsigned char *default_mission, size_t default_len,

@@ -50,6 +50,13 @@ arw__numtext arw__num(double v);
 void arw__quote(char *out, size_t out_size, const char *s, size_t len, size_t max_bytes,
                 int utf8_ok);
 
+/* A name or path for a one-line message: at most ARW__QUOTE_SHORT_MAX bytes
+ * of text[0..len), every byte that is not printable ASCII as '?', "..." when
+ * cut; returns buf. */
+#define ARW__QUOTE_SHORT_MAX 60
+#define ARW__QUOTE_SHORT_SIZE (ARW__QUOTE_SHORT_MAX + 4)
+const char *arw__quote_short(char buf[ARW__QUOTE_SHORT_SIZE], const char *text, size_t len);
+
 /* strerror_r into buf (the thread-safe strerror); returns buf. */
 const char *arw__errno_text(int errnum, char *buf, size_t size);
 

@@ -71,3 +71,18 @@ const char *arw__errno_text(int errnum, char *buf, size_t size)
         snprintf(buf, size, "error %d", errnum);
     return buf;
 }
+
+const char *arw__quote_short(char buf[ARW__QUOTE_SHORT_SIZE], const char *text, size_t len)
+{
+    size_t n = len < ARW__QUOTE_SHORT_MAX ? len : ARW__QUOTE_SHORT_MAX;
+    for (size_t i = 0; i < n; i++) {
+        unsigned char c = (unsigned char)text[i];
+        buf[i] = (c >= 0x20 && c < 0x7f) ? (char)c : '?';
+    }
+    if (len > ARW__QUOTE_SHORT_MAX) {
+        memcpy(buf + n, "...", 3);
+        n += 3;
+    }
+    buf[n] = '\0';
+    return buf;
+}

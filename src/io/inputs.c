@@ -31,24 +31,12 @@ struct arw_inputs {
  * caller's buffer: at most err_size - 1 bytes). */
 #define LINE_SIZE 512
 
-/* A path made safe to echo inside a one-line message: at most QUOTE_MAX
- * characters (then "..."), every byte that is not printable ASCII as '?'. */
-#define QUOTE_MAX 60
-#define QUOTE_SIZE (QUOTE_MAX + 4)
+/* A path made safe to echo inside a one-line message (arw__quote_short). */
+#define QUOTE_SIZE ARW__QUOTE_SHORT_SIZE
 
 static const char *quote(char buf[QUOTE_SIZE], const char *text)
 {
-    size_t len = strlen(text), n = len < QUOTE_MAX ? len : QUOTE_MAX;
-    for (size_t i = 0; i < n; i++) {
-        unsigned char c = (unsigned char)text[i];
-        buf[i] = (c >= 0x20 && c < 0x7f) ? (char)c : '?';
-    }
-    if (len > QUOTE_MAX) {
-        memcpy(buf + n, "...", 3);
-        n += 3;
-    }
-    buf[n] = '\0';
-    return buf;
+    return arw__quote_short(buf, text, strlen(text));
 }
 
 /* The whole file at path, NUL-terminated (a NUL byte inside is let through:

@@ -22,23 +22,8 @@ static arw_status input_status(arw_status st)
     return st == ARW_ERR_NO_MEMORY ? st : ARW_ERR_INVALID_ARGUMENT;
 }
 
-/* At most 60 bytes of text[0..len) for a message, a byte that is not
- * printable ASCII as '?', "..." when cut. */
-#define QUOTE_MAX 60
-static const char *quote(char buf[QUOTE_MAX + 4], const char *text, size_t len)
-{
-    size_t n = len < QUOTE_MAX ? len : QUOTE_MAX;
-    for (size_t i = 0; i < n; i++) {
-        unsigned char c = (unsigned char)text[i];
-        buf[i] = (c >= 0x20 && c < 0x7f) ? (char)c : '?';
-    }
-    if (len > QUOTE_MAX) {
-        memcpy(buf + n, "...", 3);
-        n += 3;
-    }
-    buf[n] = '\0';
-    return buf;
-}
+#define QUOTE_MAX ARW__QUOTE_SHORT_MAX
+#define quote arw__quote_short
 
 void arw__report_build_free(arw__report_build *b)
 {

@@ -17,7 +17,6 @@
 #include "core/core_internal.h"
 #include "out/alloc_view.h"
 #include "out/report_build.h"
-#include "out/report_files_internal.h"
 #include "out/report_json.h"
 #include "out/result_check.h"
 
@@ -244,28 +243,6 @@ arw_status arw_report_files_create(const arw_allocator *a, const arw_report_inpu
     if (st == ARW_OK)
         st = files_new(text, len, out, err, err_size);
     arw__alloc_view_free(&v);
-    arw__report_build_free(&b);
-    given_free(&g);
-    return st;
-}
-
-arw_status arw__report_files_from_allocation(const arw_json_allocation *al,
-                                             const arw_report_inputs *in, const char *source,
-                                             arw_report_files **out, char *err, size_t err_size)
-{
-    *out = NULL;
-    given g;
-    arw__report_build b;
-    memset(&b, 0, sizeof b);
-    arw_status st = given_copy(in, &g, err, err_size);
-    if (st == ARW_OK)
-        st = arw__report_build_load(&b, &g.in, 0, err, err_size);
-    char *text[ARW__REPORT_FILES];
-    size_t len[ARW__REPORT_FILES];
-    if (st == ARW_OK)
-        st = arw__report_build_texts(&b, al, source, text, len, err, err_size);
-    if (st == ARW_OK)
-        st = files_new(text, len, out, err, err_size);
     arw__report_build_free(&b);
     given_free(&g);
     return st;
