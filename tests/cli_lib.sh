@@ -1,6 +1,7 @@
 # tests/cli_lib.sh - what the command-line tests share; sourced (". FILE")
-# by tests/test_cli.sh, test_validate_cli.sh, test_sweep_cli.sh and
-# test_report_cli.sh, each from its own directory: . "$(dirname "$0")/cli_lib.sh"
+# by tests/test_cli.sh, test_validate_cli.sh, test_sweep_cli.sh,
+# test_report_cli.sh and test_report_render.sh, each from its own directory:
+# . "$(dirname "$0")/cli_lib.sh"
 #
 # The tests run arwalloc ($BIN) with its stdout in $T/out, its stderr in
 # $T/err and its exit status in $status, count the checks that pass and

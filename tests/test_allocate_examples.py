@@ -15,19 +15,12 @@ import os
 import re
 import subprocess
 import sys
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from checks import check, finish  # noqa: E402
 import tempfile
 
 arw, src = sys.argv[1], sys.argv[2]
-passed = failed = 0
-
-
-def check(cond, what):
-    global passed, failed
-    if cond:
-        passed += 1
-    else:
-        failed += 1
-        print("FAIL: " + what)
 
 
 def cost_of(model, k):
@@ -233,5 +226,4 @@ with tempfile.TemporaryDirectory() as d:
         binding = max(hdg / 0.05, tilt / 20, worst / (30 * 1852))
         check(binding >= 1 - 1e-4, "720 h: a limit binds (largest ratio %.9g)" % binding)
 
-print("%d passed, %d failed" % (passed, failed))
-sys.exit(1 if failed else 0)
+finish()

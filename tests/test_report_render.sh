@@ -11,27 +11,15 @@
 # installed; CI installs it (apt-get install chromium).
 
 set -u
-if [ $# -ne 2 ]; then
-    echo "usage: sh tests/test_report_render.sh /path/to/arwalloc /path/to/source" >&2
-    exit 2
-fi
-BIN=$1
-SRC=$2
-case $BIN in /*) ;; *) BIN=$(pwd)/$BIN ;; esac
-case $SRC in /*) ;; *) SRC=$(pwd)/$SRC ;; esac
+# shellcheck source=cli_lib.sh source-path=SCRIPTDIR
+. "$(dirname "$0")/cli_lib.sh"
+args_bin_src "$@"
 CHROMIUM=$(command -v chromium || command -v chromium-browser || true)
 if [ -z "$CHROMIUM" ]; then
     echo "test_report_render.sh: SKIP: chromium is not installed (apt-get install chromium)"
     exit 77
 fi
-
-T=$(mktemp -d "${TMPDIR:-/tmp}/arwalloc_render.XXXXXX") || exit 2
-trap 'rm -rf "$T"' EXIT
-trap 'exit 2' HUP INT TERM
-passed=0
-failed=0
-pass() { passed=$((passed + 1)); }
-fail() { failed=$((failed + 1)); printf 'FAIL: %s\n' "$*"; }
+temp_dir arwalloc_render
 
 chrome() {
     # a private profile directory, so that runs do not share state
@@ -65,5 +53,4 @@ sys.exit(0 if d.startswith(b"%PDF") and len(boxes) >= 2 and all(a4) else 1)
 PY
 then pass; else fail "print-to-pdf: not A4 pages"; fi
 
-echo "$passed passed, $failed failed"
-[ "$failed" -eq 0 ]
+finish
