@@ -387,8 +387,20 @@ run sweep --latitude-deg 10,20 --output-dir res --force
 refused_as "--output-dir --force on a foreign directory" 2 \
     "arwalloc sweep: --output-dir: 'res' is not a sweep directory: it holds 'notes.txt' (--force replaces only sweep.csv, sweep.json and the sweep's SVG charts)"
 unchanged "--output-dir --force on a foreign directory" "$W" "$T/before"
-# a bad input, a case count too high, or a failing -o output: nothing left behind
+# a link planted under a name the sweep writes is refused, never followed
 rm "$W/res/notes.txt"
+echo precious >"$T/target"
+mv "$W/res/sweep.json" "$T/sweep.json"
+ln -s "$T/target" "$W/res/sweep.json"
+listing "$W" >"$T/before"
+run sweep --latitude-deg 10,20 --output-dir res --force
+refused_as "--output-dir --force with a planted link" 2 \
+    "arwalloc sweep: --output-dir: 'res' is not a sweep directory: it holds 'sweep.json', a symbolic link (--force replaces only sweep.csv, sweep.json and the sweep's SVG charts)"
+unchanged "--output-dir --force with a planted link" "$W" "$T/before"
+if [ "$(cat "$T/target")" = precious ]; then pass; else fail "the link's target was written"; fi
+rm "$W/res/sweep.json"
+mv "$T/sweep.json" "$W/res/sweep.json"
+# a bad input, a case count too high, or a failing -o output: nothing left behind
 listing "$W" >"$T/before"
 run sweep --latitude-deg 10,20 --output-dir new --requirements nope.json
 if [ "$status" -eq 2 ]; then pass; else fail "bad input with --output-dir: status $status"; fi

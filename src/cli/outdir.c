@@ -78,12 +78,19 @@ static cli_exit check_replaceable(const char *dir, const char *shown, const cli_
     while ((e = readdir(d)) != NULL) {
         if (strcmp(e->d_name, ".") == 0 || strcmp(e->d_name, "..") == 0)
             continue;
-        if (kind->holds(e->d_name) && fstatat(dirfd(d), e->d_name, &st, AT_SYMLINK_NOFOLLOW) == 0 &&
-            S_ISREG(st.st_mode))
+        int ours = kind->holds(e->d_name);
+        int known = fstatat(dirfd(d), e->d_name, &st, AT_SYMLINK_NOFOLLOW) == 0;
+        if (ours && known && S_ISREG(st.st_mode))
             continue;
+        /* a name it writes, but not a file it wrote: a link is never followed */
+        const char *is = !ours || !known  ? ""
+                         : S_ISLNK(st.st_mode) ? ", a symbolic link"
+                         : S_ISDIR(st.st_mode) ? ", a directory"
+                                               : ", not a regular file";
         char q[CLI_QUOTE_SIZE];
-        cli_error_set(err, "%s: '%s' is not %s: it holds '%s' (--force replaces only %s)", OPT, shown,
-                      kind->what, cli_quote(q, e->d_name, strlen(e->d_name)), kind->replaces);
+        cli_error_set(err, "%s: '%s' is not %s: it holds '%s'%s (--force replaces only %s)", OPT,
+                      shown, kind->what, cli_quote(q, e->d_name, strlen(e->d_name)), is,
+                      kind->replaces);
         status = CLI_EXIT_USAGE;
         break;
     }
