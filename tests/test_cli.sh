@@ -95,6 +95,12 @@ bad "latitude leading blank" 2 "--latitude-deg: ' 10' is not a number $LAT" --la
 bad "latitude nan" 2 "--latitude-deg: 'nan' is not a number $LAT" --latitude-deg nan
 bad "latitude inf" 2 "--latitude-deg: 'inf' is not a finite number $LAT" --latitude-deg inf
 bad "latitude overflow" 2 "--latitude-deg: '1e999' is not a finite number $LAT" --latitude-deg 1e999
+# numbers as JSON writes them (as profiles take them): no hex, no bare point, no '+'
+bad "latitude hex" 2 "--latitude-deg: '0x10' is not a number $LAT" --latitude-deg 0x10
+bad "latitude bare point" 2 "--latitude-deg: '.5' is not a number $LAT" --latitude-deg .5
+bad "latitude trailing point" 2 "--latitude-deg: '5.' is not a number $LAT" --latitude-deg 5.
+bad "latitude plus sign" 2 "--latitude-deg: '+5' is not a number $LAT" --latitude-deg +5
+bad "latitude -infinity" 2 "--latitude-deg: '-Infinity' is not a finite number $LAT" --latitude-deg -Infinity
 bad "latitude missing value" 2 "--latitude-deg: missing value $LAT" --latitude-deg
 bad "latitude value is an option" 2 "--latitude-deg: missing value $LAT" --latitude-deg --format csv
 bad "latitude twice" 2 "--latitude-deg: given more than once" --latitude-deg 10 --latitude-deg 20

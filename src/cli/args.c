@@ -9,6 +9,7 @@
 
 #include "cli/args.h"
 #include "core/core_internal.h"
+#include "io/io_internal.h"
 
 #include <ctype.h>
 #include <errno.h>
@@ -17,6 +18,7 @@
 #include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
+#include <strings.h>
 #include <sys/stat.h>
 #include <sys/types.h>
 #include <unistd.h>
@@ -210,24 +212,22 @@ cli_exit cli_conflict(const cli_option_spec *specs, int a, int b, const char *wh
 
 typedef enum number_kind { NUMBER_OK, NUMBER_NOT_A_NUMBER, NUMBER_NOT_FINITE } number_kind;
 
-/* text[0..len) must be a whole number; text[len] is ',' or '\0', neither of
- * which strtod can take as part of a number, so strtod stops there. */
+/* text[0..len) must be a whole number written as JSON writes one (RFC 8259:
+ * -?int frac? exp?, as the profile reader takes them, whatever the locale):
+ * no hex, no leading '+' or '.', no "inf" or "nan". */
 static number_kind parse_double(const char *text, size_t len, double *out)
 {
-    if (len == 0 || isspace((unsigned char)text[0])) {
+    double x = 0.0;
+    if (!arw__parse_number(text, len, &x)) {
+        /* "inf", "-Infinity", ...: named as what they are */
+        size_t k = len > 0 && (text[0] == '-' || text[0] == '+') ? 1 : 0;
+        if ((len - k == 3 && strncasecmp(text + k, "inf", 3) == 0) ||
+            (len - k == 8 && strncasecmp(text + k, "infinity", 8) == 0))
+            return NUMBER_NOT_FINITE;
         return NUMBER_NOT_A_NUMBER;
     }
-    char *end = NULL;
-    errno = 0;
-    double x = strtod(text, &end);
-    if (end != text + len || isnan(x)) {
-        return NUMBER_NOT_A_NUMBER;
-    }
-    /* Overflow gives +-HUGE_VAL with ERANGE; underflow gives ERANGE and a
-     * result of magnitude below DBL_MIN, which is kept. */
-    if (!isfinite(x) || (errno == ERANGE && fabs(x) > 1.0)) {
-        return NUMBER_NOT_FINITE;
-    }
+    if (!isfinite(x))
+        return NUMBER_NOT_FINITE; /* overflow; an underflow to 0 is kept */
     *out = x + 0.0; /* -0 + 0 = +0: "-0" is echoed as 0 */
     return NUMBER_OK;
 }
