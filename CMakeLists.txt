@@ -59,7 +59,7 @@ endif()
 # the tests and the benchmarks).
 set(ARW_LAYERS core mission model reqs eval alloc report sweep sim io out)
 set(ARW_SRC_core core/status.c core/attitude.c core/earth.c core/sha256.c core/text.c
-    core/quantity.c)
+    core/quantity.c core/read.c)
 set(ARW_SRC_mission mission/history.c mission/mission.c)
 set(ARW_SRC_model model/system.c model/gram.c model/closed.c model/expm.c model/exact.c
     model/paper.c model/model.c model/varying.c)

@@ -2,6 +2,7 @@
  * cli/files.c - a whole input file read into memory (see files.h).
  */
 #include "cli/files.h"
+#include "core/core_internal.h"
 
 #include <errno.h>
 #include <stdbool.h>
@@ -24,57 +25,31 @@ char *cli_read_file(const char *path, cli_file_style style, const char *name, si
         }
         return NULL;
     }
-    bool too_large = false;
-    size_t cap = 4096, n = 0;
-    char *buf = malloc(cap);
-    while (buf) {
-        if (n + 1 >= cap) {
-            if (cap >= buffer_max) {
-                too_large = true;
-                free(buf);
-                buf = NULL;
-                break;
-            }
-            char *g = realloc(buf, cap * 2);
-            if (!g) {
-                free(buf);
-                buf = NULL;
-                break;
-            }
-            buf = g;
-            cap *= 2;
-        }
-        size_t got = fread(buf + n, 1, cap - n - 1, f);
-        n += got;
-        if (got == 0) {
-            break;
-        }
-    }
-    if (too_large) {
+    char *buf = NULL;
+    size_t n = 0;
+    int read_errno;
+    arw__read_result r = arw__read_all(f, buffer_max, &buf, &n, &read_errno);
+    fclose(f);
+    if (r == ARW__READ_TOO_LARGE) {
         if (option_first) {
             cli_error_set(err, "%s: '%s' is larger than %zu MiB", name, shown, stated_mib);
         } else {
             cli_error_set(err, "%s'%s': larger than %zu MiB", name, shown, stated_mib);
         }
-    } else if (!buf) {
+    } else if (r == ARW__READ_NO_MEMORY) {
         cli_error_set(err, "out of memory reading '%s'", shown);
-    } else if (ferror(f)) {
+    } else if (r == ARW__READ_ERROR) {
         if (option_first) {
             cli_error_set(err, "%s: cannot read '%s'", name, shown);
         } else {
-            cli_error_set(err, "%s'%s': cannot read: %s", name, shown, strerror(errno));
+            cli_error_set(err, "%s'%s': cannot read: %s", name, shown, strerror(read_errno));
         }
-        free(buf);
-        buf = NULL;
     } else if (!option_first && memchr(buf, '\0', n)) {
         cli_error_set(err, "%s'%s': holds a NUL byte (allowed: JSON text)", name, shown);
         free(buf);
         buf = NULL;
     }
-    fclose(f);
-    if (buf) {
-        buf[n] = '\0';
+    if (buf)
         *len = n;
-    }
     return buf;
 }

@@ -26,6 +26,23 @@ arw_status arw__fail(char *errmsg, size_t size, arw_status st, const char *fmt, 
     ARW__PRINTF(4, 5);
 #define ARW__FAIL(errmsg, st, ...) arw__fail((errmsg), sizeof(errmsg), (st), __VA_ARGS__)
 
+/* ---- whole files (read.c) ---- */
+
+#include <stdio.h>
+
+typedef enum arw__read_result {
+    ARW__READ_OK = 0,
+    ARW__READ_TOO_LARGE, /* it and its NUL do not fit in buffer_max bytes */
+    ARW__READ_NO_MEMORY,
+    ARW__READ_ERROR      /* *read_errno: errno of the failed read (0: none set) */
+} arw__read_result;
+
+/* Reads f to its end into a malloc'd, NUL-terminated buffer (*out, *len
+ * bytes before the NUL; a NUL byte inside is kept), doubling from 4 KiB up
+ * to buffer_max.  On failure *out is NULL.  Does not close f. */
+arw__read_result arw__read_all(FILE *f, size_t buffer_max, char **out, size_t *len,
+                               int *read_errno);
+
 /* ---- quantities (quantity.c) ---- */
 
 #include "arwalloc/quantity.h"

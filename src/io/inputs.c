@@ -58,51 +58,24 @@ static arw_status read_file(const char *path, const char *name, char **out, size
                      arw__errno_text(e, reason, sizeof reason));
         return ARW_ERR_INVALID_ARGUMENT;
     }
-    int too_large = 0;
-    size_t cap = 4096, n = 0;
-    char *buf = malloc(cap);
-    while (buf) {
-        if (n + 1 >= cap) {
-            if (cap >= ARW_PROFILE_MAX_BYTES) {
-                too_large = 1;
-                free(buf);
-                buf = NULL;
-                break;
-            }
-            char *g = realloc(buf, cap * 2);
-            if (!g) {
-                free(buf);
-                buf = NULL;
-                break;
-            }
-            buf = g;
-            cap *= 2;
-        }
-        size_t got = fread(buf + n, 1, cap - n - 1, f);
-        n += got;
-        if (got == 0)
-            break;
-    }
-    arw_status st = ARW_OK;
-    if (too_large) {
+    int read_errno;
+    arw__read_result r = arw__read_all(f, ARW_PROFILE_MAX_BYTES, out, len, &read_errno);
+    fclose(f);
+    switch (r) {
+    case ARW__READ_OK:
+        return ARW_OK;
+    case ARW__READ_TOO_LARGE:
         arw__set_err(err, err_size, "%s: '%s' is larger than %u MiB", name, shown,
                      ARW_PROFILE_MAX_BYTES >> 20);
-        st = ARW_ERR_INVALID_ARGUMENT;
-    } else if (!buf) {
+        return ARW_ERR_INVALID_ARGUMENT;
+    case ARW__READ_NO_MEMORY:
         arw__set_err(err, err_size, "out of memory reading '%s'", shown);
-        st = ARW_ERR_NO_MEMORY;
-    } else if (ferror(f)) {
-        arw__set_err(err, err_size, "%s: cannot read '%s'", name, shown);
-        free(buf);
-        st = ARW_ERR_INVALID_ARGUMENT;
+        return ARW_ERR_NO_MEMORY;
+    case ARW__READ_ERROR:
+        break;
     }
-    fclose(f);
-    if (st != ARW_OK)
-        return st;
-    buf[n] = '\0';
-    *out = buf;
-    *len = n;
-    return ARW_OK;
+    arw__set_err(err, err_size, "%s: cannot read '%s'", name, shown);
+    return ARW_ERR_INVALID_ARGUMENT;
 }
 
 static char *copy_text(const char *s)
