@@ -88,9 +88,6 @@ static arw_status build_caches(arw_allocator *a)
     return ARW_OK;
 }
 
-typedef arw__mission_eval_ctx sens_ctx;
-#define sens_cb arw__mission_eval_fn
-
 static arw_status add_point(arw_allocator *a, size_t m, size_t r, double t)
 {
     if (a->n_pts == a->cap_pts) {
@@ -151,8 +148,8 @@ static arw_status requirement_worst(const arw_allocator *a, size_t m, size_t r, 
     if (n_peaks)
         *n_peaks = 0;
     if (req->window && !ms->constant) {
-        sens_ctx sc = {ms, 0};
-        return arw__requirement_peaks_grid(req, sens_cb, &sc, k, ms->grid[r],
+        arw__mission_eval_ctx sc = {ms, 0};
+        return arw__requirement_peaks_grid(req, arw__mission_eval_fn, &sc, k, ms->grid[r],
                                            req->limit_si * (1.0 + VIOLATION_TOL), max_peaks, peak_t,
                                            peak_v, n_peaks, v, t);
     }
@@ -288,7 +285,7 @@ arw_status arw__al_results(arw_allocator *a, const double k[3], const double kbe
     a->n_results = n;
     size_t j = 0;
     for (size_t m = 0; m < a->n_missions; m++) {
-        sens_ctx se = {&a->missions[m], 1};
+        const mission *me = &a->missions[m];
         size_t nr = arw_requirements_count(a->missions[m].reqs), j0 = j;
         double *tw = malloc((nr ? nr : 1) * sizeof *tw);
         double (*sx)[ARW_MOMENT_COUNT][3] = malloc((nr ? nr : 1) * sizeof *sx);
@@ -321,7 +318,7 @@ arw_status arw__al_results(arw_allocator *a, const double k[3], const double kbe
         }
         /* the independent exact model, in one pass at every worst time */
         if (st == ARW_OK)
-            st = sens_cb(&se, tw, nr, sx);
+            st = arw__mission_eval_sensitivity(me, 1, tw, nr, sx);
         for (size_t r = 0; st == ARW_OK && r < nr; r++) {
             arw_alloc_requirement *o = &a->results[j0 + r];
             st = arw_requirement_value(arw_requirements_get(a->missions[m].reqs, r), sx[r], k,

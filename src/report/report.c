@@ -91,9 +91,6 @@ arw_status arw_report_add_mission(arw_report *r, const arw_earth *earth, double 
     return ARW_OK;
 }
 
-typedef arw__mission_eval_ctx sens_ctx;
-#define sens_cb arw__mission_eval_fn
-
 static double margin(double limit, double v)
 {
     return 100.0 * (limit - v) / limit;
@@ -102,9 +99,9 @@ static double margin(double limit, double v)
 static arw_status run_requirement(arw_report *r, const arw__mission_eval *ms, const arw_requirement *q,
                                   const double k[3], arw_report_row *out)
 {
-    sens_ctx closed = {ms, 0}, exact = {ms, 1};
+    arw__mission_eval_ctx closed = {ms, 0};
     out->limit_si = q->limit_si;
-    arw_status st = arw_requirement_worst(q, sens_cb, &closed, k, &out->predicted_si,
+    arw_status st = arw_requirement_worst(q, arw__mission_eval_fn, &closed, k, &out->predicted_si,
                                           &out->worst_time_s);
     if (st != ARW_OK)
         return fail(r, st, "requirement %zu of mission %zu: %s", out->requirement + 1,
@@ -112,11 +109,11 @@ static arw_status run_requirement(arw_report *r, const arw__mission_eval *ms, co
     out->margin_percent = margin(q->limit_si, out->predicted_si);
     double s[1][ARW_MOMENT_COUNT][3];
     double t = out->worst_time_s;
-    st = sens_cb(&exact, &t, 1, s);
+    st = arw__mission_eval_sensitivity(ms, 1, &t, 1, s);
     if (st == ARW_OK)
         st = arw_requirement_value(q, s[0], k, &out->exact_si);
     if (st == ARW_OK)
-        st = sens_cb(&closed, &t, 1, s);
+        st = arw__mission_eval_sensitivity(ms, 0, &t, 1, s);
     if (st != ARW_OK)
         return fail(r, st, "requirement %zu of mission %zu at %.10g h: %s", out->requirement + 1,
                     out->mission, t / ARW_HOUR_S, arw_status_to_string(st));
@@ -133,7 +130,7 @@ static arw_status run_requirement(arw_report *r, const arw__mission_eval *ms, co
         out->share[i] = total > 0.0 ? part[i] / total : 0.0;
         double kw[3] = {k[0], k[1], k[2]};
         kw[i] *= f;
-        st = arw_requirement_worst(q, sens_cb, &closed, kw, &out->worse_si[i], &out->worse_time_s[i]);
+        st = arw_requirement_worst(q, arw__mission_eval_fn, &closed, kw, &out->worse_si[i], &out->worse_time_s[i]);
         if (st != ARW_OK)
             return fail(r, st, "requirement %zu of mission %zu, gyro %c 10 %% worse: %s",
                         out->requirement + 1, out->mission, "xyz"[i], arw_status_to_string(st));
@@ -158,8 +155,7 @@ static arw_status run_curves(arw_report *r, const arw__mission_eval *ms, rep_cur
     }
     for (size_t i = 0; i < n; i++)
         t[i] = i + 1 == n ? dur : dur * (double)i / (double)(n - 1);
-    sens_ctx closed = {ms, 0};
-    st = sens_cb(&closed, t, n, s);
+    st = arw__mission_eval_sensitivity(ms, 0, t, n, s);
     if (st != ARW_OK) {
         fail(r, st, "mission %zu curves: %s", m, arw_status_to_string(st));
         goto cleanup;
